@@ -257,6 +257,16 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   j["payload_kg"] = run.solution.payload_kg;
   j["final_mass_kg"] = run.solution.final_mass_kg;
   j["coast_before_stage_s"] = run.solution.coast_s;
+  // The burn phases of the staging sequence (one per stage without boosters).
+  nlohmann::json burn_phases = nlohmann::json::array();
+  std::size_t burn = 0;
+  for (const opt::PhaseTrajectory& ph : r.phases) {
+    if (ph.state.empty() || ph.control.empty() || ph.control.front().size() == 0) continue;  // a coast
+    burn_phases.push_back({{"stage", run.setup.spec.stage_of_burn(burn++)}, {"t_begin_s", ph.start_time_s()},
+                           {"t_end_s", ph.end_time_s()}, {"mass_begin_kg", ph.state.front()(6)},
+                           {"mass_end_kg", ph.state.back()(6)}});
+  }
+  j["burn_phases"] = burn_phases;
   j["last_burn_s"] = run.solution.last_burn_s;
   j["path"] = {{"max_q_kpa", run.solution.path.max_dynamic_pressure_pa / 1e3},
                {"max_q_alpha_kpa_deg", run.solution.path.max_q_alpha_pa_rad / 1e3 * kDegPerRad},
@@ -310,6 +320,8 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   std::printf("  %-26s %14.3e %14.3e\n", "eccentricity", el.e, re.orbit.e);
   std::printf("  %-26s %14.5f %14.5f\n", "inclination [deg]", rad_to_deg(el.i_rad), rad_to_deg(re.orbit.i_rad));
   std::printf("  %-26s %14.5f %14.5f\n", "RAAN [deg]", rad_to_deg(el.raan_rad), rad_to_deg(re.orbit.raan_rad));
+  std::printf("  %-26s %14.4f %14.4f\n", "argument of perigee [deg]", rad_to_deg(el.arg_perigee_rad),
+              rad_to_deg(re.orbit.arg_perigee_rad));
   print_comparison(col, re.injection);
 }
 
@@ -341,7 +353,7 @@ void add_optimize_command(CLI::App& app) {
                   "Allow a coast of free duration up to this many seconds before the last stage ignites");
   cmd->add_option("--max-q-kpa", a->max_q_kpa, "Dynamic pressure limit in every burn [kPa]");
   cmd->add_option("--max-q-alpha", a->max_q_alpha_kpa_deg, "q-alpha limit in every burn [kPa deg]");
-  cmd->add_option("--max-aoa-deg", a->max_aoa_deg, "Angle-of-attack bound in the first burn [deg]");
+  cmd->add_option("--max-aoa-deg", a->max_aoa_deg, "Angle-of-attack bound in every burn of stage 1, boosters included [deg]");
   cmd->add_option("--cutoff-min", a->cutoff_min_s,
                   "Let the last stage cut off early (liquid), after at least this many seconds of burn");
   cmd->callback([a] {

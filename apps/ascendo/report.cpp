@@ -60,6 +60,19 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
   } else {
     j["orbit"] = nullptr;
   }
+  const auto burnout_json = [](const FlightEvent* e) {
+    return e ? json{{"t_s", e->at.t_s}, {"altitude_km", e->at.altitude_m / 1e3}, {"speed_mps", e->at.speed_mps},
+                    {"inertial_speed_mps", e->at.inertial_speed_mps}}
+             : json(nullptr);
+  };
+  const auto apogee_json = [](const FlightEvent* e) {
+    return e ? json{{"t_s", e->at.t_s}, {"altitude_km", e->at.altitude_m / 1e3}} : json(nullptr);
+  };
+  const auto impact_json = [](const FlightEvent* e) {
+    return e ? json{{"t_s", e->at.t_s}, {"latitude_deg", e->at.latitude_deg},
+                    {"longitude_deg", e->at.longitude_deg}, {"downrange_km", e->at.downrange_km}}
+             : json(nullptr);
+  };
   json stages = json::array();
   const int n = static_cast<int>(m.vehicle.stages.size());
   for (int k = 1; k <= n; ++k) {
@@ -67,24 +80,37 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
     s["stage"] = k;
     const FlightEvent* bo = r.find(EventKind::kBurnout, 0, k);
     if (!bo) bo = r.find(EventKind::kSeparation, 0, k);
-    s["burnout"] = bo ? json{{"t_s", bo->at.t_s}, {"altitude_km", bo->at.altitude_m / 1e3},
-                             {"speed_mps", bo->at.speed_mps},
-                             {"inertial_speed_mps", bo->at.inertial_speed_mps}}
-                      : json(nullptr);
+    s["burnout"] = burnout_json(bo);
     int body = -1;
     for (std::size_t b = 0; b < r.bodies.size(); ++b) {
       if (r.bodies[b].stage == k) body = static_cast<int>(b);
     }
     const FlightEvent* ap = body >= 0 ? r.find(EventKind::kApogee, body) : r.find(EventKind::kApogee, 0, k);
-    s["apogee"] = ap ? json{{"t_s", ap->at.t_s}, {"altitude_km", ap->at.altitude_m / 1e3}} : json(nullptr);
-    const FlightEvent* im = body >= 0 ? r.find(EventKind::kImpact, body) : nullptr;
-    s["impact"] = im ? json{{"t_s", im->at.t_s}, {"latitude_deg", im->at.latitude_deg},
-                            {"longitude_deg", im->at.longitude_deg},
-                            {"downrange_km", im->at.downrange_km}}
-                     : json(nullptr);
+    s["apogee"] = apogee_json(ap);
+    s["impact"] = impact_json(body >= 0 ? r.find(EventKind::kImpact, body) : nullptr);
     stages.push_back(s);
   }
   j["stages"] = stages;
+  // Strap-on booster groups: when they burn, and where the dropped motors fall.
+  json boosters = json::array();
+  for (std::size_t g = 0; g < m.vehicle.boosters.size(); ++g) {
+    const BoosterGroup& bg = m.vehicle.boosters[g];
+    const int id = static_cast<int>(g) + 1;
+    json s{{"booster", id}, {"name", bg.name}, {"count", bg.count}, {"stage", bg.stage}};
+    // Air-lit groups have their own ignition event; the others light with their stage.
+    const FlightEvent* ig = r.find(EventKind::kIgnition, 0, 0, id);
+    if (!ig) ig = r.find(bg.stage == 1 ? EventKind::kLiftoff : EventKind::kIgnition, 0, bg.stage);
+    s["ignition_t_s"] = ig ? json(ig->at.t_s) : json(nullptr);
+    const FlightEvent* bo = r.find(EventKind::kBurnout, 0, 0, id);
+    s["burnout"] = burnout_json(bo);
+    int body = -1;
+    for (std::size_t b = 0; b < r.bodies.size(); ++b)
+      if (r.bodies[b].booster == id) body = static_cast<int>(b);
+    s["apogee"] = apogee_json(body >= 0 ? r.find(EventKind::kApogee, body) : nullptr);
+    s["impact"] = impact_json(body >= 0 ? r.find(EventKind::kImpact, body) : nullptr);
+    boosters.push_back(s);
+  }
+  j["boosters"] = boosters;
   j["integrator"] = {{"steps", r.stats.steps}, {"rhs_evaluations", r.stats.rhs_evaluations},
                      {"segments", r.stats.segments}};
   return j;
@@ -108,7 +134,8 @@ void print_summary(std::FILE* out, const Mission& m, const SimulationResult& r) 
     if (e.kind == EventKind::kMaxDynamicPressure) continue;
     const FlightPoint& p = e.at;
     std::string ev = to_string(e.kind);
-    if (e.stage > 0) ev += " (" + std::to_string(e.stage) + ")";
+    if (e.booster > 0) ev += " (" + m.vehicle.boosters[static_cast<std::size_t>(e.booster - 1)].name + ")";
+    else if (e.stage > 0) ev += " (" + std::to_string(e.stage) + ")";
     std::fprintf(out, "  %-8s %-26s %9.2f %10.3f %10.2f %11.2f %9.4f %9.4f %9.1f\n",
                  r.bodies[e.body].name.c_str(), ev.c_str(), p.t_s, p.altitude_m / 1e3, p.speed_mps,
                  p.inertial_speed_mps, p.latitude_deg, p.longitude_deg, p.downrange_km);

@@ -262,7 +262,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
   {
     const Table v = root.table("vehicle");
     v.allow({"payload_kg", "diameter_m", "reference_area_m2", "cl", "cd_table", "cd_constant", "cd_fit",
-             "stages"});
+             "stages", "boosters"});
     m.vehicle.payload_kg = v.number("payload_kg");
     if (m.vehicle.payload_kg < 0.0) throw InputError(source, "vehicle.payload_kg", "must be non-negative, got " + num(m.vehicle.payload_kg));
     if (v.has("diameter_m") == v.has("reference_area_m2")) {
@@ -296,6 +296,20 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
                        v.has("cd_fit") ? "vehicle.cd_fit" : v.has("cd_table") ? "vehicle.cd_table" : "vehicle.cd_constant",
                        e.what());
     }
+    // The motor of a stage or of a booster: masses, exhaust velocity (or Isp), burn time.
+    const auto read_motor = [&](const Table& s, double& propellant, double& structure, double& ve, double& burn) {
+      propellant = s.number("propellant_kg");
+      structure = s.number("structure_kg");
+      if (s.has("exhaust_velocity_mps") == s.has("isp_s")) {
+        throw InputError(source, s.key("exhaust_velocity_mps"), "give exactly one of exhaust_velocity_mps and isp_s");
+      }
+      ve = s.has("isp_s") ? s.number("isp_s") * kG0_mps2 : s.number("exhaust_velocity_mps");
+      burn = s.number("burn_time_s");
+      need_positive(s, "propellant_kg", propellant);
+      need_positive(s, "structure_kg", structure);
+      need_positive(s, s.has("isp_s") ? "isp_s" : "exhaust_velocity_mps", ve);
+      need_positive(s, "burn_time_s", burn);
+    };
     const toml::array* stages = v.array_of_tables("stages");
     if (stages->empty()) throw InputError(source, "vehicle.stages", "at least one stage is required");
     for (std::size_t i = 0; i < stages->size(); ++i) {
@@ -303,18 +317,29 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
       s.allow({"name", "propellant_kg", "structure_kg", "exhaust_velocity_mps", "isp_s", "burn_time_s"});
       Stage st;
       st.name = s.string_or("name", std::to_string(i + 1));
-      st.propellant_kg = s.number("propellant_kg");
-      st.structure_kg = s.number("structure_kg");
-      if (s.has("exhaust_velocity_mps") == s.has("isp_s")) {
-        throw InputError(source, s.key("exhaust_velocity_mps"), "give exactly one of exhaust_velocity_mps and isp_s");
-      }
-      st.exhaust_velocity_mps = s.has("isp_s") ? s.number("isp_s") * kG0_mps2 : s.number("exhaust_velocity_mps");
-      st.burn_time_s = s.number("burn_time_s");
-      need_positive(s, "propellant_kg", st.propellant_kg);
-      need_positive(s, "structure_kg", st.structure_kg);
-      need_positive(s, s.has("isp_s") ? "isp_s" : "exhaust_velocity_mps", st.exhaust_velocity_mps);
-      need_positive(s, "burn_time_s", st.burn_time_s);
+      read_motor(s, st.propellant_kg, st.structure_kg, st.exhaust_velocity_mps, st.burn_time_s);
       m.vehicle.stages.push_back(st);
+    }
+    if (v.has("boosters")) {
+      const toml::array* boosters = v.array_of_tables("boosters");
+      for (std::size_t i = 0; i < boosters->size(); ++i) {
+        const Table s(*boosters->get(i)->as_table(), "vehicle.boosters[" + std::to_string(i) + "]", source);
+        s.allow({"name", "count", "propellant_kg", "structure_kg", "exhaust_velocity_mps", "isp_s",
+                 "burn_time_s", "stage", "ignition_delay_s"});
+        BoosterGroup b;
+        b.name = s.string_or("name", std::to_string(i + 1));
+        const long count = s.integer_or("count", 1);
+        if (count < 1 || count > 1000) throw InputError(source, s.key("count"), "must lie in [1, 1000], got " + std::to_string(count));
+        b.count = static_cast<int>(count);
+        read_motor(s, b.propellant_kg, b.structure_kg, b.exhaust_velocity_mps, b.burn_time_s);
+        const long stage = s.integer_or("stage", 1);
+        if (stage < 1 || stage > static_cast<long>(m.vehicle.stages.size()))
+          throw InputError(source, s.key("stage"), "must name a core stage, 1 to " +
+                                                      std::to_string(m.vehicle.stages.size()) + ", got " + std::to_string(stage));
+        b.stage = static_cast<int>(stage);
+        b.ignition_delay_s = s.number_or("ignition_delay_s", 0.0);
+        m.vehicle.boosters.push_back(b);
+      }
     }
   }
   if (root.has("simulation")) {

@@ -40,14 +40,14 @@ std::string trajectory_csv(const BodyTrajectory& body) {
 
 std::string events_csv(const SimulationResult& r) {
   std::string out = "body,stage,event,t_s,altitude_km,speed_mps,inertial_speed_mps,flight_angle_deg,"
-                    "latitude_deg,longitude_deg,downrange_km,q_pa,mach,mass_kg\n";
+                    "latitude_deg,longitude_deg,downrange_km,q_pa,mach,mass_kg,booster\n";
   char buf[512];
   for (const FlightEvent& e : r.events) {
     const FlightPoint& p = e.at;
-    std::snprintf(buf, sizeof buf, "%s,%d,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.6f,%.3f,%.5f,%.6f\n",
+    std::snprintf(buf, sizeof buf, "%s,%d,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.6f,%.3f,%.5f,%.6f,%d\n",
                   r.bodies[e.body].name.c_str(), e.stage, to_string(e.kind), p.t_s, p.altitude_m / 1e3,
                   p.speed_mps, p.inertial_speed_mps, p.flight_angle_deg, p.latitude_deg, p.longitude_deg,
-                  p.downrange_km, p.dynamic_pressure_pa, p.mach, p.mass_kg);
+                  p.downrange_km, p.dynamic_pressure_pa, p.mach, p.mass_kg, e.booster);
     out += buf;
   }
   return out;
@@ -56,7 +56,9 @@ std::string events_csv(const SimulationResult& r) {
 std::vector<CsvFile> simulation_csv_files(const SimulationResult& r, const std::string& prefix) {
   std::vector<CsvFile> files;
   for (const BodyTrajectory& b : r.bodies) {
-    const std::string name = b.stage == 0 ? "vehicle" : "stage_" + std::to_string(b.stage);
+    const std::string name = b.booster > 0 ? "booster_" + std::to_string(b.booster)
+                             : b.stage == 0 ? "vehicle"
+                                            : "stage_" + std::to_string(b.stage);
     files.push_back({prefix + name + ".csv", trajectory_csv(b)});
   }
   files.push_back({prefix + "events.csv", events_csv(r)});

@@ -56,9 +56,25 @@ AscentSetup ascent_setup_from_simulation(const Mission& mission, const SimOption
   AscentSetup out;
   AscentSpec& s = out.spec;
   s.earth = mission.earth;
+  // One burn per interval of constant thrust (Vehicle::burn_phases), with the mass
+  // dropped at its end: burnt-out boosters, and the stage's structure after its last
+  // interval (not after the last stage's).
+  const Vehicle& veh = mission.vehicle;
+  const std::vector<BurnPhase> phases = veh.burn_phases();
   s.stages.clear();
-  for (const Stage& st : mission.vehicle.stages)
-    s.stages.push_back({st.propellant_kg, st.structure_kg, st.burn_time_s, st.exhaust_velocity_mps});
+  s.burn_stage.clear();
+  for (std::size_t j = 0; j < phases.size(); ++j) {
+    const BurnPhase& bp = phases[j];
+    double drop = 0.0;
+    for (int g : bp.burns_out) {
+      const BoosterGroup& b = veh.boosters[static_cast<std::size_t>(g)];
+      drop += b.count * b.structure_kg;
+    }
+    if (j + 1 < phases.size() && phases[j + 1].stage != bp.stage)
+      drop += veh.stages[static_cast<std::size_t>(bp.stage - 1)].structure_kg;
+    s.stages.push_back({bp.mdot_kgps * bp.duration_s(), drop, bp.duration_s(), bp.exhaust_velocity_mps()});
+    s.burn_stage.push_back(bp.stage);
+  }
   s.payload_kg = mission.vehicle.payload_kg;
   s.launch_azimuth_deg = mission.azimuth_deg;
   s.reference_area_m2 = mission.vehicle.aero.reference_area_m2;
@@ -66,10 +82,16 @@ AscentSetup ascent_setup_from_simulation(const Mission& mission, const SimOption
   s.default_segments = segments_per_burn;
 
   const std::size_t n = mission.vehicle.stages.size();
+  const std::size_t nb = phases.size();
   const FlightEvent* kick = handover(mission, gt);
-  if (!kick || !gt.injection || gt.find(EventKind::kBurnout, 0, static_cast<int>(n)) == nullptr)
+  if (!kick || !gt.injection || gt.find(EventKind::kBurnout, 0, static_cast<int>(n)) == nullptr ||
+      gt.burns.size() != nb)
     throw InputError(mission.source, "vehicle",
                      "the gravity turn does not reach the end of the last burn: " + gt.termination);
+  if (!(kick->at.t_s < gt.burns.front().end.t_s))
+    throw InputError(mission.source, "pitch_program",
+                     "the vertical rise and kick must end within the first burn phase (before " +
+                         std::to_string(gt.burns.front().end.t_s) + " s, the first booster event)");
   // The no-yaw constraint needs the vertical plane of the relative velocity.
   if (!(kick->at.speed_mps > 0.0 && kick->at.flight_angle_deg > 1e-6))
     throw InputError(mission.source, "pitch_program",
@@ -82,26 +104,26 @@ AscentSetup ascent_setup_from_simulation(const Mission& mission, const SimOption
   s.start_state = kick->at.x_eci;
 
   const auto& samples = gt.bodies.front().samples;
-  for (std::size_t k = 0; k < n; ++k) {
-    const int sn = static_cast<int>(k) + 1;
-    const FlightEvent* first = k == 0 ? kick : gt.find(EventKind::kIgnition, 0, sn);
-    const FlightEvent* last = gt.find(EventKind::kBurnout, 0, sn);
-    ASCENDO_CHECK(first && last, "a simulated burn without its ignition or burnout event");
+  for (std::size_t k = 0; k < nb; ++k) {
+    const BurnRecord& br = gt.burns[k];
+    const FlightPoint& first = k == 0 ? kick->at : br.begin;
+    const FlightPoint& last = br.end;
     PhaseGuess pg;
     auto push = [&](const FlightPoint& p) {
       pg.time_s.push_back(p.t_s);
       pg.state.push_back(p.x_eci);
       pg.control.push_back(relative_direction(mission.earth, p.x_eci));
     };
-    push(first->at);
-    const double eps = 1e-9 * std::max(1.0, last->at.t_s);
+    push(first);
+    const double eps = 1e-9 * std::max(1.0, last.t_s);
     for (const FlightPoint& p : samples)
-      if (p.t_s > first->at.t_s + eps && p.t_s < last->at.t_s - eps) push(p);
-    push(last->at);
+      if (p.t_s > first.t_s + eps && p.t_s < last.t_s - eps) push(p);
+    push(last);
     out.guess.phases.push_back(std::move(pg));
-    // A coast before this burn (StagingPlan::coast_before_s): from the previous
-    // separation to this ignition, without control.
-    if (k > 0 && mission.staging.coast_before(k) > 0.0) {
+    // A coast before this burn (StagingPlan::coast_before_s of its stage): from the
+    // previous separation to this ignition, without control.
+    const int sn = br.stage;
+    if (k > 0 && s.starts_stage(k) && mission.staging.coast_before(static_cast<std::size_t>(sn - 1)) > 0.0) {
       const FlightEvent* sep = gt.find(EventKind::kSeparation, 0, sn - 1);
       ASCENDO_CHECK(sep, "a simulated coast without the separation before it");
       PhaseGuess cg;
@@ -112,9 +134,9 @@ AscentSetup ascent_setup_from_simulation(const Mission& mission, const SimOption
       };
       push_coast(sep->at);
       for (const FlightPoint& p : samples)
-        if (p.t_s > sep->at.t_s + eps && p.t_s < first->at.t_s - eps) push_coast(p);
-      push_coast(first->at);
-      out.guess.coasts.resize(n);
+        if (p.t_s > sep->at.t_s + eps && p.t_s < first.t_s - eps) push_coast(p);
+      push_coast(first);
+      out.guess.coasts.resize(nb);
       out.guess.coasts[k] = std::move(cg);
     }
   }
@@ -168,10 +190,10 @@ CollocationSteering::CollocationSteering(std::vector<PhaseTrajectory> phases)
                   "CollocationSteering: a phase without controls");
 }
 
-Vec3<double> CollocationSteering::direction(double t_s, const Vec7<double>&, int stage) const {
-  ASCENDO_CHECK(stage >= 1 && stage <= static_cast<int>(phases_.size()),
-                "CollocationSteering: no phase for this stage");
-  const Eigen::VectorXd u = phases_[static_cast<std::size_t>(stage - 1)].control_at(t_s);
+Vec3<double> CollocationSteering::direction(double t_s, const Vec7<double>&, int phase) const {
+  ASCENDO_CHECK(phase >= 1 && phase <= static_cast<int>(phases_.size()),
+                "CollocationSteering: no collocation phase for this burn phase");
+  const Eigen::VectorXd u = phases_[static_cast<std::size_t>(phase - 1)].control_at(t_s);
   const Vec3<double> d = u.head<3>();
   const double n = d.norm();
   ASCENDO_CHECK(n > 0.0, "CollocationSteering: zero control");
@@ -184,10 +206,11 @@ Resimulation resimulate(const Mission& mission, const SimOptions& sim, const Sol
   std::vector<PhaseTrajectory> burns;
   for (const PhaseTrajectory& ph : result.phases)
     if (!ph.control.empty() && ph.control.front().size() > 0) burns.push_back(ph);
-  if (burns.size() != mission.vehicle.stages.size())
+  const std::size_t nb = mission.vehicle.burn_phases().size();
+  if (burns.size() != nb)
     throw InputError(mission.source, "vehicle.stages",
                      "the solution has " + std::to_string(burns.size()) +
-                         " burns, the mission " + std::to_string(mission.vehicle.stages.size()));
+                         " burns, the mission " + std::to_string(nb) + " burn phases");
   const CollocationSteering law(std::move(burns));
   Resimulation out;
   out.simulation = simulate(mission, sim, law);

@@ -96,7 +96,15 @@ AscentSpec orbit_spec(const AscentSpec& spec, const OrbitGoal& goal) {
   AscentSpec s = spec;
   if (!goal.target.empty()) s.injection_target = false;
   if (goal.objective == AscentObjective::kMaximumPayload) s.free_payload = true;
-  if (!goal.coast_max_s.empty()) s.coast_max_s = goal.coast_max_s;
+  if (!goal.coast_max_s.empty()) {
+    // Per stage in the goal, per burn in the spec: a coast precedes a stage's first burn.
+    const std::size_t stages = static_cast<std::size_t>(spec.stage_of_burn(spec.stages.size() - 1));
+    if (goal.coast_max_s.size() != stages)
+      throw InputError("orbit goal", "coast_max_s", "one value per stage (" + std::to_string(stages) + ")");
+    s.coast_max_s.assign(spec.stages.size(), 0.0);
+    for (std::size_t k = 0; k < spec.stages.size(); ++k)
+      if (spec.starts_stage(k)) s.coast_max_s[k] = goal.coast_max_s[static_cast<std::size_t>(spec.stage_of_burn(k) - 1)];
+  }
   s.last_burn_min_s = goal.last_burn_min_s;
   if (goal.objective != AscentObjective::kMinimumSteering) {
     if (!(goal.steering_regularisation >= 0.0))
@@ -123,10 +131,12 @@ OrbitSolution solve_orbit_ascent_smooth(const AscentSpec& spec, const OptimiserM
   OrbitSolution out;
   out.result = solve(ap.problem, options);
   out.payload_kg = out.result.z.empty() ? s.payload_kg : out.result.z[ap.payload[0]];
-  out.coast_s.assign(s.stages.size(), 0.0);
+  out.coast_s.assign(static_cast<std::size_t>(s.stage_of_burn(s.stages.size() - 1)), 0.0);
   std::size_t c = 0;
   for (std::size_t k = 1; k < s.stages.size() && !out.result.z.empty(); ++k)
-    if (s.coast_max_of(k) > 0.0) out.coast_s[k] = out.result.z[ap.problem.phase(ap.coasts[c++]).duration];
+    if (s.coast_max_of(k) > 0.0)
+      out.coast_s[static_cast<std::size_t>(s.stage_of_burn(k) - 1)] =
+          out.result.z[ap.problem.phase(ap.coasts[c++]).duration];
   if (!out.result.phases.empty()) {
     out.last_burn_s = out.result.phases.back().end_time_s() - out.result.phases.back().start_time_s() +
                       (s.stages.size() == 1 ? s.start_time_s : 0.0);
@@ -145,6 +155,11 @@ OrbitAscentRun solve_orbit_from_simulation(const Mission& mission, const SimOpti
   if (max_solves < 1) throw InputError("orbit goal", "max_solves", "at least one solve");
   OrbitAscentRun run;
   run.mission = mission;
+  if (goal.last_burn_min_s > 0.0)
+    for (const BoosterGroup& b : mission.vehicle.boosters)
+      if (b.stage == static_cast<int>(mission.vehicle.stages.size()))
+        throw InputError(mission.source, "vehicle.boosters",
+                         "an early cut-off needs a last stage without boosters");
   if (!goal.coast_max_s.empty()) {
     if (goal.coast_max_s.size() != mission.vehicle.stages.size())
       throw InputError("orbit goal", "coast_max_s", "one value per stage");
@@ -167,7 +182,7 @@ OrbitAscentRun solve_orbit_from_simulation(const Mission& mission, const SimOpti
     if (!goal.coast_max_s.empty()) run.mission.staging.coast_before_s = run.solution.coast_s;
     if (std::fabs(change) < payload_tolerance_kg) break;
     previous.phases.clear();
-    previous.coasts.assign(mission.vehicle.stages.size(), PhaseGuess{});
+    previous.coasts.assign(run.setup.spec.stages.size(), PhaseGuess{});
     for (const PhaseTrajectory& ph : run.solution.result.phases) {
       if (ph.control.front().size() == 0)  // a coast, before the next burn
         previous.coasts[previous.phases.size()] = guess_from(ph);
@@ -177,6 +192,7 @@ OrbitAscentRun solve_orbit_from_simulation(const Mission& mission, const SimOpti
     warm = &previous;
   }
   if (goal.last_burn_min_s > 0.0) {
+    // Only a stage burning alone can cut off (checked before the solve).
     Stage& last = run.mission.vehicle.stages.back();
     const double unburnt = last.mdot_kgps() * (last.burn_time_s - run.solution.last_burn_s);
     last.propellant_kg -= unburnt;

@@ -76,9 +76,9 @@ void SimOptions::validate(const std::string& file) const {
   if (max_steps < 10) throw InputError(file, "simulation.max_steps", "must be at least 10");
 }
 
-const FlightEvent* SimulationResult::find(EventKind kind, int body, int stage) const {
+const FlightEvent* SimulationResult::find(EventKind kind, int body, int stage, int booster) const {
   for (const FlightEvent& e : events) {
-    if (e.kind == kind && e.body == body && (stage == 0 || e.stage == stage)) return &e;
+    if (e.kind == kind && e.body == body && (stage == 0 || e.stage == stage) && e.booster == booster) return &e;
   }
   return nullptr;
 }
@@ -148,8 +148,8 @@ constexpr double kImpactDepth_m = 0.01;
 class FlightSystem final : public OdeSystem {
  public:
   FlightSystem(const Mission& m, Steering steering, double thrust_N, double mdot_kgps,
-               bool watch_max_q, const SteeringLaw* law = nullptr, int stage = 0)
-      : m_(m), steering_(steering), thrust_(thrust_N), mdot_(mdot_kgps), law_(law), stage_(stage),
+               bool watch_max_q, const SteeringLaw* law = nullptr, int phase = 0)
+      : m_(m), steering_(steering), thrust_(thrust_N), mdot_(mdot_kgps), law_(law), phase_(phase),
         watch_max_q_(watch_max_q) {
     const double d = deg_to_rad(m.pitch.kick_angle_deg);
     const double az = deg_to_rad(m.azimuth_deg);
@@ -162,7 +162,7 @@ class FlightSystem final : public OdeSystem {
   bool rhs(double t, const Vec7<double>& x, Vec7<double>& dx) const override {
     // A trial state from a diverging step: let the integrator retry with a smaller one.
     if (!x.allFinite() || !(x(cart::kMass) > 0.0)) return false;
-    const Vec3<double> u = steering_ == Steering::kExternal ? law_->direction(t, x, stage_) : thrust_direction(x);
+    const Vec3<double> u = steering_ == Steering::kExternal ? law_->direction(t, x, phase_) : thrust_direction(x);
     if (!u.allFinite()) return false;
     dx = ascent_derivative(m_.earth, m_.atmosphere, m_.vehicle.aero, x, u, thrust_, mdot_);
     return true;
@@ -227,7 +227,7 @@ class FlightSystem final : public OdeSystem {
   Steering steering_;
   double thrust_, mdot_;
   const SteeringLaw* law_;
-  int stage_;
+  int phase_;
   bool watch_max_q_;
   double cd_, sd_, ca_, sa_;
 };
@@ -248,14 +248,15 @@ class Runner {
 
  private:
   struct Pending {
-    int stage;
+    int stage;    // 1-based spent stage, or the host stage of a booster group
+    int booster;  // 1-based booster group, 0 for a spent stage
     double t;
     Vec7<double> x;
   };
   enum class SegmentEnd { kReached, kImpact };
 
-  void add_event(EventKind k, int body, int stage, double t, const Vec7<double>& x) {
-    FlightEvent e{k, body, stage, describe_state(m_, t, x)};
+  void add_event(EventKind k, int body, int stage, double t, const Vec7<double>& x, int booster = 0) {
+    FlightEvent e{k, body, stage, describe_state(m_, t, x), booster};
     e.at.event = k;
     res_.bodies[body].samples.push_back(e.at);
     res_.events.push_back(std::move(e));
@@ -304,9 +305,15 @@ class Runner {
     }
   }
 
+  // Ends the flight of the vehicle on the ground.
+  void crashed(double t, const std::string& when) {
+    res_.termination = "the vehicle hit the ground at t = " + num(t) + " s " + when;
+  }
+
   void fly_vehicle() {
     const Vehicle& veh = m_.vehicle;
     const std::size_t n = veh.stages.size();
+    const std::vector<BurnPhase> phases = veh.burn_phases(m_.staging.separation_offset_s);
     res_.bodies.push_back({"vehicle", 0, {}});
     double t = 0.0;
     Vec7<double> x = liftoff_state(m_);
@@ -314,52 +321,71 @@ class Runner {
     const double t_rise = m_.pitch.rise_duration_s;
     const double t_kick_end = t_rise + m_.pitch.kick_duration_s;
     const double off = m_.staging.separation_offset_s;
+    const Steering turn = law_ ? Steering::kExternal : Steering::kGravityTurn;
 
+    std::size_t ph = 0;  // next burn phase
     for (std::size_t k = 0; k < n; ++k) {
       const Stage& st = veh.stages[k];
       const int sn = static_cast<int>(k) + 1;
       const bool last = k + 1 == n;
       if (k > 0 && m_.staging.coast_before(k) > 0.0) {  // coast after the last separation
         const FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, true);
-        if (segment(0, sn, coast, t, x, t + m_.staging.coast_before(k)) == SegmentEnd::kImpact) {
-          res_.termination = "the vehicle hit the ground at t = " + num(t) + " s before igniting stage " +
-                             std::to_string(sn);
-          return;
-        }
+        if (segment(0, sn, coast, t, x, t + m_.staging.coast_before(k)) == SegmentEnd::kImpact)
+          return crashed(t, "before igniting stage " + std::to_string(sn));
       }
       const double t_ig = t;
       if (k > 0) add_event(EventKind::kIgnition, 0, sn, t, x);
       const double t_bo = t_ig + st.burn_time_s;
       const double t_sep = last ? t_bo : t_bo + off;
-      const double t_thrust_end = std::min(t_bo, t_sep);
 
-      // Powered sub-segments: vertical rise and kick happen only in stage 1.
-      struct Piece { double t1; Steering s; EventKind end; bool has_end; };
-      std::vector<Piece> pieces;
-      if (k == 0) {
-        if (t_rise > 0.0) pieces.push_back({t_rise, Steering::kVertical, EventKind::kEndOfRise, true});
-        if (m_.pitch.kick_duration_s > 0.0) pieces.push_back({t_kick_end, Steering::kKick, EventKind::kEndOfKick, true});
-      }
-      pieces.push_back({t_thrust_end, law_ ? Steering::kExternal : Steering::kGravityTurn,
-                        EventKind::kBurnout, false});
-      for (const Piece& pc : pieces) {
-        const FlightSystem sys(m_, pc.s, st.thrust_N(), st.mdot_kgps(), true, law_, sn);
-        if (segment(0, sn, sys, t, x, pc.t1) == SegmentEnd::kImpact) {
-          res_.termination = "the vehicle hit the ground at t = " + num(t) + " s during the burn of stage " +
-                             std::to_string(sn);
-          return;
+      // The burn phases of this stage; within them the vertical rise and the kick
+      // (stage 1 only) cut further segments.
+      for (; ph < phases.size() && phases[ph].stage == sn; ++ph) {
+        const BurnPhase& bp = phases[ph];
+        const int pn = static_cast<int>(ph) + 1;
+        for (int g : bp.ignites) add_event(EventKind::kIgnition, 0, sn, t, x, g + 1);
+        BurnRecord rec;
+        rec.phase = pn;
+        rec.stage = sn;
+        rec.begin = describe_state(m_, t, x);
+        const double t1 = t_ig + bp.end_s;
+        while (t < t1) {
+          double t_end = t1;
+          Steering s = turn;
+          EventKind end_kind = EventKind::kBurnout;
+          bool has_end = false;
+          if (k == 0 && t < t_rise) {
+            s = Steering::kVertical;
+            if (t_rise <= t1) { t_end = t_rise; end_kind = EventKind::kEndOfRise; has_end = true; }
+          } else if (k == 0 && t < t_kick_end && m_.pitch.kick_duration_s > 0.0) {
+            s = Steering::kKick;
+            if (t_kick_end <= t1) { t_end = t_kick_end; end_kind = EventKind::kEndOfKick; has_end = true; }
+          }
+          const FlightSystem sys(m_, s, bp.thrust_N, bp.mdot_kgps, true, law_, pn);
+          if (segment(0, sn, sys, t, x, t_end) == SegmentEnd::kImpact)
+            return crashed(t, "during the burn of stage " + std::to_string(sn));
+          t = t_end;
+          if (has_end) add_event(end_kind, 0, sn, t, x);
         }
-        if (pc.has_end) add_event(pc.end, 0, sn, t, x);
+        rec.end = describe_state(m_, t, x);
+        res_.burns.push_back(std::move(rec));
+        // Boosters burning out here are dropped: each group flies on as one body.
+        for (int g : bp.burns_out) {
+          const BoosterGroup& b = veh.boosters[static_cast<std::size_t>(g)];
+          add_event(EventKind::kBurnout, 0, sn, t, x, g + 1);
+          add_event(EventKind::kSeparation, 0, sn, t, x, g + 1);
+          Vec7<double> xb = x;
+          xb(cart::kMass) = b.structure_kg;
+          x(cart::kMass) -= b.count * b.structure_kg;
+          pending_.push_back({sn, g + 1, t, xb});
+        }
       }
       if (t_bo <= t_sep) add_event(EventKind::kBurnout, 0, sn, t, x);
       if (last) break;
       if (t_sep > t_bo) {  // coast with the burnt-out stage still attached
         const FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, true);
-        if (segment(0, sn, coast, t, x, t_sep) == SegmentEnd::kImpact) {
-          res_.termination = "the vehicle hit the ground at t = " + num(t) + " s before separating stage " +
-                             std::to_string(sn);
-          return;
-        }
+        if (segment(0, sn, coast, t, x, t_sep) == SegmentEnd::kImpact)
+          return crashed(t, "before separating stage " + std::to_string(sn));
       }
       // Separation: the spent stage (structure + unburnt propellant) leaves.
       const double unburnt = st.mdot_kgps() * std::max(0.0, t_bo - t_sep);
@@ -367,7 +393,7 @@ class Runner {
       xs(cart::kMass) = st.structure_kg + unburnt;
       add_event(EventKind::kSeparation, 0, sn, t, x);
       x(cart::kMass) -= xs(cart::kMass);
-      pending_.push_back({sn, t, xs});
+      pending_.push_back({sn, 0, t, xs});
     }
     add_event(EventKind::kInjection, 0, static_cast<int>(n), t, x);
     res_.injection = res_.events.back().at;
@@ -384,13 +410,19 @@ class Runner {
 
   void fly_spent_stage(const Pending& p) {
     const int body = static_cast<int>(res_.bodies.size());
-    res_.bodies.push_back({"stage " + std::to_string(p.stage), p.stage, {}});
+    if (p.booster > 0) {
+      const BoosterGroup& b = m_.vehicle.boosters[static_cast<std::size_t>(p.booster - 1)];
+      res_.bodies.push_back({"booster " + b.name, 0, {}, p.booster, b.count});
+    } else {
+      res_.bodies.push_back({"stage " + std::to_string(p.stage), p.stage, {}});
+    }
     res_.bodies.back().samples.push_back(describe_state(m_, p.t, p.x));
     double t = p.t;
     Vec7<double> x = p.x;
     const FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, false);
-    if (segment(body, p.stage, coast, t, x, p.t + o_.max_coast_s) == SegmentEnd::kReached) {
-      add_event(EventKind::kEndOfCoast, body, p.stage, t, x);
+    const int es = p.booster > 0 ? 0 : p.stage;  // a booster body's events name no stage
+    if (segment(body, es, coast, t, x, p.t + o_.max_coast_s) == SegmentEnd::kReached) {
+      add_event(EventKind::kEndOfCoast, body, es, t, x);
     }
   }
 
@@ -434,6 +466,15 @@ void validate_mission(const Mission& m) {
   if (!(std::isfinite(off) && off > -shortest)) {
     throw InputError(f, "staging.separation_offset_s",
                      "must be finite and greater than minus the shortest burn time (" + num(shortest) + " s), got " + num(off));
+  }
+  for (std::size_t g = 0; g < m.vehicle.boosters.size(); ++g) {
+    const BoosterGroup& b = m.vehicle.boosters[g];
+    const double end = m.vehicle.thrust_end_s(static_cast<std::size_t>(b.stage - 1), off);
+    if (b.burnout_s() > end + Vehicle::kMergeS)
+      throw InputError(f, "vehicle.boosters[" + std::to_string(g) + "].burn_time_s",
+                       "the group burns out " + num(b.burnout_s()) + " s after stage " + std::to_string(b.stage) +
+                           " ignites, after that stage stops thrusting (" + num(end) +
+                           " s with staging.separation_offset_s)");
   }
   const auto& coast = m.staging.coast_before_s;
   if (!coast.empty() && coast.size() != m.vehicle.stages.size())

@@ -28,6 +28,12 @@ if(TARGET ascendo_cli)
   ascendo_cli_case(no_orbit bad_no_orbit.toml "bad_no_orbit.toml: vehicle: does not reach orbit")
   ascendo_cli_case(syntax bad_syntax.toml "bad_syntax.toml: line [0-9]+, column [0-9]+: TOML syntax error")
   ascendo_cli_case(missing_file no_such_case.toml "no_such_case.toml: cannot open the case file")
+  ascendo_cli_case(booster_timeline bad_booster_timeline.toml
+    "bad_booster_timeline.toml: vehicle.boosters.1..burn_time_s: the group burns out at 145 s")
+  # A vehicle with strap-on boosters: the JSON lists each group and where it falls.
+  add_test(NAME cli_simulate_boosters_json
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml;--json" -DRC=0
+      "-DREGEX=\"boosters\": \\[.*\"name\": \"air-lit\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   add_test(NAME cli_simulate_default_json
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;--json" -DRC=0
       "-DREGEX=\"inertial_flight_angle_deg\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
@@ -48,6 +54,10 @@ if(TARGET ascendo_cli)
   add_test(NAME cli_optimize_bad_hessian
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--hessian;bfgs;--fits;${_fits}" -DRC=2
       "-DREGEX=--hessian: expected exact or lbfgs" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  # Strap-on boosters to a five-element elliptic orbit from Andøya, maximum payload.
+  add_test(NAME cli_optimize_boosters_five_elements
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml;--json;--fits;${_fits};--maximize;payload;--allow-yaw;--target;perigee_km=250;--target;apogee_km=800;--target;inclination_deg=89.8;--target;raan_deg=15.2;--target;arg_perigee_deg=120" -DRC=0
+      "-DREGEX=\"payload_kg\": 2[0-9][0-9]\\..*\"status\": \"solved\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   add_test(NAME cli_optimize_not_solved
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--max-iterations;2;--fits;${_fits}" -DRC=3
       "-DREGEX=status: maximum iterations|solve failed" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)

@@ -100,6 +100,17 @@ struct AscentSpec {
   double last_burn_min_s = 0.0;
   std::vector<int> segments;            ///< per burn; empty: `default_segments` each
   int default_segments = 20;
+  /// Per burn: the 1-based core stage it belongs to. A vehicle with strap-on
+  /// boosters has several burns per stage (Vehicle::burn_phases: one per interval
+  /// of constant thrust), each an AscentStage with the summed thrust and ṁ and,
+  /// as `structure_kg`, the booster or stage structure dropped at its end. Empty:
+  /// burn k is stage k + 1 (the paper's rocket).
+  std::vector<int> burn_stage;
+  int stage_of_burn(std::size_t k) const {
+    return burn_stage.empty() ? static_cast<int>(k) + 1 : burn_stage.at(k);
+  }
+  /// Whether burn k starts its stage (the only burns a coast may precede).
+  bool starts_stage(std::size_t k) const { return k == 0 || stage_of_burn(k) != stage_of_burn(k - 1); }
 
   /// The paper's rocket (Tables 1 and 2; burn times are inputs, see docs).
   static std::vector<AscentStage> paper_stages() {
@@ -145,7 +156,18 @@ struct AscentSpec {
     if (!(target.radius_m > earth.radius_m)) throw InputError(f, "target.radius_m", "below the surface");
     if (!(target.speed_mps > 0.0)) throw InputError(f, "target.speed_mps", "must be positive");
     if (!coast_max_s.empty() && coast_max_s.size() != stages.size())
-      throw InputError(f, "coast_max_s", "one value per stage");
+      throw InputError(f, "coast_max_s", "one value per burn");
+    if (!burn_stage.empty()) {
+      if (burn_stage.size() != stages.size()) throw InputError(f, "burn_stage", "one value per burn");
+      for (std::size_t k = 0; k < burn_stage.size(); ++k)
+        if (burn_stage[k] < 1 || (k > 0 && burn_stage[k] < burn_stage[k - 1]) ||
+            (k > 0 && burn_stage[k] > burn_stage[k - 1] + 1) || (k == 0 && burn_stage[k] != 1))
+          throw InputError(f, "burn_stage", "stages must run 1, 2, ... in firing order");
+      for (std::size_t k = 0; k < coast_max_s.size(); ++k)
+        if (coast_max_s[k] > 0.0 && !starts_stage(k))
+          throw InputError(f, "coast_max_s[" + std::to_string(k) + "]",
+                           "a coast can only precede the first burn of a stage");
+    }
     for (std::size_t k = 0; k < coast_max_s.size(); ++k)
       if (!(std::isfinite(coast_max_s[k]) && coast_max_s[k] >= 0.0 && (k > 0 || coast_max_s[k] == 0.0)))
         throw InputError(f, "coast_max_s[" + std::to_string(k) + "]",

@@ -47,7 +47,8 @@ struct AscentSetup {
   FlightPoint guess_injection;  ///< the gravity turn's injection (end of the last burn)
 };
 
-/// Builds the paper problem for `mission`: stages, payload, Earth, reference area
+/// Builds the paper problem for `mission`: one burn per burn phase of the vehicle
+/// (Vehicle::burn_phases; one per stage without boosters), payload, Earth, reference area
 /// and azimuth from the mission, `target` at the end of the last burn,
 /// `segments_per_burn` Hermite–Simpson segments in every burn. The gravity turn is
 /// flown with `sim` (its tolerances and integrator; the trajectory is sampled every
@@ -85,12 +86,13 @@ Vec7<double> resimulate_rk4_smooth(const AscentSpec& spec, const OptimiserModels
                                    const SolveResult& result, double dt = 0.1);
 
 /// The optimised thrust direction as a SteeringLaw: the control interpolant of the
-/// burn of `stage` at time t, normalised (the state is not used: open loop).
+/// burn phase `phase` at time t, normalised (the state is not used: open loop).
 class CollocationSteering final : public SteeringLaw {
  public:
-  /// One phase per stage, in firing order (SolveResult::phases of an ascent).
+  /// One collocation phase per burn phase, in firing order (the burns of
+  /// SolveResult::phases of an ascent).
   explicit CollocationSteering(std::vector<PhaseTrajectory> phases);
-  Vec3<double> direction(double t_s, const Vec7<double>& x_eci, int stage) const override;
+  Vec3<double> direction(double t_s, const Vec7<double>& x_eci, int phase) const override;
 
  private:
   std::vector<PhaseTrajectory> phases_;
@@ -105,7 +107,7 @@ struct Resimulation {
 
 /// Re-flies `result` with the CVODE simulator: simulate(mission, sim, steering)
 /// with CollocationSteering of its phases. Throws InputError when the result does
-/// not have one phase per stage of the mission, and when the re-flown vehicle has
+/// not have one burn per burn phase of the mission, and when the re-flown vehicle has
 /// no injection point (it hit the ground).
 Resimulation resimulate(const Mission& mission, const SimOptions& sim, const SolveResult& result);
 

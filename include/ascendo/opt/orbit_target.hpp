@@ -112,12 +112,12 @@ const char* to_string(AscentObjective o);
 ///  - q <= max_dynamic_pressure_pa, in every burn;
 ///  - q·α <= max_q_alpha_pa_rad, as q² ε² <= limit² (smooth at α = 0), in every burn;
 ///  - α <= max_angle_of_attack_deg, as cos ε >= cos α_max, in the first
-///    `atmospheric_burns` burns.
+///    `atmospheric_stages` stages (every burn of those stages, boosters included).
 struct AscentPathLimits {
   double max_dynamic_pressure_pa = 0.0;
   double max_q_alpha_pa_rad = 0.0;
   double max_angle_of_attack_deg = 0.0;
-  int atmospheric_burns = 1;
+  int atmospheric_stages = 1;
 
   bool any() const {
     return max_dynamic_pressure_pa > 0.0 || max_q_alpha_pa_rad > 0.0 || max_angle_of_attack_deg > 0.0;
@@ -131,7 +131,7 @@ struct AscentPathLimits {
       throw InputError(f, "max_q_alpha_pa_rad", "must be finite and not negative");
     if (!(max_angle_of_attack_deg >= 0.0 && max_angle_of_attack_deg < 90.0))
       throw InputError(f, "max_angle_of_attack_deg", "must lie in [0, 90)");
-    if (atmospheric_burns < 0) throw InputError(f, "atmospheric_burns", "must not be negative");
+    if (atmospheric_stages < 0) throw InputError(f, "atmospheric_stages", "must not be negative");
   }
 };
 
@@ -171,7 +171,7 @@ void add_path_limits(AscentProblem& ap, const Atmosphere& atm, const AscentPathL
           },
           {0.0}, {L * L}, {L * L});
     }
-    if (lim.max_angle_of_attack_deg > 0.0 && static_cast<int>(k) < lim.atmospheric_burns) {
+    if (lim.max_angle_of_attack_deg > 0.0 && ap.spec.stage_of_burn(k) <= lim.atmospheric_stages) {
       const double c = std::cos(lim.max_angle_of_attack_deg * kRadPerDeg);
       ap.problem.add_path_constraint<7, 3, 0, 1>(
           h, "angle-of-attack bound" + n,

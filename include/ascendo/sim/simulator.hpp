@@ -81,13 +81,29 @@ struct FlightEvent {
   int body = 0;   ///< index into SimulationResult::bodies
   int stage = 0;  ///< 1-based stage number the event refers to (0: none)
   FlightPoint at;
+  /// 1-based booster group (Vehicle::boosters) for the ignition, burnout and
+  /// separation of strap-on boosters; 0 for events of a core stage or of a body.
+  int booster = 0;
 };
 
-/// One flying body: the vehicle (body 0) or a spent stage.
+/// One flying body: the vehicle (body 0), a spent stage or a dropped booster group.
 struct BodyTrajectory {
-  std::string name;  ///< "vehicle", "stage 1", ...
-  int stage = 0;     ///< 1-based stage number of a spent stage; 0 for the vehicle
+  std::string name;  ///< "vehicle", "stage 1", "booster <name>", ...
+  int stage = 0;     ///< 1-based stage number of a spent stage; 0 for the vehicle and boosters
   std::vector<FlightPoint> samples;
+  /// 1-based booster group of a dropped booster body (0 otherwise). The motors of a
+  /// group separate together and, without separation dynamics, fly the same path:
+  /// one body stands for all `count` of them, with the mass of one.
+  int booster = 0;
+  int count = 1;
+};
+
+/// One burn phase as flown (Vehicle::burn_phases): the states at its start (after
+/// the ignitions and drops at that boundary) and at its end (before the drops).
+struct BurnRecord {
+  int phase = 0;  ///< 1-based, in firing order
+  int stage = 0;  ///< 1-based core stage
+  FlightPoint begin, end;
 };
 
 struct IntegratorStats {
@@ -104,10 +120,12 @@ struct SimulationResult {
   std::string termination;          ///< how the vehicle's flight ended, in words
   std::optional<FlightPoint> injection;
   std::optional<OrbitalElements> orbit;  ///< osculating elements at injection
+  std::vector<BurnRecord> burns;     ///< the burn phases flown, in order
   IntegratorStats stats;
 
-  /// The first event of `kind` for `body` (and `stage` if non-zero), if any.
-  const FlightEvent* find(EventKind kind, int body = 0, int stage = 0) const;
+  /// The first event of `kind` for `body` (and `stage` if non-zero) of a core stage
+  /// (booster 0) or of booster group `booster` (1-based), if any.
+  const FlightEvent* find(EventKind kind, int body = 0, int stage = 0, int booster = 0) const;
   /// The largest-q event of the vehicle.
   const FlightEvent* max_q() const;
 };
@@ -127,13 +145,14 @@ SimulationResult simulate(const Mission& mission, const SimOptions& options = {}
 
 /// A thrust-direction program that replaces the gravity turn after the pitch kick
 /// (for instance an optimised steering law being re-flown). `direction` returns a
-/// unit vector in ECI for the vehicle at time t in state x while stage `stage`
-/// (1-based) burns. It must be continuous within a burn: the integrator restarts
-/// only at the segment boundaries.
+/// unit vector in ECI for the vehicle at time t in state x during burn phase
+/// `phase` (1-based, Vehicle::burn_phases; without boosters the phase is the stage
+/// number). It must be continuous within a phase: the integrator restarts only at
+/// the segment boundaries.
 class SteeringLaw {
  public:
   virtual ~SteeringLaw() = default;
-  virtual Vec3<double> direction(double t_s, const Vec7<double>& x_eci, int stage) const = 0;
+  virtual Vec3<double> direction(double t_s, const Vec7<double>& x_eci, int phase) const = 0;
 };
 
 /// Simulates the mission flying `steering` from the end of the pitch kick on.

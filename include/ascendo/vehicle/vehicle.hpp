@@ -1,11 +1,21 @@
 #pragma once
 /// \file
-/// A multi-stage vehicle as the simulator and the optimiser fly it: stages burning
-/// one after another with constant mass flow (paper Eq. 8, T = ve·ṁ), a payload,
-/// and one aerodynamic model shared by the vehicle and its spent stages (the
-/// paper's assumption: same Cd curve, nose-first, same reference area).
+/// A multi-stage vehicle as the simulator and the optimiser fly it: core stages
+/// burning one after another with constant mass flow (paper Eq. 8, T = ve·ṁ),
+/// optional groups of strap-on boosters burning beside a core stage, a payload, and
+/// one aerodynamic model shared by the vehicle and everything it drops (the paper's
+/// assumption: same Cd curve, nose-first, same reference area).
+///
+/// Burn phases. Thrust and mass flow are piecewise constant: they change whenever a
+/// core stage or a booster group ignites or burns out. `burn_phases` cuts the
+/// flight into those intervals; the simulator restarts its integrator at each
+/// boundary and the optimiser gives each one its own collocation phase, so the
+/// staging sequence of the case file defines the phases (three for the paper's
+/// rocket, one per stage).
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -29,25 +39,125 @@ struct Stage {
   double mass_kg() const { return propellant_kg + structure_kg; }
 };
 
+/// `count` identical solid strap-on motors attached to core stage `stage` (1-based).
+/// They ignite together `ignition_delay_s` after that stage ignites (0: with it, on
+/// the pad for stage 1; > 0: air-lit) and are dropped together at their burnout,
+/// which must come no later than the end of the core stage's thrust. Masses, burn
+/// time and exhaust velocity are per motor.
+struct BoosterGroup {
+  std::string name;
+  int count = 1;
+  double propellant_kg = 0.0;         ///< per motor
+  double structure_kg = 0.0;          ///< per motor, dropped at burnout
+  double exhaust_velocity_mps = 0.0;
+  double burn_time_s = 0.0;
+  int stage = 1;                      ///< core stage it is strapped to (1-based)
+  double ignition_delay_s = 0.0;      ///< after the core stage's ignition
+
+  double mdot_kgps() const { return count * propellant_kg / burn_time_s; }  ///< whole group
+  double thrust_N() const { return exhaust_velocity_mps * mdot_kgps(); }    ///< whole group
+  double mass_kg() const { return count * (propellant_kg + structure_kg); } ///< whole group
+  double burnout_s() const { return ignition_delay_s + burn_time_s; }       ///< after the core's ignition
+};
+
+/// An interval of constant thrust and mass flow (see the file comment). Times are
+/// measured from the ignition of the core stage `stage`.
+struct BurnPhase {
+  int stage = 1;                 ///< 1-based core stage burning
+  double begin_s = 0.0, end_s = 0.0;
+  double thrust_N = 0.0;         ///< core stage plus the boosters burning
+  double mdot_kgps = 0.0;
+  std::vector<int> ignites;      ///< booster groups (0-based) lit at begin_s (air-lit only)
+  std::vector<int> burns_out;    ///< booster groups that burn out and are dropped at end_s
+  double duration_s() const { return end_s - begin_s; }
+  /// Mass-flow-weighted exhaust velocity, thrust / ṁ.
+  double exhaust_velocity_mps() const { return thrust_N / mdot_kgps; }
+};
+
 struct Vehicle {
   std::vector<Stage> stages;  ///< in firing order
+  std::vector<BoosterGroup> boosters;  ///< strap-on groups (empty: the paper's serial rocket)
   double payload_kg = 0.0;
   AeroModel aero;
 
-  /// Mass at ignition of stage k: that stage, every stage above it and the payload.
+  /// Mass at ignition of stage k: that stage and its boosters, every stage above it
+  /// with its boosters, and the payload.
   double ignition_mass_kg(std::size_t k) const {
     double m = payload_kg;
     for (std::size_t j = k; j < stages.size(); ++j) m += stages[j].mass_kg();
+    for (const BoosterGroup& b : boosters)
+      if (static_cast<std::size_t>(b.stage) >= k + 1) m += b.mass_kg();
     return m;
   }
   double liftoff_mass_kg() const { return ignition_mass_kg(0); }
 
-  /// Ideal (vacuum, gravity-free) velocity increment of the whole vehicle.
+  /// When core stage k (0-based) stops thrusting, from its ignition: its burn time,
+  /// shortened by a negative separation offset for every stage but the last (the
+  /// simulator's StagingPlan; the optimiser uses offset 0).
+  double thrust_end_s(std::size_t k, double separation_offset_s = 0.0) const {
+    const double bt = stages.at(k).burn_time_s;
+    return k + 1 == stages.size() ? bt : bt + std::min(0.0, separation_offset_s);
+  }
+
+  /// The burn phases in firing order. Boundaries closer than 1 µs are merged.
+  /// Call validate() first: the booster timeline must fit in its core stage's burn.
+  std::vector<BurnPhase> burn_phases(double separation_offset_s = 0.0) const {
+    std::vector<BurnPhase> out;
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      const int sn = static_cast<int>(k) + 1;
+      const double end = thrust_end_s(k, separation_offset_s);
+      std::vector<double> cuts{0.0, end};
+      for (const BoosterGroup& b : boosters) {
+        if (b.stage != sn) continue;
+        cuts.push_back(b.ignition_delay_s);
+        cuts.push_back(std::min(b.burnout_s(), end));
+      }
+      std::sort(cuts.begin(), cuts.end());
+      std::vector<double> u;
+      for (double c : cuts)
+        if (u.empty() || c - u.back() > kMergeS) u.push_back(c);
+      if (end - u.back() <= kMergeS) u.back() = end;
+      for (std::size_t i = 0; i + 1 < u.size(); ++i) {
+        BurnPhase p;
+        p.stage = sn;
+        p.begin_s = u[i];
+        p.end_s = u[i + 1];
+        p.thrust_N = stages[k].thrust_N();
+        p.mdot_kgps = stages[k].mdot_kgps();
+        for (std::size_t g = 0; g < boosters.size(); ++g) {
+          const BoosterGroup& b = boosters[g];
+          if (b.stage != sn) continue;
+          const bool lit = b.ignition_delay_s < p.end_s - kMergeS && b.burnout_s() > p.begin_s + kMergeS;
+          if (lit) {
+            p.thrust_N += b.thrust_N();
+            p.mdot_kgps += b.mdot_kgps();
+          }
+          if (b.ignition_delay_s > kMergeS && std::fabs(b.ignition_delay_s - p.begin_s) <= kMergeS)
+            p.ignites.push_back(static_cast<int>(g));
+          if (std::fabs(std::min(b.burnout_s(), end) - p.end_s) <= kMergeS)
+            p.burns_out.push_back(static_cast<int>(g));
+        }
+        out.push_back(std::move(p));
+      }
+    }
+    return out;
+  }
+
+  /// Ideal (vacuum, gravity-free) velocity increment of the whole vehicle, phase by
+  /// phase (Tsiolkovsky with the phase's thrust/ṁ), dropping burnt-out boosters and
+  /// spent stages.
   double ideal_delta_v_mps() const {
     double dv = 0.0;
-    for (std::size_t k = 0; k < stages.size(); ++k) {
-      const double m0 = ignition_mass_kg(k);
-      dv += stages[k].exhaust_velocity_mps * std::log(m0 / (m0 - stages[k].propellant_kg));
+    double m = liftoff_mass_kg();
+    const std::vector<BurnPhase> phases = burn_phases();
+    for (std::size_t i = 0; i < phases.size(); ++i) {
+      const BurnPhase& p = phases[i];
+      const double dm = p.mdot_kgps * p.duration_s();
+      dv += p.exhaust_velocity_mps() * std::log(m / (m - dm));
+      m -= dm;
+      for (int g : p.burns_out) m -= boosters[static_cast<std::size_t>(g)].count * boosters[static_cast<std::size_t>(g)].structure_kg;
+      if (i + 1 < phases.size() && phases[i + 1].stage != p.stage)
+        m -= stages[static_cast<std::size_t>(p.stage - 1)].structure_kg;
     }
     return dv;
   }
@@ -70,18 +180,44 @@ struct Vehicle {
       positive(stages[k].exhaust_velocity_mps, p + "exhaust_velocity_mps");
       positive(stages[k].burn_time_s, p + "burn_time_s");
     }
+    for (std::size_t g = 0; g < boosters.size(); ++g) {
+      const BoosterGroup& b = boosters[g];
+      const std::string p = "vehicle.boosters[" + std::to_string(g) + "].";
+      if (b.count < 1) throw InputError(file, p + "count", "must be at least 1, got " + std::to_string(b.count));
+      positive(b.propellant_kg, p + "propellant_kg");
+      positive(b.structure_kg, p + "structure_kg");
+      positive(b.exhaust_velocity_mps, p + "exhaust_velocity_mps");
+      positive(b.burn_time_s, p + "burn_time_s");
+      if (b.stage < 1 || b.stage > static_cast<int>(stages.size()))
+        throw InputError(file, p + "stage", "must name a core stage, 1 to " + std::to_string(stages.size()) +
+                                                ", got " + std::to_string(b.stage));
+      if (!(std::isfinite(b.ignition_delay_s) && b.ignition_delay_s >= 0.0))
+        throw InputError(file, p + "ignition_delay_s", "must be finite and not negative, got " + fmt(b.ignition_delay_s));
+      const double bt = stages[static_cast<std::size_t>(b.stage - 1)].burn_time_s;
+      if (b.burnout_s() > bt + kMergeS)
+        throw InputError(file, p + "burn_time_s",
+                         "the group burns out at " + fmt(b.burnout_s()) + " s after stage " + std::to_string(b.stage) +
+                             " ignites, after that stage's burnout (" + fmt(bt) +
+                             " s): boosters are dropped before or with their core stage");
+    }
     if (!(std::isfinite(payload_kg) && payload_kg >= 0.0)) {
       throw InputError(file, "vehicle.payload_kg", "must be non-negative and finite, got " + fmt(payload_kg));
     }
     aero.validate(file);
-    const double tw = stages[0].thrust_N() / (liftoff_mass_kg() * kG0_mps2);
+    // Thrust at lift-off: stage 1 and every booster lit with it.
+    double thrust = stages[0].thrust_N();
+    for (const BoosterGroup& b : boosters)
+      if (b.stage == 1 && b.ignition_delay_s == 0.0) thrust += b.thrust_N();
+    const double tw = thrust / (liftoff_mass_kg() * kG0_mps2);
     if (!(tw > 1.0)) {
       throw InputError(file, "vehicle.stages[0]",
                        "lift-off thrust-to-weight ratio is " + fmt(tw) +
-                           " (thrust " + fmt(stages[0].thrust_N()) + " N, lift-off mass " +
+                           " (thrust " + fmt(thrust) + " N, lift-off mass " +
                            fmt(liftoff_mass_kg()) + " kg): the rocket never leaves the pad");
     }
   }
+
+  static constexpr double kMergeS = 1e-6;  ///< phase boundaries closer than this are one
 
  private:
   static std::string fmt(double v) {
