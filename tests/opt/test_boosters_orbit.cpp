@@ -12,6 +12,7 @@
 #include "ascendo/core/angles.hpp"
 #include "ascendo/io/case_file.hpp"
 #include "ascendo/opt/orbit_target.hpp"
+#include "ascendo/sim/calibration.hpp"
 
 namespace {
 
@@ -106,8 +107,13 @@ TEST(BoosterOrbit, BoostersRaiseThePayload) {
   const OrbitAscentRun with = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
   Mission bare = c.mission;
   bare.vehicle.boosters.clear();
-  bare.pitch.kick_angle_deg = 0.6;  // the lighter-thrust gravity turn needs a smaller kick to stay up
+  // The guess of each vehicle is its own gravity turn, with the kick calibrated the
+  // same way (`ascendo calibrate --radius-km 6598.14`: injection at 220 km).
+  const KickCalibration cal = calibrate_kick_angle(bare, c.sim, c.mission.earth.radius_m + 220e3);
+  ASSERT_TRUE(cal.converged);
+  bare.pitch.kick_angle_deg = cal.kick_angle_deg;
   const OrbitAscentRun without = solve_orbit_from_simulation(bare, c.sim, models, goal, 20);
+  std::printf("kick without boosters %.6f deg\n", cal.kick_angle_deg);
   std::printf("with boosters %.3f kg (%s), without %.3f kg (%s); ideal dV %.1f vs %.1f m/s\n",
               with.solution.payload_kg, with.solution.result.brief_report().c_str(), without.solution.payload_kg,
               without.solution.result.brief_report().c_str(), c.mission.vehicle.ideal_delta_v_mps(),
