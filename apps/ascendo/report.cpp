@@ -99,7 +99,8 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
     json s{{"booster", id}, {"name", bg.name}, {"count", bg.count}, {"stage", bg.stage}};
     // Air-lit groups have their own ignition event; the others light with their stage.
     const FlightEvent* ig = r.find(EventKind::kIgnition, 0, 0, id);
-    if (!ig) ig = r.find(bg.stage == 1 ? EventKind::kLiftoff : EventKind::kIgnition, 0, bg.stage);
+    if (!ig && bg.ignition_delay_s <= Vehicle::kMergeS)
+      ig = r.find(bg.stage == 1 ? EventKind::kLiftoff : EventKind::kIgnition, 0, bg.stage);
     s["ignition_t_s"] = ig ? json(ig->at.t_s) : json(nullptr);
     const FlightEvent* bo = r.find(EventKind::kBurnout, 0, 0, id);
     s["burnout"] = burnout_json(bo);

@@ -38,16 +38,28 @@ std::string trajectory_csv(const BodyTrajectory& body) {
   return out;
 }
 
+namespace {
+// A text field as RFC 4180 wants it: quoted when it holds a comma, a quote or a
+// line break (booster names come from the case file).
+std::string csv_text(const std::string& v) {
+  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
 std::string events_csv(const SimulationResult& r) {
   std::string out = "body,stage,event,t_s,altitude_km,speed_mps,inertial_speed_mps,flight_angle_deg,"
                     "latitude_deg,longitude_deg,downrange_km,q_pa,mach,mass_kg,booster\n";
   char buf[512];
   for (const FlightEvent& e : r.events) {
     const FlightPoint& p = e.at;
-    std::snprintf(buf, sizeof buf, "%s,%d,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.6f,%.3f,%.5f,%.6f,%d\n",
-                  r.bodies[e.body].name.c_str(), e.stage, to_string(e.kind), p.t_s, p.altitude_m / 1e3,
-                  p.speed_mps, p.inertial_speed_mps, p.flight_angle_deg, p.latitude_deg, p.longitude_deg,
-                  p.downrange_km, p.dynamic_pressure_pa, p.mach, p.mass_kg, e.booster);
+    std::snprintf(buf, sizeof buf, ",%d,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.6f,%.3f,%.5f,%.6f,%d\n",
+                  e.stage, to_string(e.kind), p.t_s, p.altitude_m / 1e3, p.speed_mps, p.inertial_speed_mps,
+                  p.flight_angle_deg, p.latitude_deg, p.longitude_deg, p.downrange_km, p.dynamic_pressure_pa,
+                  p.mach, p.mass_kg, e.booster);
+    out += csv_text(r.bodies[e.body].name);  // any length: the name is not formatted into buf
     out += buf;
   }
   return out;

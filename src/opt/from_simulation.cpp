@@ -70,7 +70,9 @@ AscentSetup ascent_setup_from_simulation(const Mission& mission, const SimOption
       const BoosterGroup& b = veh.boosters[static_cast<std::size_t>(g)];
       drop += b.count * b.structure_kg;
     }
-    if (j + 1 < phases.size() && phases[j + 1].stage != bp.stage)
+    // The last stage's structure is never dropped, but the spec carries it (as
+    // AscentStage::structure_kg of the last burn, like a serial rocket's).
+    if (j + 1 == phases.size() || phases[j + 1].stage != bp.stage)
       drop += veh.stages[static_cast<std::size_t>(bp.stage - 1)].structure_kg;
     s.stages.push_back({bp.mdot_kgps * bp.duration_s(), drop, bp.duration_s(), bp.exhaust_velocity_mps()});
     s.burn_stage.push_back(bp.stage);
@@ -201,6 +203,7 @@ Vec3<double> CollocationSteering::direction(double t_s, const Vec7<double>&, int
 }
 
 Resimulation resimulate(const Mission& mission, const SimOptions& sim, const SolveResult& result) {
+  check_representable(mission);  // the burn phases below assume the optimiser's staging
   // The burns steer; coast phases (no control) are flown by the mission's
   // StagingPlan::coast_before_s.
   std::vector<PhaseTrajectory> burns;

@@ -138,8 +138,15 @@ OrbitSolution solve_orbit_ascent_smooth(const AscentSpec& spec, const OptimiserM
       out.coast_s[static_cast<std::size_t>(s.stage_of_burn(k) - 1)] =
           out.result.z[ap.problem.phase(ap.coasts[c++]).duration];
   if (!out.result.phases.empty()) {
-    out.last_burn_s = out.result.phases.back().end_time_s() - out.result.phases.back().start_time_s() +
-                      (s.stages.size() == 1 ? s.start_time_s : 0.0);
+    // The burn of the last stage: its phases (more than one with boosters), from its
+    // ignition (lift-off for a single stage, whose first phase starts at start_time_s).
+    const int last_stage = s.stage_of_burn(s.stages.size() - 1);
+    out.last_burn_s = s.stage_of_burn(0) == last_stage ? s.start_time_s : 0.0;
+    std::size_t burn = 0;
+    for (const PhaseTrajectory& ph : out.result.phases) {
+      if (ph.control.empty() || ph.control.front().size() == 0) continue;  // a coast
+      if (s.stage_of_burn(burn++) == last_stage) out.last_burn_s += ph.end_time_s() - ph.start_time_s();
+    }
     out.final_mass_kg = out.result.phases.back().state.back()(6);
     out.achieved = final_elements(s.earth, out.result);
     out.path = path_extremes(s.earth, models.atmosphere, out.result);

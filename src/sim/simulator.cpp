@@ -476,6 +476,7 @@ void validate_mission(const Mission& m) {
                            " ignites, after that stage stops thrusting (" + num(end) +
                            " s with staging.separation_offset_s)");
   }
+  m.vehicle.validate_timeline(f, off);
   const auto& coast = m.staging.coast_before_s;
   if (!coast.empty() && coast.size() != m.vehicle.stages.size())
     throw InputError(f, "staging.coast_before_s", "needs one value per stage, got " + std::to_string(coast.size()));

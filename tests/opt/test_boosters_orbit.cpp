@@ -64,6 +64,12 @@ TEST(BoosterOrbit, FiveElementEllipticOrbitFromAHighLatitudeSite) {
     EXPECT_NEAR(r.phases[k + 1].start_time_s(), r.phases[k].end_time_s(), 1e-9);
   }
   EXPECT_NEAR(r.phases[1].end_time_s() - r.phases[1].start_time_s(), 45.0, 1e-9);  // the air-lit pair
+  // The spec's burns hold the whole vehicle: propellant and dropped masses add up to
+  // the lift-off mass (the last stage's structure stays on the last burn).
+  EXPECT_NEAR(run.setup.spec.liftoff_mass_kg() - run.setup.spec.payload_kg,
+              run.mission.vehicle.liftoff_mass_kg() - run.mission.vehicle.payload_kg, 1e-6);
+  EXPECT_NEAR(run.setup.spec.stages.back().structure_kg, c.mission.vehicle.stages.back().structure_kg, 1e-12);
+  EXPECT_NEAR(run.solution.last_burn_s, c.mission.vehicle.stages.back().burn_time_s, 1e-9);
 
   // The collocation end state is on the target ...
   const double Re = c.mission.earth.radius_m;

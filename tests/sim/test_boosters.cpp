@@ -8,6 +8,7 @@
 
 #include "ascendo/core/error.hpp"
 #include "ascendo/io/case_file.hpp"
+#include "ascendo/io/trajectory_csv.hpp"
 #include "ascendo/sim/simulator.hpp"
 
 namespace {
@@ -177,6 +178,31 @@ TEST(Boosters, BadBoosterTimelinesAreRejected) {
   m = good;  // a negative separation offset ends stage 1's thrust before the air-lit pair burns out
   m.staging.separation_offset_s = -45.0;
   expect_rejected(m, "vehicle.boosters[1].burn_time_s");
+  m = good;  // 0.5 ms between one pair's burnout and the other's ignition: which comes first?
+  m.vehicle.boosters[1].ignition_delay_s = 45.0005;
+  expect_rejected(m, "vehicle.boosters");
+  m = good;  // a group on the last stage that burns to its end would be dropped after injection
+  m.vehicle.boosters[1].stage = 3;
+  m.vehicle.boosters[1].ignition_delay_s = 0.0;
+  m.vehicle.boosters[1].burn_time_s = m.vehicle.stages[2].burn_time_s;
+  expect_rejected(m, "vehicle.boosters[1].burn_time_s");
+  // The same instant written two ways (within 1 µs) is one event, not an error.
+  m = good;
+  m.vehicle.boosters[1].ignition_delay_s = 45.0 + 1e-9;
+  SimOptions o;
+  o.output_step_s = 0.0;
+  EXPECT_NO_THROW(simulate(m, o));
+  EXPECT_EQ(m.vehicle.burn_phases().size(), 5u);
+}
+
+// Booster names come from the case file: the event CSV quotes them as RFC 4180 asks.
+TEST(Boosters, EventCsvQuotesBoosterNames) {
+  Mission m = booster_case().mission;
+  m.vehicle.boosters[0].name = "pair \"A\", pad-lit";
+  SimOptions o;
+  o.output_step_s = 0.0;
+  const std::string csv = events_csv(simulate(m, o));
+  EXPECT_NE(csv.find("\n\"booster pair \"\"A\"\", pad-lit\",0,impact,"), std::string::npos) << csv;
 }
 
 }  // namespace

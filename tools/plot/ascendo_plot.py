@@ -142,6 +142,9 @@ class Run:
     def event(self, body: str, kind: str, stage: int | None = None) -> dict[str, float] | None:
         e = self.events
         for k in range(len(e["event"])):
+            # Events of strap-on boosters (booster column > 0) are not the core stage's.
+            if "booster" in e and e["booster"][k] != 0:
+                continue
             if e["body"][k] == body and e["event"][k] == kind and (stage is None or e["stage"][k] == stage):
                 return {name: col[k] for name, col in e.items()}
         return None

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ascendo/core/constants.hpp"
@@ -199,7 +200,12 @@ struct Vehicle {
                          "the group burns out at " + fmt(b.burnout_s()) + " s after stage " + std::to_string(b.stage) +
                              " ignites, after that stage's burnout (" + fmt(bt) +
                              " s): boosters are dropped before or with their core stage");
+      if (b.stage == static_cast<int>(stages.size()) && b.burnout_s() > bt - kMinGapS)
+        throw InputError(file, p + "burn_time_s",
+                         "a group on the last stage must burn out before it does (at " + fmt(b.burnout_s()) +
+                             " s against " + fmt(bt) + " s): it would be dropped after injection");
     }
+    validate_timeline(file, 0.0);
     if (!(std::isfinite(payload_kg) && payload_kg >= 0.0)) {
       throw InputError(file, "vehicle.payload_kg", "must be non-negative and finite, got " + fmt(payload_kg));
     }
@@ -207,7 +213,7 @@ struct Vehicle {
     // Thrust at lift-off: stage 1 and every booster lit with it.
     double thrust = stages[0].thrust_N();
     for (const BoosterGroup& b : boosters)
-      if (b.stage == 1 && b.ignition_delay_s == 0.0) thrust += b.thrust_N();
+      if (b.stage == 1 && b.ignition_delay_s <= kMergeS) thrust += b.thrust_N();
     const double tw = thrust / (liftoff_mass_kg() * kG0_mps2);
     if (!(tw > 1.0)) {
       throw InputError(file, "vehicle.stages[0]",
@@ -218,6 +224,33 @@ struct Vehicle {
   }
 
   static constexpr double kMergeS = 1e-6;  ///< phase boundaries closer than this are one
+  /// Distinct phase boundaries must lie further apart than this (below it and above
+  /// kMergeS the order of the events would be ambiguous).
+  static constexpr double kMinGapS = 1e-3;
+
+  /// Throws InputError when two events of a stage's booster timeline (its ignition,
+  /// the end of its thrust with `separation_offset_s`, every group's ignition and
+  /// burnout) are neither the same instant (within kMergeS) nor kMinGapS apart.
+  void validate_timeline(const std::string& file, double separation_offset_s) const {
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      std::vector<std::pair<double, std::string>> ev{{0.0, "ignition of stage " + std::to_string(k + 1)},
+                                                     {thrust_end_s(k, separation_offset_s), "its end of thrust"}};
+      for (std::size_t g = 0; g < boosters.size(); ++g) {
+        if (boosters[g].stage != static_cast<int>(k) + 1) continue;
+        const std::string p = "vehicle.boosters[" + std::to_string(g) + "]";
+        ev.push_back({boosters[g].ignition_delay_s, "the ignition of " + p});
+        ev.push_back({boosters[g].burnout_s(), "the burnout of " + p});
+      }
+      for (std::size_t i = 0; i < ev.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j) {
+          const double d = std::fabs(ev[i].first - ev[j].first);
+          if (d > kMergeS && d <= kMinGapS)
+            throw InputError(file, "vehicle.boosters",
+                             ev[i].second + " and " + ev[j].second + " are " + fmt(d) +
+                                 " s apart: make them the same instant or more than 1 ms apart");
+        }
+    }
+  }
 
  private:
   static std::string fmt(double v) {
