@@ -10,8 +10,11 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <cfloat>
+#include <cmath>
 #include <cstring>
 #include <exception>
+#include <new>
 #include <string>
 #include <utility>
 
@@ -35,6 +38,387 @@ P* check_ptr(P* p, const char* call) {
   return p;
 }
 
+// ---- fixed-size N_Vector -----------------------------------------------------
+// A 7-element N_Vector for CVODE. The ascent state is tiny, so the cost of
+// SUNDIALS' serial vector is almost all in the generic length handling, the
+// special-case dispatch and the call chain of each operation (a CVODE Adams step
+// on the paper case makes about 50 vector calls, 30 of them linear sums, most in
+// the Nordsieck prediction). These kernels have a compile-time length and reach
+// the data through one pointer.
+//
+// Every operation performs the same floating-point operations, in the same order,
+// as the serial vector of SUNDIALS 6.4 (nvector_serial.c), including its special
+// cases that change the rounding (a*(x+y) when a == b, a*(x-y) when a == -b, and
+// the two-vector linear combination that goes through the linear sum), so the
+// integration is identical to the last bit (tests/sim/test_fixed_nvector.cpp
+// compares every operation with the serial vector, bit for bit; a build that let
+// the compiler contract a*x + b*y into fused multiply-adds would fail it).
+namespace fixed7 {
+
+// One allocation per vector: the generic header, its operation table, and the data.
+struct Block {
+  _generic_N_Vector header;
+  _generic_N_Vector_Ops ops;
+  double* data = nullptr;  // `storage`, or a caller's array (N_VSetArrayPointer)
+  double storage[kN];
+};
+
+inline double* d(N_Vector v) { return static_cast<Block*>(v->content)->data; }
+
+// sqrt of a non-negative sum, as SUNRsqrt (0 for a non-positive argument).
+inline double rsqrt(double x) { return x <= 0.0 ? 0.0 : std::sqrt(x); }
+
+N_Vector_ID get_id(N_Vector) { return SUNDIALS_NVEC_CUSTOM; }
+
+N_Vector clone_empty(N_Vector w) {
+  if (w == nullptr) return nullptr;
+  auto* b = new (std::nothrow) Block{};
+  if (b == nullptr) return nullptr;
+  b->header.content = b;
+  b->header.ops = &b->ops;
+  b->header.sunctx = w->sunctx;
+  b->ops = *w->ops;
+  return &b->header;
+}
+
+N_Vector clone(N_Vector w) {
+  N_Vector v = clone_empty(w);
+  if (v != nullptr) {
+    Block* b = static_cast<Block*>(v->content);
+    b->data = b->storage;
+  }
+  return v;
+}
+
+void destroy(N_Vector v) {
+  if (v != nullptr) delete static_cast<Block*>(v->content);
+}
+
+void space(N_Vector, sunindextype* lrw, sunindextype* liw) {
+  *lrw = kN;
+  *liw = 1;
+}
+double* get_array(N_Vector v) { return d(v); }
+void set_array(double* p, N_Vector v) { static_cast<Block*>(v->content)->data = p; }
+sunindextype length(N_Vector) { return kN; }
+
+// z = a x + b y, with the serial vector's rounding in every case (z may be x or y).
+inline void lin_sum(double a, const double* x, double b, const double* y, double* z) {
+  if (a == b) {
+    for (int i = 0; i < kN; ++i) z[i] = a * (x[i] + y[i]);
+  } else if (a == -b) {
+    for (int i = 0; i < kN; ++i) z[i] = a * (x[i] - y[i]);
+  } else {
+    for (int i = 0; i < kN; ++i) z[i] = a * x[i] + b * y[i];
+  }
+}
+void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) { lin_sum(a, d(x), b, d(y), d(z)); }
+
+void constant(double c, N_Vector z) {
+  double* zd = d(z);
+  for (int i = 0; i < kN; ++i) zd[i] = c;
+}
+void prod(N_Vector x, N_Vector y, N_Vector z) {
+  const double *xd = d(x), *yd = d(y);
+  double* zd = d(z);
+  for (int i = 0; i < kN; ++i) zd[i] = xd[i] * yd[i];
+}
+void v_div(N_Vector x, N_Vector y, N_Vector z) {
+  const double *xd = d(x), *yd = d(y);
+  double* zd = d(z);
+  for (int i = 0; i < kN; ++i) zd[i] = xd[i] / yd[i];
+}
+void scale(double c, N_Vector x, N_Vector z) {
+  const double* xd = d(x);
+  double* zd = d(z);
+  for (int i = 0; i < kN; ++i) zd[i] = c * xd[i];
+}
+void v_abs(N_Vector x, N_Vector z) {
+  const double* xd = d(x);
+  double* zd = d(z);
+  for (int i = 0; i < kN; ++i) zd[i] = std::fabs(xd[i]);
+}
+void inv(N_Vector x, N_Vector z) {
+  const double* xd = d(x);
+  double* zd = d(z);
+  for (int i = 0; i < kN; ++i) zd[i] = 1.0 / xd[i];
+}
+void add_const(N_Vector x, double b, N_Vector z) {
+  const double* xd = d(x);
+  double* zd = d(z);
+  for (int i = 0; i < kN; ++i) zd[i] = xd[i] + b;
+}
+inline double dot(const double* x, const double* y) {
+  double s = 0.0;
+  for (int i = 0; i < kN; ++i) s += x[i] * y[i];
+  return s;
+}
+double dot_prod(N_Vector x, N_Vector y) { return dot(d(x), d(y)); }
+double max_norm(N_Vector x) {
+  const double* xd = d(x);
+  double m = 0.0;
+  for (int i = 0; i < kN; ++i)
+    if (std::fabs(xd[i]) > m) m = std::fabs(xd[i]);
+  return m;
+}
+inline double wsqr_sum(const double* x, const double* w) {
+  double s = 0.0;
+  for (int i = 0; i < kN; ++i) {
+    const double p = x[i] * w[i];
+    s += p * p;
+  }
+  return s;
+}
+double wsqr_sum_local(N_Vector x, N_Vector w) { return wsqr_sum(d(x), d(w)); }
+double wrms_norm(N_Vector x, N_Vector w) { return rsqrt(wsqr_sum(d(x), d(w)) / kN); }
+inline double wsqr_sum_mask(const double* x, const double* w, const double* id) {
+  double s = 0.0;
+  for (int i = 0; i < kN; ++i) {
+    if (id[i] > 0.0) {
+      const double p = x[i] * w[i];
+      s += p * p;
+    }
+  }
+  return s;
+}
+double wsqr_sum_mask_local(N_Vector x, N_Vector w, N_Vector id) { return wsqr_sum_mask(d(x), d(w), d(id)); }
+double wrms_norm_mask(N_Vector x, N_Vector w, N_Vector id) {
+  return rsqrt(wsqr_sum_mask(d(x), d(w), d(id)) / kN);
+}
+double v_min(N_Vector x) {
+  const double* xd = d(x);
+  double m = xd[0];
+  for (int i = 1; i < kN; ++i)
+    if (xd[i] < m) m = xd[i];
+  return m;
+}
+double wl2_norm(N_Vector x, N_Vector w) { return rsqrt(wsqr_sum(d(x), d(w))); }
+double l1_norm(N_Vector x) {
+  const double* xd = d(x);
+  double s = 0.0;
+  for (int i = 0; i < kN; ++i) s += std::fabs(xd[i]);
+  return s;
+}
+void compare(double c, N_Vector x, N_Vector z) {
+  const double* xd = d(x);
+  double* zd = d(z);
+  for (int i = 0; i < kN; ++i) zd[i] = std::fabs(xd[i]) >= c ? 1.0 : 0.0;
+}
+sunbooleantype inv_test(N_Vector x, N_Vector z) {
+  const double* xd = d(x);
+  double* zd = d(z);
+  sunbooleantype no_zero = SUNTRUE;
+  for (int i = 0; i < kN; ++i) {
+    if (xd[i] == 0.0) {
+      no_zero = SUNFALSE;
+    } else {
+      zd[i] = 1.0 / xd[i];
+    }
+  }
+  return no_zero;
+}
+sunbooleantype constr_mask(N_Vector c, N_Vector x, N_Vector m) {
+  const double *cd = d(c), *xd = d(x);
+  double* md = d(m);
+  bool violated = false;
+  for (int i = 0; i < kN; ++i) {
+    md[i] = 0.0;
+    if (cd[i] == 0.0) continue;
+    if ((std::fabs(cd[i]) > 1.5 && xd[i] * cd[i] <= 0.0) || (std::fabs(cd[i]) > 0.5 && xd[i] * cd[i] < 0.0)) {
+      md[i] = 1.0;
+      violated = true;
+    }
+  }
+  return violated ? SUNFALSE : SUNTRUE;
+}
+double min_quotient(N_Vector num, N_Vector denom) {
+  const double *nd = d(num), *dd = d(denom);
+  bool first = true;
+  double m = DBL_MAX;
+  for (int i = 0; i < kN; ++i) {
+    if (dd[i] == 0.0) continue;
+    const double q = nd[i] / dd[i];
+    if (first) {
+      m = q;
+      first = false;
+    } else {
+      m = std::min(m, q);
+    }
+  }
+  return m;
+}
+
+// ---- fused and vector-array operations ----
+// z = sum c[i] X[i]: one vector is a scaling and two a linear sum, as in the
+// serial vector; otherwise c[0] X[0] plus the terms in index order.
+inline void lin_comb(int nvec, const double* c, N_Vector* X, N_Vector z) {
+  double* zd = d(z);
+  if (nvec == 1) {
+    const double* xd = d(X[0]);
+    for (int j = 0; j < kN; ++j) zd[j] = c[0] * xd[j];
+    return;
+  }
+  if (nvec == 2) {
+    lin_sum(c[0], d(X[0]), c[1], d(X[1]), zd);
+    return;
+  }
+  bool aliased = false;  // z among the later terms: keep the serial loop order
+  for (int i = 1; i < nvec; ++i) aliased = aliased || X[i] == z;
+  if (!aliased) {
+    double acc[kN];
+    const double* x0 = d(X[0]);
+    for (int j = 0; j < kN; ++j) acc[j] = c[0] * x0[j];
+    for (int i = 1; i < nvec; ++i) {
+      const double* xd = d(X[i]);
+      const double ci = c[i];
+      for (int j = 0; j < kN; ++j) acc[j] += ci * xd[j];
+    }
+    for (int j = 0; j < kN; ++j) zd[j] = acc[j];
+    return;
+  }
+  const double* x0 = d(X[0]);
+  for (int j = 0; j < kN; ++j) zd[j] = c[0] * x0[j];
+  for (int i = 1; i < nvec; ++i) {
+    const double* xd = d(X[i]);
+    for (int j = 0; j < kN; ++j) zd[j] += c[i] * xd[j];
+  }
+}
+int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
+  if (nvec < 1) return -1;
+  lin_comb(nvec, c, X, z);
+  return 0;
+}
+int scale_add_multi(int nvec, double* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+  if (nvec < 1) return -1;
+  const double* xd = d(x);
+  for (int i = 0; i < nvec; ++i) {
+    const double* yd = d(Y[i]);
+    double* zd = d(Z[i]);
+    for (int j = 0; j < kN; ++j) zd[j] = a[i] * xd[j] + yd[j];
+  }
+  return 0;
+}
+int dot_prod_multi(int nvec, N_Vector x, N_Vector* Y, double* out) {
+  if (nvec < 1) return -1;
+  for (int i = 0; i < nvec; ++i) out[i] = dot(d(x), d(Y[i]));
+  return 0;
+}
+int linear_sum_array(int nvec, double a, N_Vector* X, double b, N_Vector* Y, N_Vector* Z) {
+  if (nvec < 1) return -1;
+  for (int i = 0; i < nvec; ++i) lin_sum(a, d(X[i]), b, d(Y[i]), d(Z[i]));
+  return 0;
+}
+int scale_array(int nvec, double* c, N_Vector* X, N_Vector* Z) {
+  if (nvec < 1) return -1;
+  for (int i = 0; i < nvec; ++i) scale(c[i], X[i], Z[i]);
+  return 0;
+}
+int const_array(int nvec, double c, N_Vector* Z) {
+  if (nvec < 1) return -1;
+  for (int i = 0; i < nvec; ++i) constant(c, Z[i]);
+  return 0;
+}
+int wrms_norm_array(int nvec, N_Vector* X, N_Vector* W, double* nrm) {
+  if (nvec < 1) return -1;
+  for (int i = 0; i < nvec; ++i) nrm[i] = wrms_norm(X[i], W[i]);
+  return 0;
+}
+int wrms_norm_mask_array(int nvec, N_Vector* X, N_Vector* W, N_Vector id, double* nrm) {
+  if (nvec < 1) return -1;
+  for (int i = 0; i < nvec; ++i) nrm[i] = wrms_norm_mask(X[i], W[i], id);
+  return 0;
+}
+int scale_add_multi_array(int nvec, int nsum, double* a, N_Vector* X, N_Vector** Y, N_Vector** Z) {
+  if (nvec < 1 || nsum < 1) return -1;
+  for (int i = 0; i < nvec; ++i) {
+    const double* xd = d(X[i]);
+    for (int j = 0; j < nsum; ++j) {
+      const double* yd = d(Y[j][i]);
+      double* zd = d(Z[j][i]);
+      for (int k = 0; k < kN; ++k) zd[k] = a[j] * xd[k] + yd[k];
+    }
+  }
+  return 0;
+}
+int linear_combination_array(int nvec, int nsum, double* c, N_Vector** X, N_Vector* Z) {
+  if (nvec < 1 || nsum < 1) return -1;
+  constexpr int kMaxTerms = 16;  // CVODE sums at most q_max + 1 = 13 vectors
+  N_Vector local[kMaxTerms];
+  std::vector<N_Vector> heap;
+  N_Vector* terms = local;
+  if (nsum > kMaxTerms) {
+    heap.resize(nsum);
+    terms = heap.data();
+  }
+  for (int j = 0; j < nvec; ++j) {
+    for (int i = 0; i < nsum; ++i) terms[i] = X[i][j];
+    lin_comb(nsum, c, terms, Z[j]);
+  }
+  return 0;
+}
+
+// A new vector with the operation table filled in.
+N_Vector make(SUNContext ctx) {
+  auto* b = new (std::nothrow) Block{};
+  if (b == nullptr) return nullptr;
+  b->header.content = b;
+  b->header.ops = &b->ops;
+  b->header.sunctx = ctx;
+  b->data = b->storage;
+  _generic_N_Vector_Ops& o = b->ops;
+  o.nvgetvectorid = get_id;
+  o.nvclone = clone;
+  o.nvcloneempty = clone_empty;
+  o.nvdestroy = destroy;
+  o.nvspace = space;
+  o.nvgetarraypointer = get_array;
+  o.nvsetarraypointer = set_array;
+  o.nvgetlength = length;
+  o.nvgetlocallength = length;
+  o.nvlinearsum = linear_sum;
+  o.nvconst = constant;
+  o.nvprod = prod;
+  o.nvdiv = v_div;
+  o.nvscale = scale;
+  o.nvabs = v_abs;
+  o.nvinv = inv;
+  o.nvaddconst = add_const;
+  o.nvdotprod = dot_prod;
+  o.nvmaxnorm = max_norm;
+  o.nvwrmsnorm = wrms_norm;
+  o.nvwrmsnormmask = wrms_norm_mask;
+  o.nvmin = v_min;
+  o.nvwl2norm = wl2_norm;
+  o.nvl1norm = l1_norm;
+  o.nvcompare = compare;
+  o.nvinvtest = inv_test;
+  o.nvconstrmask = constr_mask;
+  o.nvminquotient = min_quotient;
+  o.nvlinearcombination = linear_combination;
+  o.nvscaleaddmulti = scale_add_multi;
+  o.nvdotprodmulti = dot_prod_multi;
+  o.nvlinearsumvectorarray = linear_sum_array;
+  o.nvscalevectorarray = scale_array;
+  o.nvconstvectorarray = const_array;
+  o.nvwrmsnormvectorarray = wrms_norm_array;
+  o.nvwrmsnormmaskvectorarray = wrms_norm_mask_array;
+  o.nvscaleaddmultivectorarray = scale_add_multi_array;
+  o.nvlinearcombinationvectorarray = linear_combination_array;
+  o.nvdotprodlocal = dot_prod;
+  o.nvmaxnormlocal = max_norm;
+  o.nvminlocal = v_min;
+  o.nvl1normlocal = l1_norm;
+  o.nvinvtestlocal = inv_test;
+  o.nvconstrmasklocal = constr_mask;
+  o.nvminquotientlocal = min_quotient;
+  o.nvwsqrsumlocal = wsqr_sum_local;
+  o.nvwsqrsummasklocal = wsqr_sum_mask_local;
+  o.nvdotprodmultilocal = dot_prod_multi;
+  return &b->header;
+}
+
+}  // namespace fixed7
+
 // ---- move-only owners ------------------------------------------------------
 class Context {
  public:
@@ -50,13 +434,15 @@ class Context {
   SUNContext ctx_ = nullptr;
 };
 
+// Which N_Vector implementation backs an integrator's vectors. CVODE's Adams
+// method with fixed-point iteration needs only vector operations and uses the
+// fixed-size vector; the dense linear solvers (BDF, IDA) accept only SUNDIALS'
+// serial vector.
+enum class VectorKind { kSerial, kFixed7 };
+
 class Vector {
  public:
-  Vector(SUNContext ctx) : v_(check_ptr(N_VNew_Serial(kN, ctx), "N_VNew_Serial")) {
-    // Fused kernels: one call per linear combination in the Nordsieck updates
-    // instead of one per term; for 7 states the per-call overhead dominates.
-    check(N_VEnableFusedOps_Serial(v_, SUNTRUE), "N_VEnableFusedOps_Serial");
-  }
+  Vector(SUNContext ctx, VectorKind kind) : v_(check_ptr(create(ctx, kind), "N_VNew")) {}
   ~Vector() {
     if (v_) N_VDestroy(v_);
   }
@@ -68,6 +454,14 @@ class Vector {
   Vec7<double> value() const { return Eigen::Map<const Vec7<double>>(data()); }
 
  private:
+  static N_Vector create(SUNContext ctx, VectorKind kind) {
+    if (kind == VectorKind::kFixed7) return fixed7::make(ctx);
+    N_Vector v = check_ptr(N_VNew_Serial(kN, ctx), "N_VNew_Serial");
+    // Fused kernels: one call per linear combination in the Nordsieck updates
+    // instead of one per term; for 7 states the per-call overhead dominates.
+    check(N_VEnableFusedOps_Serial(v, SUNTRUE), "N_VEnableFusedOps_Serial");
+    return v;
+  }
   N_Vector v_;
 };
 
@@ -163,7 +557,8 @@ class CallbackGuard {
 class CvodeIntegrator final : public OdeIntegrator, private CallbackGuard {
  public:
   CvodeIntegrator(const SimOptions& o, bool bdf)
-      : opt_(o), bdf_(bdf), y_(ctx_.get()), atol_(ctx_.get()), work_(ctx_.get()) {
+      : opt_(o), bdf_(bdf), y_(ctx_.get(), kind(bdf)), atol_(ctx_.get(), kind(bdf)),
+        work_(ctx_.get(), kind(bdf)) {
     fill_atol(o, atol_);
   }
   ~CvodeIntegrator() override { free_mem(); }
@@ -237,6 +632,7 @@ class CvodeIntegrator final : public OdeIntegrator, private CallbackGuard {
   }
 
  private:
+  static VectorKind kind(bool bdf) { return bdf ? VectorKind::kSerial : VectorKind::kFixed7; }
   static int f(double t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<CvodeIntegrator*>(user);
     Vec7<double> dx;
@@ -282,7 +678,8 @@ class CvodeIntegrator final : public OdeIntegrator, private CallbackGuard {
 class IdaIntegrator final : public OdeIntegrator, private CallbackGuard {
  public:
   explicit IdaIntegrator(const SimOptions& o)
-      : opt_(o), yy_(ctx_.get()), yp_(ctx_.get()), atol_(ctx_.get()), work_(ctx_.get()) {
+      : opt_(o), yy_(ctx_.get(), VectorKind::kSerial), yp_(ctx_.get(), VectorKind::kSerial),
+        atol_(ctx_.get(), VectorKind::kSerial), work_(ctx_.get(), VectorKind::kSerial) {
     fill_atol(o, atol_);
   }
   ~IdaIntegrator() override {
@@ -394,6 +791,8 @@ class IdaIntegrator final : public OdeIntegrator, private CallbackGuard {
 };
 
 }  // namespace
+
+N_Vector new_fixed_vector7(SUNContext ctx) { return fixed7::make(ctx); }
 
 std::unique_ptr<OdeIntegrator> make_integrator(const SimOptions& options) {
   switch (options.integrator) {

@@ -1,7 +1,9 @@
 #pragma once
 // Private integrator adapters over SUNDIALS CVODE and IDA for the 7-state ascent
 // problem, behind an interface that knows nothing of SUNDIALS. Every SUNDIALS
-// handle is owned by a move-only RAII wrapper in the .cpp file.
+// handle is owned by a move-only RAII wrapper in the .cpp file. CVODE's Adams
+// method runs on a fixed-size 7-element N_Vector whose kernels round exactly as
+// SUNDIALS' serial vector does (tests/sim/test_fixed_nvector.cpp compares them).
 
 #include <memory>
 #include <string>
@@ -10,7 +12,15 @@
 #include "ascendo/core/types.hpp"
 #include "ascendo/sim/simulator.hpp"
 
+// SUNDIALS' handle types, declared so that this header does not include SUNDIALS.
+struct _generic_N_Vector;
+struct _SUNContext;
+
 namespace ascendo::detail {
+
+/// A new fixed-size 7-element N_Vector, the one CVODE Adams integrates on; the
+/// caller releases it with N_VDestroy. Exposed for its test against the serial vector.
+_generic_N_Vector* new_fixed_vector7(_SUNContext* ctx);
 
 /// The system being integrated: x' = f(t, x) with root functions g(t, x).
 class OdeSystem {
