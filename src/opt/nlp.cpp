@@ -8,7 +8,7 @@ namespace ascendo::opt {
 
 namespace {
 /// Sorted unique (row, col) pairs and, for every input pair, its slot.
-struct EntryPattern {
+struct Pattern {
   std::vector<Entry> unique;
   void build(std::vector<Entry> all) {
     std::sort(all.begin(), all.end());
@@ -40,8 +40,7 @@ Nlp::Nlp(const Problem& p) : problem_(p), n_(p.num_variables()) {
       ASCENDO_CHECK(gscale_[r] > 0.0 && std::isfinite(gscale_[r]), "constraint scale must be positive");
     m_ += k;
   }
-  // Structural sparsity from the initial guess, then the Jacobian.
-  for (const auto& c : cs) c->prepare(p.guess().data());
+  // Jacobian.
   std::vector<std::vector<Entry>> cjac(cs.size());
   std::vector<Entry> all;
   for (std::size_t c = 0; c < cs.size(); ++c) {
@@ -53,7 +52,7 @@ Nlp::Nlp(const Problem& p) : problem_(p), n_(p.num_variables()) {
       all.push_back(e);
     }
   }
-  EntryPattern jac;
+  Pattern jac;
   jac.build(std::move(all));
   for (const Entry& e : jac.unique) {
     jac_row_.push_back(e.first);
@@ -93,7 +92,7 @@ Nlp::Nlp(const Problem& p) : problem_(p), n_(p.num_variables()) {
     }
     work = std::max({work, fgrad_var_[f].size(), fhess[f].size()});
   }
-  EntryPattern hes;
+  Pattern hes;
   hes.build(std::move(all));
   for (const Entry& e : hes.unique) {
     hes_row_.push_back(e.first);

@@ -54,39 +54,25 @@ TEST(OptAscent, GuessIsAGravityTurnNearTheTarget) {
   EXPECT_NEAR(last.state.back()(6), 200.0 + 117.85, 1e-6);
 }
 
-// The structural Jacobian of the paper's problem: position rates are velocities
-// and the mass rate is a constant, so about half of the dense per-point blocks are
-// structurally zero. Over the free variables (Ipopt drops the fixed ones) the count
-// is the one CasADi's own sparsity analysis reports for the same transcription
-// (bench/peers: 12 743 equality + 735 inequality non-zeros at 20 segments per
-// burn). Against central differences at a perturbed guess: every entry left out is
-// zero, every entry kept is exact.
-TEST(OptAscent, JacobianIsStructurallySparseAndExact) {
+// The Jacobian of the whole paper problem (defects through the full ascent
+// dynamics, path and terminal constraints) against central differences of the
+// constraints at a perturbed guess.
+TEST(OptAscent, JacobianMatchesCentralDifferences) {
   const ExponentialAtmosphere atm;
   const Case c = make_case(20);
   AscentProblem ap = build_ascent_problem(c.spec, atm, BumpCd{}, c.guess);
   Nlp nlp(ap.problem);
   const int n = nlp.num_variables(), m = nlp.num_constraints();
-  std::vector<double> lo(n), hi(n);
-  nlp.variable_bounds(lo.data(), hi.data());
-  std::size_t free_entries = 0;
-  for (int col : nlp.jacobian_cols())
-    if (lo[col] < hi[col]) ++free_entries;
-  EXPECT_EQ(free_entries, 12743u + 735u);
   std::vector<double> z(n);
   nlp.starting_point(z.data());
   for (int k = 0; k < n; ++k) z[k] *= 1.0 + 1e-3 * std::sin(1.0 + k);
   std::vector<double> jv(nlp.jacobian_rows().size());
   ASSERT_TRUE(nlp.jacobian(z.data(), jv.data()));
   std::vector<double> dense(static_cast<std::size_t>(n) * m, 0.0);
-  std::vector<char> kept(dense.size(), 0);
-  for (std::size_t k = 0; k < jv.size(); ++k) {
-    const std::size_t at = static_cast<std::size_t>(nlp.jacobian_rows()[k]) * n + nlp.jacobian_cols()[k];
-    dense[at] += jv[k];
-    kept[at] = 1;
-  }
+  for (std::size_t k = 0; k < jv.size(); ++k)
+    dense[static_cast<std::size_t>(nlp.jacobian_rows()[k]) * n + nlp.jacobian_cols()[k]] += jv[k];
   std::vector<double> gp(m), gm(m);
-  double worst_kept = 0.0, worst_dropped = 0.0;
+  double worst = 0.0;
   for (int col = 0; col < n; ++col) {
     const double e = 1e-7 * std::max(1.0, std::fabs(z[col]));
     std::vector<double> zp = z, zm = z;
@@ -97,14 +83,11 @@ TEST(OptAscent, JacobianIsStructurallySparseAndExact) {
     for (int r = 0; r < m; ++r) {
       const std::size_t at = static_cast<std::size_t>(r) * n + col;
       const double fd = (gp[r] - gm[r]) / (zp[col] - zm[col]);
-      if (kept[at]) worst_kept = std::max(worst_kept, std::fabs(dense[at] - fd) / (1.0 + std::fabs(fd)));
-      else worst_dropped = std::max(worst_dropped, std::fabs(fd));
+      worst = std::max(worst, std::fabs(dense[at] - fd) / (1.0 + std::fabs(fd)));
     }
   }
-  std::printf("sparse Jacobian vs central differences: kept entries %.2e (relative), dropped %.2e\n",
-              worst_kept, worst_dropped);
-  EXPECT_LT(worst_kept, 1e-5);
-  EXPECT_LT(worst_dropped, 1e-8);
+  std::printf("ascent Jacobian vs central differences: worst relative error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-5);
 }
 
 TEST(OptAscent, SolvesAndResimulationMatches) {

@@ -53,26 +53,6 @@ TEST(OptAutodiff, HyperHessianMatchesFiniteDifferencesOfDualGradient) {
   }
 }
 
-// Pattern records which inputs reach an output through arithmetic, not where the
-// derivative happens to vanish: x0·x2 at x2 = 0 still depends on x0, a J2-like
-// x·z term on an equatorial state still depends on z, a constant factor 0 keeps
-// the link, and an input that never enters stays out.
-TEST(OptAutodiff, PatternIsStructuralNotNumerical) {
-  using P = Pattern<4>;
-  const P x0 = P::variable(2.0, 0), x1 = P::variable(0.5, 1), x2 = P::variable(0.0, 2), x3 = P::variable(1.0, 3);
-  using std::sin;
-  using std::sqrt;
-  const P a = x0 * x2;  // ∂/∂x0 = x2 = 0 here
-  EXPECT_EQ(a.d.to_ulong(), 0b0101u);
-  const P b = 0.0 * x1 + sqrt(x0 * x0 + x2 * x2);
-  EXPECT_EQ(b.d.to_ulong(), 0b0111u);
-  const P c = sin(x3) / (1.0 + x3 * x3);
-  EXPECT_EQ(c.d.to_ulong(), 0b1000u);
-  EXPECT_DOUBLE_EQ(c.a, std::sin(1.0) / 2.0);  // values are carried too (branch choice)
-  const P d = atan2(x1, x0);
-  EXPECT_EQ(d.d.to_ulong(), 0b0011u);
-}
-
 TEST(OptNlp, JacobianAndHessianMatchFiniteDifferences) {
   Problem p = lt::make_problem(4);
   // A Lagrange term too, so that the cost Hessian and the phase time are exercised.

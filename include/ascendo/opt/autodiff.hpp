@@ -10,17 +10,11 @@
 ///                one forward sweep; a product costs O(N²/2) instead of the O(2N²) of
 ///                a Dual of Duals, which is why the optimiser carries its own type.
 ///
-///  - `Pattern<N>`: value and the set of the N inputs it depends on. Structural
-///                sparsity: an entry of a Jacobian is kept when some arithmetic path
-///                links the output to the input, whatever the derivative's value at
-///                the point (a J2 term ∝ z is kept on an equatorial orbit, z = 0).
-///
-/// All three expose the value as the member `a` (like ceres::Jet), so
+/// Both expose the value as the member `a` (like ceres::Jet), so
 /// `ascendo::value_of` unwraps them and every templated ascendo model accepts them.
 /// Elementary functions are found by argument-dependent lookup: write
 /// `using std::sin; sin(x)` in templated code. Comparisons look at values only.
 
-#include <bitset>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -112,29 +106,6 @@ struct Hyper {
   Hyper& operator/=(double b) { return *this *= (1.0 / b); }
 };
 
-template <int N>
-struct Pattern {
-  double a = 0.0;
-  std::bitset<N> d;
-
-  Pattern() = default;
-  Pattern(double x) : a(x) {}  // NOLINT: implicit, like Dual
-  static Pattern variable(double x, int k) {
-    Pattern p(x);
-    p.d.set(static_cast<std::size_t>(k));
-    return p;
-  }
-  Pattern& operator+=(const Pattern& b) { a += b.a; d |= b.d; return *this; }
-  Pattern& operator-=(const Pattern& b) { a -= b.a; d |= b.d; return *this; }
-  Pattern& operator*=(const Pattern& b) { a *= b.a; d |= b.d; return *this; }
-  Pattern& operator/=(const Pattern& b) { a /= b.a; d |= b.d; return *this; }
-  // A constant factor keeps the dependencies (even 0: structure, not values).
-  Pattern& operator+=(double b) { a += b; return *this; }
-  Pattern& operator-=(double b) { a -= b; return *this; }
-  Pattern& operator*=(double b) { a *= b; return *this; }
-  Pattern& operator/=(double b) { a /= b; return *this; }
-};
-
 // ---- chain rules -------------------------------------------------------------
 
 /// f(x) from f(a), f'(a) (and f''(a) for Hyper).
@@ -151,24 +122,11 @@ Hyper<N> chain(const Hyper<N>& x, double f, double df, double d2f) {
   Hyper<N>::add_outer(r.h, d2f, x.g);
   return r;
 }
-template <int N>
-Pattern<N> chain(const Pattern<N>& x, double f, double, double) {
-  Pattern<N> r(f);
-  r.d = x.d;
-  return r;
-}
 /// f(x, y) from its value, first and second partial derivatives.
 template <int N>
 Dual<N> chain2(const Dual<N>& x, const Dual<N>& y, double f, double fx, double fy, double,
                double, double) {
   return Dual<N>(f, fx * x.v + fy * y.v);
-}
-template <int N>
-Pattern<N> chain2(const Pattern<N>& x, const Pattern<N>& y, double f, double, double, double,
-                  double, double) {
-  Pattern<N> r(f);
-  r.d = x.d | y.d;
-  return r;
 }
 template <int N>
 Hyper<N> chain2(const Hyper<N>& x, const Hyper<N>& y, double f, double fx, double fy,
@@ -189,7 +147,7 @@ Hyper<N>& Hyper<N>::operator/=(const Hyper<N>& b) {
   return *this *= chain(b, ib, -ib * ib, 2.0 * ib * ib * ib);
 }
 
-// ---- arithmetic (every AD type) ---------------------------------------------------
+// ---- arithmetic (both types) ---------------------------------------------------
 
 #define ASCENDO_OPT_AD_ARITHMETIC(AD)                                                   \
   template <int N> AD<N> operator+(const AD<N>& x) { return x; }                        \
@@ -303,31 +261,28 @@ Hyper<N>& Hyper<N>::operator/=(const Hyper<N>& b) {
 
 ASCENDO_OPT_AD_ARITHMETIC(Dual)
 ASCENDO_OPT_AD_ARITHMETIC(Hyper)
-ASCENDO_OPT_AD_ARITHMETIC(Pattern)
 #undef ASCENDO_OPT_AD_ARITHMETIC
 
 }  // namespace ascendo::opt
 
 namespace Eigen {
-namespace internal_ascendo {
-/// NumTraits shared by the optimiser's AD scalars; ADD and MUL are Eigen's cost hints.
-template <class AD, int ADD, int MUL>
-struct AdNumTraits : NumTraits<double> {
-  using Real = AD;
-  using NonInteger = AD;
-  using Nested = AD;
-  using Literal = AD;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1,
-         ReadCost = 1, AddCost = ADD, MulCost = MUL };
-};
-}  // namespace internal_ascendo
 /// Lets Eigen matrices hold the optimiser's AD scalars (norms, dot products, ...).
 template <int N>
-struct NumTraits<ascendo::opt::Dual<N>>
-    : internal_ascendo::AdNumTraits<ascendo::opt::Dual<N>, 1 + N, 1 + 2 * N> {};
+struct NumTraits<ascendo::opt::Dual<N>> : NumTraits<double> {
+  using Real = ascendo::opt::Dual<N>;
+  using NonInteger = ascendo::opt::Dual<N>;
+  using Nested = ascendo::opt::Dual<N>;
+  using Literal = ascendo::opt::Dual<N>;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1,
+         ReadCost = 1, AddCost = 1 + N, MulCost = 1 + 2 * N };
+};
 template <int N>
-struct NumTraits<ascendo::opt::Hyper<N>>
-    : internal_ascendo::AdNumTraits<ascendo::opt::Hyper<N>, 1 + N + N * (N + 1) / 2, 1 + N * (N + 1) * 2> {};
-template <int N>
-struct NumTraits<ascendo::opt::Pattern<N>> : internal_ascendo::AdNumTraits<ascendo::opt::Pattern<N>, 2, 2> {};
+struct NumTraits<ascendo::opt::Hyper<N>> : NumTraits<double> {
+  using Real = ascendo::opt::Hyper<N>;
+  using NonInteger = ascendo::opt::Hyper<N>;
+  using Nested = ascendo::opt::Hyper<N>;
+  using Literal = ascendo::opt::Hyper<N>;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1,
+         ReadCost = 1, AddCost = 1 + N + N * (N + 1) / 2, MulCost = 1 + N * (N + 1) * 2 };
+};
 }  // namespace Eigen

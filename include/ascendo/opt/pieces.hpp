@@ -18,21 +18,12 @@
 ///    `hessian` writes Σ_r λ_r ∇² g_r (λ in SI, one per local row) in that order.
 ///  - Evaluation returns false when it cannot produce finite numbers; it never
 ///    throws through the solver.
-///  - `prepare(z)` is called once with the initial guess before any structure is
-///    asked for. The templated pieces use it to find their structural Jacobian
-///    sparsity: the functor is evaluated with `Pattern` at every site, and an entry
-///    is kept where any arithmetic path links the output to the input at any site
-///    (the union over the sites covers functors whose value-selected branches
-///    differ in dependencies). Without `prepare` the blocks are dense. An
-///    evaluation that later finds a non-zero derivative outside the pattern
-///    returns false rather than give Ipopt a wrong Jacobian.
 ///
 /// The templated pieces (`SiteConstraint`, `SiteCost`) differentiate a user functor
 /// `template<class T> void operator()(const T* in, const Site& s, T* out) const`
 /// with `Dual` (Jacobian) and `Hyper` (Hessian); no derivative is written by hand.
 
 #include <array>
-#include <bitset>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -69,8 +60,6 @@ class ConstraintSet {
   virtual void scales(double* s) const {
     for (int k = 0; k < size(); ++k) s[k] = 1.0;
   }
-  /// Called once with the initial guess (SI) before the structure is queried.
-  virtual void prepare(const double* /*z*/) const {}
   virtual void jacobian_structure(std::vector<Entry>& entries) const = 0;
   virtual void hessian_structure(std::vector<Entry>& entries) const = 0;
   virtual bool evaluate(const double* z, double* g) const = 0;
@@ -145,21 +134,10 @@ class SiteConstraint final : public ConstraintSet {
     for (std::size_t s = 0; s < sites_.size(); ++s)
       for (int o = 0; o < NOUT; ++o) sc[s * NOUT + o] = scale_[o];
   }
-  void prepare(const double* z) const override {
-    using P = Pattern<NIN>;
-    for (auto& row : pattern_) row.reset();
-    for (const auto& site : sites_) {
-      P in[NIN], out[NOUT];
-      for (int i = 0; i < NIN; ++i) in[i] = P::variable(z[site.input[i]], i);
-      f_(in, site, out);
-      for (int o = 0; o < NOUT; ++o) pattern_[o] |= out[o].d;
-    }
-  }
   void jacobian_structure(std::vector<Entry>& e) const override {
     for (std::size_t s = 0; s < sites_.size(); ++s)
       for (int o = 0; o < NOUT; ++o)
-        for (int i = 0; i < NIN; ++i)
-          if (pattern_[o][i]) e.emplace_back(static_cast<int>(s) * NOUT + o, sites_[s].input[i]);
+        for (int i = 0; i < NIN; ++i) e.emplace_back(static_cast<int>(s) * NOUT + o, sites_[s].input[i]);
   }
   void hessian_structure(std::vector<Entry>& e) const override {
     for (const auto& s : sites_) detail::lower_triangle<NIN>(s.input, e);
@@ -180,10 +158,7 @@ class SiteConstraint final : public ConstraintSet {
       for (int i = 0; i < NIN; ++i) in[i] = D::variable(z[site.input[i]], i);
       f_(in, site, out);
       for (int o = 0; o < NOUT; ++o)
-        for (int i = 0; i < NIN; ++i) {
-          if (pattern_[o][i]) *v++ = out[o].v(i);
-          else if (out[o].v(i) != 0.0) return false;  // outside the structure (see file comment)
-        }
+        for (int i = 0; i < NIN; ++i) *v++ = out[o].v(i);
     }
     return detail::all_finite(values, static_cast<int>(v - values));
   }
@@ -214,12 +189,6 @@ class SiteConstraint final : public ConstraintSet {
   F f_;
   std::vector<Site<NIN>> sites_;
   std::array<double, NOUT> lower_, upper_, scale_;
-  mutable std::array<std::bitset<NIN>, NOUT> pattern_ = all_inputs();  // Jacobian sparsity per row
-  static std::array<std::bitset<NIN>, NOUT> all_inputs() {
-    std::array<std::bitset<NIN>, NOUT> a;
-    for (auto& r : a) r.set();
-    return a;
-  }
 };
 
 /// Σ over sites of a scalar functor `template<class T> T operator()(const T* in,

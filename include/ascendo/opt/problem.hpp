@@ -136,17 +136,6 @@ class HermiteSimpsonDefects final : public ConstraintSet {
       for (int i = 0; i < NX; ++i) s[2 * NX * k + i] = s[2 * NX * k + NX + i] = xs_[i];
   }
 
-  /// The structural sparsity of the dynamics over every point of the guess (see
-  /// pieces.hpp): which of (t, x, u, p) each rate depends on.
-  void prepare(const double* z) const override {
-    for (auto& row : pattern_) row.reset();
-    for (int j = 0; j < L_.points(); ++j) {
-      Pattern<NA> fa[NX];
-      rates_at(z, j, fa);
-      for (int i = 0; i < NX; ++i) pattern_[i] |= fa[i].d;
-    }
-  }
-
   void jacobian_structure(std::vector<Entry>& e) const override {
     for (int k = 0; k < L_.segments; ++k) {
       const int rh = 2 * NX * k, rs = rh + NX;
@@ -196,15 +185,16 @@ class HermiteSimpsonDefects final : public ConstraintSet {
   }
 
   bool jacobian(const double* z, double* values) const override {
+    using Dl = Dual<NA>;
     for (int j = 0; j < L_.points(); ++j) {
-      Dual<NA> fa[NX];
-      rates_at(z, j, fa);
+      double t, y[NY];
+      gather(z, j, t, y);
+      Dl ta = Dl::variable(t, 0), ya[NY], fa[NX];
+      for (int a = 0; a < NY; ++a) ya[a] = Dl::variable(y[a], 1 + a);
+      dyn_(ta, ya, ya + NX, ya + NX + NU, fa);
       for (int i = 0; i < NX; ++i) {
         f_[NX * j + i] = fa[i].a;
-        for (int a = 0; a < NA; ++a) {
-          jf_[(NX * j + i) * NA + a] = fa[i].v(a);
-          if (!pattern_[i][a] && fa[i].v(a) != 0.0) return false;  // outside the structure
-        }
+        for (int a = 0; a < NA; ++a) jf_[(NX * j + i) * NA + a] = fa[i].v(a);
       }
     }
     const double D = z[L_.duration];
@@ -252,8 +242,11 @@ class HermiteSimpsonDefects final : public ConstraintSet {
       } else {
         add(2 * NX * (j / 2) + NX, -4.0 / (6.0 * n));
       }
-      Hy fa[NX];
-      rates_at(z, j, fa);
+      double t, y[NY];
+      gather(z, j, t, y);
+      Hy ta = Hy::variable(t, 0), ya[NY], fa[NX];
+      for (int a = 0; a < NY; ++a) ya[a] = Hy::variable(y[a], 1 + a);
+      dyn_(ta, ya, ya + NX, ya + NX + NU, fa);
       // phi = w · f over (t, y); psi = D phi(t0 + tau D, y) over (t0, D, y).
       Hy phi(0.0);
       for (int i = 0; i < NX; ++i) phi += w[i] * fa[i];
@@ -281,36 +274,20 @@ class HermiteSimpsonDefects final : public ConstraintSet {
     for (int a = 0; a < NP; ++a) in[2 + NX + NU + a] = L_.params[a];
     return in;
   }
-  // F_j = D f(t0 + tau_j D, y_j): row i depends on t0 where f_i depends on t, on
-  // D always (through the factor D), and on the y_a that f_i depends on.
   void point_block(int row0, int j, std::vector<Entry>& e) const {
     const auto in = local_inputs(j);
-    for (int i = 0; i < NX; ++i) {
-      if (pattern_[i][0]) e.emplace_back(row0 + i, in[0]);
-      e.emplace_back(row0 + i, in[1]);
-      for (int a = 0; a < NY; ++a)
-        if (pattern_[i][1 + a]) e.emplace_back(row0 + i, in[2 + a]);
-    }
+    for (int i = 0; i < NX; ++i)
+      for (int a = 0; a < NL; ++a) e.emplace_back(row0 + i, in[a]);
   }
   /// c × ∂F_j/∂(t0, D, y) for each state row, in point_block order.
   void point_values(int j, double c, double D, double*& v) const {
     const double tau = L_.tau(j);
     for (int i = 0; i < NX; ++i) {
       const double* d = &jf_[(NX * j + i) * NA];
-      if (pattern_[i][0]) *v++ = c * D * d[0];
+      *v++ = c * D * d[0];
       *v++ = c * (f_[NX * j + i] + tau * D * d[0]);
-      for (int a = 0; a < NY; ++a)
-        if (pattern_[i][1 + a]) *v++ = c * D * d[1 + a];
+      for (int a = 0; a < NY; ++a) *v++ = c * D * d[1 + a];
     }
-  }
-  /// The rates at point j with the AD scalar S over the inputs (t, y).
-  template <class S>
-  void rates_at(const double* z, int j, S* fa) const {
-    double t, y[NY];
-    gather(z, j, t, y);
-    S ta = S::variable(t, 0), ya[NY];
-    for (int a = 0; a < NY; ++a) ya[a] = S::variable(y[a], 1 + a);
-    dyn_(ta, ya, ya + NX, ya + NX + NU, fa);
   }
   void gather(const double* z, int j, double& t, double* y) const {
     t = z[L_.start_time] + L_.tau(j) * z[L_.duration];
@@ -324,12 +301,6 @@ class HermiteSimpsonDefects final : public ConstraintSet {
   std::vector<double> xs_;
   mutable std::vector<double> f_;   // f at each point (work buffer, sized once)
   mutable std::vector<double> jf_;  // ∂f/∂(t, y) at each point
-  // Which of (t, y) each rate depends on (prepare(); dense until then).
-  mutable std::array<std::bitset<NA>, NX> pattern_ = [] {
-    std::array<std::bitset<NA>, NX> a;
-    for (auto& r : a) r.set();
-    return a;
-  }();
 };
 
 /// Adapts a point functor g(t, x, u, p) -> K outputs to a site function over
