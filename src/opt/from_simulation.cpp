@@ -65,15 +65,10 @@ AscentSetup ascent_setup_from_simulation(const Mission& mission, const SimOption
   s.burn_stage.clear();
   for (std::size_t j = 0; j < phases.size(); ++j) {
     const BurnPhase& bp = phases[j];
-    double drop = 0.0;
-    for (int g : bp.burns_out) {
-      const BoosterGroup& b = veh.boosters[static_cast<std::size_t>(g)];
-      drop += b.count * b.structure_kg;
-    }
+    double drop = veh.dropped_after_kg(phases, j);
     // The last stage's structure is never dropped, but the spec carries it (as
     // AscentStage::structure_kg of the last burn, like a serial rocket's).
-    if (j + 1 == phases.size() || phases[j + 1].stage != bp.stage)
-      drop += veh.stages[static_cast<std::size_t>(bp.stage - 1)].structure_kg;
+    if (j + 1 == phases.size()) drop += veh.stages.back().structure_kg;
     s.stages.push_back({bp.mdot_kgps * bp.duration_s(), drop, bp.duration_s(), bp.exhaust_velocity_mps()});
     s.burn_stage.push_back(bp.stage);
   }

@@ -553,6 +553,14 @@ class CallbackGuard {
   std::exception_ptr error_;
 };
 
+// Running totals over segments: the backends' counters restart with every ReInit.
+IntegratorStats plus(IntegratorStats a, const IntegratorStats& b) {
+  a.steps += b.steps;
+  a.rhs_evaluations += b.rhs_evaluations;
+  a.root_evaluations += b.root_evaluations;
+  return a;
+}
+
 // ---- CVODE -------------------------------------------------------------------
 class CvodeIntegrator final : public OdeIntegrator, private CallbackGuard {
  public:
@@ -617,16 +625,7 @@ class CvodeIntegrator final : public OdeIntegrator, private CallbackGuard {
   }
 
   IntegratorStats stats() const override {
-    IntegratorStats s = acc_;
-    if (mem_) {
-      long v = 0;
-      CVodeGetNumSteps(mem_, &v);
-      s.steps += v;
-      CVodeGetNumRhsEvals(mem_, &v);
-      s.rhs_evaluations += v;
-      CVodeGetNumGEvals(mem_, &v);
-      s.root_evaluations += v;
-    }
+    IntegratorStats s = mem_ ? plus(acc_, counters()) : acc_;
     s.segments = segments_;
     return s;
   }
@@ -644,16 +643,15 @@ class CvodeIntegrator final : public OdeIntegrator, private CallbackGuard {
     auto* self = static_cast<CvodeIntegrator*>(user);
     return self->eval_roots(*self->sys_, t, y, gout);
   }
-  // Counters restart with CVodeReInit; keep the running totals.
-  void accumulate() {
-    long v = 0;
-    CVodeGetNumSteps(mem_, &v);
-    acc_.steps += v;
-    CVodeGetNumRhsEvals(mem_, &v);
-    acc_.rhs_evaluations += v;
-    CVodeGetNumGEvals(mem_, &v);
-    acc_.root_evaluations += v;
+  // CVODE's counters of the current segment.
+  IntegratorStats counters() const {
+    IntegratorStats c;
+    CVodeGetNumSteps(mem_, &c.steps);
+    CVodeGetNumRhsEvals(mem_, &c.rhs_evaluations);
+    CVodeGetNumGEvals(mem_, &c.root_evaluations);
+    return c;
   }
+  void accumulate() { acc_ = plus(acc_, counters()); }
   void free_mem() {
     if (mem_) CVodeFree(&mem_);
   }
@@ -737,16 +735,7 @@ class IdaIntegrator final : public OdeIntegrator, private CallbackGuard {
   }
 
   IntegratorStats stats() const override {
-    IntegratorStats s = acc_;
-    if (mem_) {
-      long v = 0;
-      IDAGetNumSteps(mem_, &v);
-      s.steps += v;
-      IDAGetNumResEvals(mem_, &v);
-      s.rhs_evaluations += v;
-      IDAGetNumGEvals(mem_, &v);
-      s.root_evaluations += v;
-    }
+    IntegratorStats s = mem_ ? plus(acc_, counters()) : acc_;
     s.segments = segments_;
     return s;
   }
@@ -766,15 +755,15 @@ class IdaIntegrator final : public OdeIntegrator, private CallbackGuard {
     auto* self = static_cast<IdaIntegrator*>(user);
     return self->eval_roots(*self->sys_, t, y, gout);
   }
-  void accumulate() {
-    long v = 0;
-    IDAGetNumSteps(mem_, &v);
-    acc_.steps += v;
-    IDAGetNumResEvals(mem_, &v);
-    acc_.rhs_evaluations += v;
-    IDAGetNumGEvals(mem_, &v);
-    acc_.root_evaluations += v;
+  // IDA's counters of the current segment.
+  IntegratorStats counters() const {
+    IntegratorStats c;
+    IDAGetNumSteps(mem_, &c.steps);
+    IDAGetNumResEvals(mem_, &c.rhs_evaluations);
+    IDAGetNumGEvals(mem_, &c.root_evaluations);
+    return c;
   }
+  void accumulate() { acc_ = plus(acc_, counters()); }
 
   SimOptions opt_;
   Context ctx_;

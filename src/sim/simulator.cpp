@@ -376,7 +376,7 @@ class Runner {
           add_event(EventKind::kSeparation, 0, sn, t, x, g + 1);
           Vec7<double> xb = x;
           xb(cart::kMass) = b.structure_kg;
-          x(cart::kMass) -= b.count * b.structure_kg;
+          x(cart::kMass) -= b.dropped_kg();
           pending_.push_back({sn, g + 1, t, xb});
         }
       }
@@ -467,16 +467,9 @@ void validate_mission(const Mission& m) {
     throw InputError(f, "staging.separation_offset_s",
                      "must be finite and greater than minus the shortest burn time (" + num(shortest) + " s), got " + num(off));
   }
-  for (std::size_t g = 0; g < m.vehicle.boosters.size(); ++g) {
-    const BoosterGroup& b = m.vehicle.boosters[g];
-    const double end = m.vehicle.thrust_end_s(static_cast<std::size_t>(b.stage - 1), off);
-    if (b.burnout_s() > end + Vehicle::kMergeS)
-      throw InputError(f, "vehicle.boosters[" + std::to_string(g) + "].burn_time_s",
-                       "the group burns out " + num(b.burnout_s()) + " s after stage " + std::to_string(b.stage) +
-                           " ignites, after that stage stops thrusting (" + num(end) +
-                           " s with staging.separation_offset_s)");
-  }
-  m.vehicle.validate_timeline(f, off);
+  // The booster timeline against the thrust ends this offset gives (validate()
+  // checked it with offset 0).
+  if (off != 0.0) m.vehicle.validate_timeline(f, off);
   const auto& coast = m.staging.coast_before_s;
   if (!coast.empty() && coast.size() != m.vehicle.stages.size())
     throw InputError(f, "staging.coast_before_s", "needs one value per stage, got " + std::to_string(coast.size()));

@@ -58,6 +58,7 @@ struct BoosterGroup {
   double mdot_kgps() const { return count * propellant_kg / burn_time_s; }  ///< whole group
   double thrust_N() const { return exhaust_velocity_mps * mdot_kgps(); }    ///< whole group
   double mass_kg() const { return count * (propellant_kg + structure_kg); } ///< whole group
+  double dropped_kg() const { return count * structure_kg; }                ///< whole group, at burnout
   double burnout_s() const { return ignition_delay_s + burn_time_s; }       ///< after the core's ignition
 };
 
@@ -144,6 +145,18 @@ struct Vehicle {
     return out;
   }
 
+  /// Mass the vehicle drops at the end of phase j of `phases` (its burn_phases()):
+  /// the booster groups burning out there, and the core stage's structure after
+  /// the stage's last phase (none after the last stage: that stays with the payload).
+  double dropped_after_kg(const std::vector<BurnPhase>& phases, std::size_t j) const {
+    const BurnPhase& p = phases.at(j);
+    double m = 0.0;
+    for (int g : p.burns_out) m += boosters[static_cast<std::size_t>(g)].dropped_kg();
+    if (j + 1 < phases.size() && phases[j + 1].stage != p.stage)
+      m += stages[static_cast<std::size_t>(p.stage - 1)].structure_kg;
+    return m;
+  }
+
   /// Ideal (vacuum, gravity-free) velocity increment of the whole vehicle, phase by
   /// phase (Tsiolkovsky with the phase's thrust/ṁ), dropping burnt-out boosters and
   /// spent stages.
@@ -155,10 +168,7 @@ struct Vehicle {
       const BurnPhase& p = phases[i];
       const double dm = p.mdot_kgps * p.duration_s();
       dv += p.exhaust_velocity_mps() * std::log(m / (m - dm));
-      m -= dm;
-      for (int g : p.burns_out) m -= boosters[static_cast<std::size_t>(g)].count * boosters[static_cast<std::size_t>(g)].structure_kg;
-      if (i + 1 < phases.size() && phases[i + 1].stage != p.stage)
-        m -= stages[static_cast<std::size_t>(p.stage - 1)].structure_kg;
+      m -= dm + dropped_after_kg(phases, i);
     }
     return dv;
   }
@@ -195,11 +205,6 @@ struct Vehicle {
       if (!(std::isfinite(b.ignition_delay_s) && b.ignition_delay_s >= 0.0))
         throw InputError(file, p + "ignition_delay_s", "must be finite and not negative, got " + fmt(b.ignition_delay_s));
       const double bt = stages[static_cast<std::size_t>(b.stage - 1)].burn_time_s;
-      if (b.burnout_s() > bt + kMergeS)
-        throw InputError(file, p + "burn_time_s",
-                         "the group burns out at " + fmt(b.burnout_s()) + " s after stage " + std::to_string(b.stage) +
-                             " ignites, after that stage's burnout (" + fmt(bt) +
-                             " s): boosters are dropped before or with their core stage");
       if (b.stage == static_cast<int>(stages.size()) && b.burnout_s() > bt - kMinGapS)
         throw InputError(file, p + "burn_time_s",
                          "a group on the last stage must burn out before it does (at " + fmt(b.burnout_s()) +
@@ -228,10 +233,22 @@ struct Vehicle {
   /// kMergeS the order of the events would be ambiguous).
   static constexpr double kMinGapS = 1e-3;
 
-  /// Throws InputError when two events of a stage's booster timeline (its ignition,
-  /// the end of its thrust with `separation_offset_s`, every group's ignition and
-  /// burnout) are neither the same instant (within kMergeS) nor kMinGapS apart.
+  /// Throws InputError when a booster group burns out after its core stage stops
+  /// thrusting (thrust_end_s with `separation_offset_s`), or when two events of a
+  /// stage's booster timeline (its ignition, its end of thrust, every group's
+  /// ignition and burnout) are neither the same instant (within kMergeS) nor
+  /// kMinGapS apart. validate() checks it with offset 0; the simulator again with
+  /// its staging plan's offset.
   void validate_timeline(const std::string& file, double separation_offset_s) const {
+    for (std::size_t g = 0; g < boosters.size(); ++g) {
+      const BoosterGroup& b = boosters[g];
+      const double end = thrust_end_s(static_cast<std::size_t>(b.stage - 1), separation_offset_s);
+      if (b.burnout_s() > end + kMergeS)
+        throw InputError(file, "vehicle.boosters[" + std::to_string(g) + "].burn_time_s",
+                         "the group burns out at " + fmt(b.burnout_s()) + " s after stage " +
+                             std::to_string(b.stage) + " ignites, after that stage stops thrusting (" + fmt(end) +
+                             " s): boosters are dropped before or with their core stage");
+    }
     for (std::size_t k = 0; k < stages.size(); ++k) {
       std::vector<std::pair<double, std::string>> ev{{0.0, "ignition of stage " + std::to_string(k + 1)},
                                                      {thrust_end_s(k, separation_offset_s), "its end of thrust"}};
