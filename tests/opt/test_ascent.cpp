@@ -54,18 +54,31 @@ TEST(OptAscent, GuessIsAGravityTurnNearTheTarget) {
   EXPECT_NEAR(last.state.back()(6), 200.0 + 117.85, 1e-6);
 }
 
+/// The paper problem on the fixture's models and the guess perturbed by up to 0.1 %
+/// per variable (canonical units), so that no derivative sits at a special point.
+struct PerturbedProblem {
+  AscentProblem ap;
+  explicit PerturbedProblem(int segments) {
+    const ExponentialAtmosphere atm;
+    const Case c = make_case(segments);
+    ap = build_ascent_problem(c.spec, atm, BumpCd{}, c.guess);
+  }
+  std::vector<double> point(const Nlp& nlp) const {
+    std::vector<double> z(nlp.num_variables());
+    nlp.starting_point(z.data());
+    for (std::size_t k = 0; k < z.size(); ++k) z[k] *= 1.0 + 1e-3 * std::sin(1.0 + k);
+    return z;
+  }
+};
+
 // The Jacobian of the whole paper problem (defects through the full ascent
 // dynamics, path and terminal constraints) against central differences of the
 // constraints at a perturbed guess.
 TEST(OptAscent, JacobianMatchesCentralDifferences) {
-  const ExponentialAtmosphere atm;
-  const Case c = make_case(20);
-  AscentProblem ap = build_ascent_problem(c.spec, atm, BumpCd{}, c.guess);
-  Nlp nlp(ap.problem);
+  const PerturbedProblem pp(20);
+  Nlp nlp(pp.ap.problem);
   const int n = nlp.num_variables(), m = nlp.num_constraints();
-  std::vector<double> z(n);
-  nlp.starting_point(z.data());
-  for (int k = 0; k < n; ++k) z[k] *= 1.0 + 1e-3 * std::sin(1.0 + k);
+  std::vector<double> z = pp.point(nlp);
   std::vector<double> jv(nlp.jacobian_rows().size());
   ASSERT_TRUE(nlp.jacobian(z.data(), jv.data()));
   std::vector<double> dense(static_cast<std::size_t>(n) * m, 0.0);
@@ -87,6 +100,57 @@ TEST(OptAscent, JacobianMatchesCentralDifferences) {
     }
   }
   std::printf("ascent Jacobian vs central differences: worst relative error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-5);
+}
+
+// The exact Hessian of the Lagrangian of the whole paper problem (forward-over-
+// reverse through the ascent dynamics, the path constraints, the steering cost and
+// the terminal constraints) against central differences of its gradient
+// σ∇f + Jᵀλ, at a perturbed guess with multipliers of both signs.
+TEST(OptAscent, LagrangianHessianMatchesCentralDifferences) {
+  const PerturbedProblem pp(6);
+  Nlp nlp(pp.ap.problem);
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  std::vector<double> z = pp.point(nlp), lambda(m);
+  for (int r = 0; r < m; ++r) lambda[r] = std::cos(0.7 * r + 0.2);
+  const double sigma = 0.9;
+  const std::size_t nnz_j = nlp.jacobian_rows().size();
+  const auto lagrangian_gradient = [&](const std::vector<double>& zz) {
+    std::vector<double> g(n), jj(nnz_j);
+    EXPECT_TRUE(nlp.gradient(zz.data(), g.data()));
+    EXPECT_TRUE(nlp.jacobian(zz.data(), jj.data()));
+    for (double& v : g) v *= sigma;
+    for (std::size_t k = 0; k < nnz_j; ++k) g[nlp.jacobian_cols()[k]] += lambda[nlp.jacobian_rows()[k]] * jj[k];
+    return g;
+  };
+  std::vector<double> hv(nlp.hessian_rows().size());
+  ASSERT_TRUE(nlp.hessian(z.data(), sigma, lambda.data(), hv.data()));
+  std::vector<double> H(static_cast<std::size_t>(n) * n, 0.0);
+  for (std::size_t k = 0; k < hv.size(); ++k) {
+    const int r = nlp.hessian_rows()[k], col = nlp.hessian_cols()[k];
+    ASSERT_GE(r, col);
+    H[static_cast<std::size_t>(r) * n + col] += hv[k];
+    if (r != col) H[static_cast<std::size_t>(col) * n + r] += hv[k];
+  }
+  double worst = 0.0, largest = 0.0;
+  for (int col = 0; col < n; ++col) {
+    // Central differences lose O(e²) (measured: 1.5e-2, 1.5e-4, 1.5e-6 at
+    // e = 1e-5, 1e-6, 1e-7, the exact Hessian fixed), so e = 1e-7.
+    const double e = 1e-7 * std::max(1.0, std::fabs(z[col]));
+    std::vector<double> zp = z, zm = z;
+    zp[col] += e;
+    zm[col] -= e;
+    const auto a = lagrangian_gradient(zp), b = lagrangian_gradient(zm);
+    for (int r = 0; r < n; ++r) {
+      const double fd = (a[r] - b[r]) / (zp[col] - zm[col]);
+      const double h = H[static_cast<std::size_t>(r) * n + col];
+      worst = std::max(worst, std::fabs(h - fd) / (1.0 + std::fabs(fd)));
+      largest = std::max(largest, std::fabs(h));
+    }
+  }
+  std::printf("ascent Lagrangian Hessian vs central differences: worst relative error %.2e "
+              "(largest entry %.2e)\n", worst, largest);
+  EXPECT_GT(largest, 1.0);
   EXPECT_LT(worst, 1e-5);
 }
 

@@ -53,6 +53,68 @@ TEST(OptAutodiff, HyperHessianMatchesFiniteDifferencesOfDualGradient) {
   }
 }
 
+// Three outputs sharing subexpressions, an output that is an input, a constant
+// output, x·x and x/x (one parent reached twice), constants on either side.
+template <class T>
+void three_outputs(const T* x, T* out) {
+  using std::cos;
+  using std::tanh;
+  const T s = x[0] * x[0] - x[1] / x[1] + 2.0 / (1.0 + x[2] * x[1]);
+  out[0] = test_function(x) * s;
+  out[1] = x[1];
+  out[2] = T(4.0);
+  out[3] = cos(s) * tanh(x[2]) - 3.0 * x[0] + abs(x[2] - 1.0);
+}
+
+TEST(OptAutodiff, TapedWeightedHessianMatchesHyperAndFiniteDifferences) {
+  const double x0[3] = {1.3, 0.7, -0.4};
+  const double w[4] = {0.8, -2.0, 5.0, -1.7};
+  double grad[3], hess[6];
+  weighted_hessian<3, 4>(
+      x0, w, [](const Taped<3>* x, Taped<3>* out) { three_outputs(x, out); }, grad, hess);
+  // Independent formulation: Hyper's forward second-order sweep.
+  Hyper<3> xh[3], oh[4];
+  for (int i = 0; i < 3; ++i) xh[i] = Hyper<3>::variable(x0[i], i);
+  three_outputs(xh, oh);
+  Hyper<3> phi(0.0);
+  for (int i = 0; i < 4; ++i) phi += w[i] * oh[i];
+  int k = 0;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(grad[i], phi.g(i), 1e-13 * (1.0 + std::fabs(phi.g(i)))) << i;
+    for (int j = 0; j <= i; ++j, ++k)
+      EXPECT_NEAR(hess[k], phi.hessian(i, j), 1e-12 * (1.0 + std::fabs(phi.hessian(i, j))))
+          << i << "," << j;
+  }
+  // Finite differences of the Dual gradient of φ.
+  const auto dual_grad = [&](const double* x) {
+    Dual<3> xd[3], od[4];
+    for (int i = 0; i < 3; ++i) xd[i] = Dual<3>::variable(x[i], i);
+    three_outputs(xd, od);
+    Dual<3> p(0.0);
+    for (int i = 0; i < 4; ++i) p += w[i] * od[i];
+    return p.v;
+  };
+  for (int j = 0; j < 3; ++j) {
+    const double e = 1e-6;
+    double a[3] = {x0[0], x0[1], x0[2]}, b[3] = {x0[0], x0[1], x0[2]};
+    a[j] += e;
+    b[j] -= e;
+    const Eigen::Vector3d fd = (dual_grad(a) - dual_grad(b)) / (2 * e);
+    for (int i = j; i < 3; ++i)
+      EXPECT_NEAR(hess[i * (i + 1) / 2 + j], fd(i), 1e-7 * (1.0 + std::fabs(fd(i)))) << i << "," << j;
+  }
+  // The tape is reused: a second recording at another point gives that point's answer.
+  const double x1[3] = {0.9, 1.1, 0.3};
+  weighted_hessian<3, 4>(
+      x1, w, [](const Taped<3>* x, Taped<3>* out) { three_outputs(x, out); }, grad, hess);
+  for (int i = 0; i < 3; ++i) xh[i] = Hyper<3>::variable(x1[i], i);
+  three_outputs(xh, oh);
+  phi = Hyper<3>(0.0);
+  for (int i = 0; i < 4; ++i) phi += w[i] * oh[i];
+  EXPECT_NEAR(hess[5], phi.hessian(2, 2), 1e-12 * (1.0 + std::fabs(phi.hessian(2, 2))));
+  EXPECT_NEAR(grad[0], phi.g(0), 1e-13 * (1.0 + std::fabs(phi.g(0))));
+}
+
 TEST(OptNlp, JacobianAndHessianMatchFiniteDifferences) {
   Problem p = lt::make_problem(4);
   // A Lagrange term too, so that the cost Hessian and the phase time are exercised.

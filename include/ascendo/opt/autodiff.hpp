@@ -8,7 +8,15 @@
 ///  - `Hyper<N>`: value, gradient and Hessian (lower triangle, packed row by row:
 ///                entry (i, j), j <= i, at i(i+1)/2 + j). Exact second derivatives in
 ///                one forward sweep; a product costs O(N²/2) instead of the O(2N²) of
-///                a Dual of Duals, which is why the optimiser carries its own type.
+///                a Dual of Duals.
+///  - `Taped<N>`: forward-over-reverse second derivatives. Each operation records
+///                on a per-thread tape its first and second local partials and its
+///                gradient (forward mode); one second-order adjoint sweep seeded with
+///                weights w then yields the gradient and the Hessian of Σ w_i f_i
+///                (`weighted_hessian`). A product costs O(N) forward and O(N)
+///                backward instead of Hyper's O(N²), which makes it the faster choice
+///                for the optimiser's Lagrangian Hessian (N about ten, few weighted
+///                outputs).
 ///
 /// Both expose the value as the member `a` (like ceres::Jet), so
 /// `ascendo::value_of` unwraps them and every templated ascendo model accepts them.
@@ -16,6 +24,7 @@
 /// `using std::sin; sin(x)` in templated code. Comparisons look at values only.
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -147,6 +156,161 @@ Hyper<N>& Hyper<N>::operator/=(const Hyper<N>& b) {
   return *this *= chain(b, ib, -ib * ib, 2.0 * ib * ib * ib);
 }
 
+// ---- forward-over-reverse ------------------------------------------------------
+
+/// The record of one evaluation with `Taped<N>` scalars. Node c = f(x, y) keeps its
+/// parents x, y (-1: none), the first partials f_x, f_y and the second partials
+/// f_xx, f_xy, f_yy, and the tape keeps every node's gradient with respect to the N
+/// inputs (forward mode). Nodes are numbered in creation order, so a parent always
+/// precedes its children. One tape per thread and per N; `weighted_hessian` clears
+/// it, so a recording cannot nest inside another of the same N.
+template <int N>
+class Tape {
+ public:
+  using Vec = Eigen::Matrix<double, N, 1>;
+  struct Node {
+    int p, q;
+    double px, py, hxx, hxy, hyy;
+  };
+
+  static Tape& local() {
+    thread_local Tape t;
+    return t;
+  }
+  void clear() {
+    nodes_.clear();
+    grad_.clear();
+  }
+  int size() const { return static_cast<int>(nodes_.size()); }
+  /// Input k: a node without parents whose gradient is the k-th unit vector.
+  int input(int k) {
+    const int id = open(Node{-1, -1, 0.0, 0.0, 0.0, 0.0, 0.0});
+    grad(id).setZero();
+    grad(id)(k) = 1.0;
+    return id;
+  }
+  /// c = f(x), x a node.
+  int push(int x, double fx, double fxx) {
+    const int id = open(Node{x, -1, fx, 0.0, fxx, 0.0, 0.0});
+    grad(id) = fx * grad(x);
+    return id;
+  }
+  /// c = f(x, y); either may be -1 (a constant operand: no node, no gradient).
+  int push(int x, double fx, int y, double fy, double fxx, double fxy, double fyy) {
+    if (x < 0) return y < 0 ? -1 : push(y, fy, fyy);
+    if (y < 0) return push(x, fx, fxx);
+    const int id = open(Node{x, y, fx, fy, fxx, fxy, fyy});
+    grad(id) = fx * grad(x) + fy * grad(y);
+    return id;
+  }
+
+  /// Second-order adjoint sweep. On entry `a` (size() values) holds the seeds w of
+  /// φ = Σ w · nodes; on exit a[k] = ∂φ/∂node_k and rows k of `h` (size() × N)
+  /// hold the gradient of a[k] with respect to the inputs; for input k, that is
+  /// row k of ∇²φ.
+  void sweep(std::vector<double>& a, std::vector<double>& h) const {
+    h.assign(static_cast<std::size_t>(size()) * N, 0.0);
+    for (int k = size() - 1; k >= 0; --k) {
+      const Node& n = nodes_[k];
+      if (n.p < 0) continue;
+      const double A = a[k];
+      const Eigen::Map<const Vec> Av(&h[static_cast<std::size_t>(k) * N]);
+      if (A == 0.0 && Av.isZero(0.0)) continue;
+      Eigen::Map<Vec> Bx(&h[static_cast<std::size_t>(n.p) * N]);
+      a[n.p] += A * n.px;
+      Bx += n.px * Av;
+      if (n.q < 0) {
+        if (n.hxx != 0.0) Bx += (A * n.hxx) * cgrad(n.p);
+        continue;
+      }
+      Eigen::Map<Vec> By(&h[static_cast<std::size_t>(n.q) * N]);
+      a[n.q] += A * n.py;
+      By += n.py * Av;
+      if (A == 0.0) continue;
+      if (n.hxx != 0.0) Bx += (A * n.hxx) * cgrad(n.p);
+      if (n.hxy != 0.0) {
+        Bx += (A * n.hxy) * cgrad(n.q);
+        By += (A * n.hxy) * cgrad(n.p);
+      }
+      if (n.hyy != 0.0) By += (A * n.hyy) * cgrad(n.q);
+    }
+  }
+
+ private:
+  Tape() {
+    nodes_.reserve(1024);
+    grad_.reserve(1024 * N);
+  }
+  int open(const Node& n) {
+    nodes_.push_back(n);
+    grad_.resize(grad_.size() + N);
+    return size() - 1;
+  }
+  Eigen::Map<Vec> grad(int id) { return Eigen::Map<Vec>(&grad_[static_cast<std::size_t>(id) * N]); }
+  Eigen::Map<const Vec> cgrad(int id) const {
+    return Eigen::Map<const Vec>(&grad_[static_cast<std::size_t>(id) * N]);
+  }
+
+  std::vector<Node> nodes_;
+  std::vector<double> grad_;  // N per node
+};
+
+/// A scalar recorded on `Tape<N>::local()`: its value `a` and its node `id`
+/// (-1: a constant). Its derivatives live on the tape.
+template <int N>
+struct Taped {
+  double a = 0.0;
+  int id = -1;
+
+  Taped() = default;
+  Taped(double x) : a(x) {}  // NOLINT: implicit, see Dual
+
+  Taped& operator+=(const Taped& b) {
+    id = Tape<N>::local().push(id, 1.0, b.id, 1.0, 0.0, 0.0, 0.0);
+    a += b.a;
+    return *this;
+  }
+  Taped& operator-=(const Taped& b) {
+    id = Tape<N>::local().push(id, 1.0, b.id, -1.0, 0.0, 0.0, 0.0);
+    a -= b.a;
+    return *this;
+  }
+  Taped& operator*=(const Taped& b) {
+    id = Tape<N>::local().push(id, b.a, b.id, a, 0.0, 1.0, 0.0);
+    a *= b.a;
+    return *this;
+  }
+  Taped& operator/=(const Taped& b) {
+    const double ib = 1.0 / b.a, q = a * ib;
+    id = Tape<N>::local().push(id, ib, b.id, -q * ib, 0.0, -ib * ib, 2.0 * q * ib * ib);
+    a = q;
+    return *this;
+  }
+  // Adding a constant changes no derivative: the node stays the same.
+  Taped& operator+=(double b) { a += b; return *this; }
+  Taped& operator-=(double b) { a -= b; return *this; }
+  Taped& operator*=(double b) {
+    if (id >= 0) id = Tape<N>::local().push(id, b, 0.0);
+    a *= b;
+    return *this;
+  }
+  Taped& operator/=(double b) { return *this *= (1.0 / b); }
+};
+
+template <int N>
+Taped<N> chain(const Taped<N>& x, double f, double df, double d2f) {
+  Taped<N> r(f);
+  if (x.id >= 0) r.id = Tape<N>::local().push(x.id, df, d2f);
+  return r;
+}
+template <int N>
+Taped<N> chain2(const Taped<N>& x, const Taped<N>& y, double f, double fx, double fy,
+                double fxx, double fxy, double fyy) {
+  Taped<N> r(f);
+  r.id = Tape<N>::local().push(x.id, fx, y.id, fy, fxx, fxy, fyy);
+  return r;
+}
+
 // ---- arithmetic (both types) ---------------------------------------------------
 
 #define ASCENDO_OPT_AD_ARITHMETIC(AD)                                                   \
@@ -261,28 +425,60 @@ Hyper<N>& Hyper<N>::operator/=(const Hyper<N>& b) {
 
 ASCENDO_OPT_AD_ARITHMETIC(Dual)
 ASCENDO_OPT_AD_ARITHMETIC(Hyper)
+ASCENDO_OPT_AD_ARITHMETIC(Taped)
 #undef ASCENDO_OPT_AD_ARITHMETIC
+
+/// Gradient and Hessian of φ(y) = Σ_i w_i f_i(y) by forward-over-reverse, where
+/// `f(const Taped<N>* y, Taped<N>* out)` writes NOUT outputs. `grad` gets N values,
+/// `hess` the packed lower triangle (Hyper's order, N(N+1)/2 values). Outputs that
+/// are constants or the inputs themselves are fine.
+template <int N, int NOUT, class F>
+void weighted_hessian(const double* y, const double* w, const F& f, double* grad,
+                      double* hess) {
+  Tape<N>& tape = Tape<N>::local();
+  tape.clear();
+  Taped<N> in[N], out[NOUT];
+  for (int k = 0; k < N; ++k) {
+    in[k].a = y[k];
+    in[k].id = tape.input(k);
+  }
+  f(static_cast<const Taped<N>*>(in), static_cast<Taped<N>*>(out));
+  thread_local std::vector<double> a, h;
+  a.assign(static_cast<std::size_t>(tape.size()), 0.0);
+  for (int i = 0; i < NOUT; ++i)
+    if (out[i].id >= 0) a[out[i].id] += w[i];
+  tape.sweep(a, h);
+  int k = 0;
+  for (int i = 0; i < N; ++i) {
+    grad[i] = a[i];
+    for (int j = 0; j <= i; ++j, ++k) hess[k] = 0.5 * (h[i * N + j] + h[j * N + i]);
+  }
+}
 
 }  // namespace ascendo::opt
 
 namespace Eigen {
+namespace internal_ascendo {
+/// Eigen's description of an AD scalar S: real, signed, with the given costs.
+template <class S, int Add, int Mul>
+struct AdNumTraits : NumTraits<double> {
+  using Real = S;
+  using NonInteger = S;
+  using Nested = S;
+  using Literal = S;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1,
+         ReadCost = 1, AddCost = Add, MulCost = Mul };
+};
+}  // namespace internal_ascendo
 /// Lets Eigen matrices hold the optimiser's AD scalars (norms, dot products, ...).
 template <int N>
-struct NumTraits<ascendo::opt::Dual<N>> : NumTraits<double> {
-  using Real = ascendo::opt::Dual<N>;
-  using NonInteger = ascendo::opt::Dual<N>;
-  using Nested = ascendo::opt::Dual<N>;
-  using Literal = ascendo::opt::Dual<N>;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1,
-         ReadCost = 1, AddCost = 1 + N, MulCost = 1 + 2 * N };
-};
+struct NumTraits<ascendo::opt::Dual<N>>
+    : internal_ascendo::AdNumTraits<ascendo::opt::Dual<N>, 1 + N, 1 + 2 * N> {};
 template <int N>
-struct NumTraits<ascendo::opt::Hyper<N>> : NumTraits<double> {
-  using Real = ascendo::opt::Hyper<N>;
-  using NonInteger = ascendo::opt::Hyper<N>;
-  using Nested = ascendo::opt::Hyper<N>;
-  using Literal = ascendo::opt::Hyper<N>;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1,
-         ReadCost = 1, AddCost = 1 + N + N * (N + 1) / 2, MulCost = 1 + N * (N + 1) * 2 };
-};
+struct NumTraits<ascendo::opt::Taped<N>>
+    : internal_ascendo::AdNumTraits<ascendo::opt::Taped<N>, 2 + N, 2 + 2 * N> {};
+template <int N>
+struct NumTraits<ascendo::opt::Hyper<N>>
+    : internal_ascendo::AdNumTraits<ascendo::opt::Hyper<N>, 1 + N + N * (N + 1) / 2,
+                                    1 + N * (N + 1) * 2> {};
 }  // namespace Eigen

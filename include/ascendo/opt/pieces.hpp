@@ -21,7 +21,8 @@
 ///
 /// The templated pieces (`SiteConstraint`, `SiteCost`) differentiate a user functor
 /// `template<class T> void operator()(const T* in, const Site& s, T* out) const`
-/// with `Dual` (Jacobian) and `Hyper` (Hessian); no derivative is written by hand.
+/// with `Dual` (Jacobian) and `Taped` (Hessian, forward-over-reverse); no derivative
+/// is written by hand.
 
 #include <array>
 #include <cmath>
@@ -163,22 +164,23 @@ class SiteConstraint final : public ConstraintSet {
     return detail::all_finite(values, static_cast<int>(v - values));
   }
   bool hessian(const double* z, const double* lambda, double* values) const override {
-    using H = Hyper<NIN>;
+    using Tp = Taped<NIN>;
+    constexpr int kPacked = NIN * (NIN + 1) / 2;
     double* v = values;
     for (std::size_t s = 0; s < sites_.size(); ++s) {
       const double* lam = lambda + s * NOUT;
       bool any = false;
       for (int o = 0; o < NOUT; ++o) any = any || lam[o] != 0.0;
       if (!any) {
-        for (int k = 0; k < H::kPacked; ++k) *v++ = 0.0;
+        for (int k = 0; k < kPacked; ++k) *v++ = 0.0;
         continue;
       }
-      H in[NIN], out[NOUT];
-      for (int i = 0; i < NIN; ++i) in[i] = H::variable(z[sites_[s].input[i]], i);
-      f_(in, sites_[s], out);
-      typename H::Hess sum = H::Hess::Zero();
-      for (int o = 0; o < NOUT; ++o) sum += lam[o] * out[o].h;
-      for (int k = 0; k < H::kPacked; ++k) *v++ = sum(k);
+      double in[NIN], grad[NIN];
+      for (int i = 0; i < NIN; ++i) in[i] = z[sites_[s].input[i]];
+      const Site<NIN>& site = sites_[s];
+      weighted_hessian<NIN, NOUT>(
+          in, lam, [&](const Tp* x, Tp* out) { f_(x, site, out); }, grad, v);
+      v += kPacked;
     }
     return detail::all_finite(values, static_cast<int>(v - values));
   }
@@ -229,13 +231,19 @@ class SiteCost final : public CostTerm {
     return detail::all_finite(values, static_cast<int>(v - values));
   }
   bool hessian(const double* z, double weight, double* values) const override {
-    using H = Hyper<NIN>;
+    using Tp = Taped<NIN>;
+    constexpr int kPacked = NIN * (NIN + 1) / 2;
     double* v = values;
     for (const auto& site : sites_) {
-      H in[NIN];
-      for (int i = 0; i < NIN; ++i) in[i] = H::variable(z[site.input[i]], i);
-      const H out = f_(in, site);
-      for (int k = 0; k < H::kPacked; ++k) *v++ = weight * out.h(k);
+      if (weight == 0.0) {
+        for (int k = 0; k < kPacked; ++k) *v++ = 0.0;
+        continue;
+      }
+      double in[NIN], grad[NIN];
+      for (int i = 0; i < NIN; ++i) in[i] = z[site.input[i]];
+      weighted_hessian<NIN, 1>(
+          in, &weight, [&](const Tp* x, Tp* out) { out[0] = f_(x, site); }, grad, v);
+      v += kPacked;
     }
     return detail::all_finite(values, static_cast<int>(v - values));
   }

@@ -11,11 +11,12 @@
 ///   Simpson:  x_2k+2 − x_2k − (F_2k + 4 F_m + F_2k+2) / (6N)   = 0
 /// Both are linear in the variables plus weighted sums of F at single points, so the
 /// Jacobian is built from one small dense block per point and the Hessian of the
-/// Lagrangian from one (2 + nx + nu + np)² block per point.
+/// Lagrangian from one (2 + nx + nu + np)² block per point, the second derivatives of
+/// the multiplier-weighted F_j by forward-over-reverse AD (`Taped`).
 ///
 /// A dynamics functor provides `static constexpr int kStates, kControls, kParams`
 /// and `template<class T> void operator()(const T& t, const T* x, const T* u,
-/// const T* p, T* dx) const`. It is differentiated with `Dual`/`Hyper`.
+/// const T* p, T* dx) const`. It is differentiated with `Dual` (Jacobian) and `Taped` (Hessian).
 ///
 /// After a builder has made a problem (for example ascent.hpp), the user may add
 /// variables, constraints and costs: nothing is frozen until `solve()`.
@@ -219,7 +220,7 @@ class HermiteSimpsonDefects final : public ConstraintSet {
   }
 
   bool hessian(const double* z, const double* lambda, double* values) const override {
-    using Hy = Hyper<NA>;
+    using Tp = Taped<NA>;
     const double D = z[L_.duration];
     const double n = L_.segments;
     double* v = values;
@@ -242,22 +243,21 @@ class HermiteSimpsonDefects final : public ConstraintSet {
       } else {
         add(2 * NX * (j / 2) + NX, -4.0 / (6.0 * n));
       }
-      double t, y[NY];
-      gather(z, j, t, y);
-      Hy ta = Hy::variable(t, 0), ya[NY], fa[NX];
-      for (int a = 0; a < NY; ++a) ya[a] = Hy::variable(y[a], 1 + a);
-      dyn_(ta, ya, ya + NX, ya + NX + NU, fa);
+      double ty[NA], grad[NA], hess[NA * (NA + 1) / 2];
+      gather(z, j, ty[0], ty + 1);
       // phi = w · f over (t, y); psi = D phi(t0 + tau D, y) over (t0, D, y).
-      Hy phi(0.0);
-      for (int i = 0; i < NX; ++i) phi += w[i] * fa[i];
+      weighted_hessian<NA, NX>(
+          ty, w,
+          [this](const Tp* in, Tp* out) { dyn_(in[0], in + 1, in + 1 + NX, in + 1 + NX + NU, out); },
+          grad, hess);
       const double tau = L_.tau(j);
-      const auto H = [&](int a, int b) { return phi.hessian(a, b); };
-      *v++ = D * H(0, 0);                                   // (t0, t0)
-      *v++ = phi.g(0) + tau * D * H(0, 0);                  // (D, t0)
-      *v++ = 2.0 * tau * phi.g(0) + tau * tau * D * H(0, 0);  // (D, D)
+      const auto H = [&](int a, int b) { return hess[a * (a + 1) / 2 + b]; };  // a >= b
+      *v++ = D * H(0, 0);                                      // (t0, t0)
+      *v++ = grad[0] + tau * D * H(0, 0);                      // (D, t0)
+      *v++ = 2.0 * tau * grad[0] + tau * tau * D * H(0, 0);    // (D, D)
       for (int a = 0; a < NY; ++a) {
-        *v++ = D * H(1 + a, 0);                              // (y_a, t0)
-        *v++ = phi.g(1 + a) + tau * D * H(1 + a, 0);         // (y_a, D)
+        *v++ = D * H(1 + a, 0);                                // (y_a, t0)
+        *v++ = grad[1 + a] + tau * D * H(1 + a, 0);            // (y_a, D)
         for (int b = 0; b <= a; ++b) *v++ = D * H(1 + a, 1 + b);
       }
     }

@@ -18,7 +18,7 @@
 namespace ascendo::opt {
 
 enum class HessianMode {
-  kExact,          ///< exact Hessian of the Lagrangian by forward-mode AD (Hyper)
+  kExact,          ///< exact Hessian of the Lagrangian by forward-over-reverse AD (Taped)
   kLimitedMemory,  ///< Ipopt's L-BFGS approximation
 };
 
@@ -76,6 +76,7 @@ struct PhaseTrajectory {
 struct SolveResult {
   SolveStatus status = SolveStatus::kOtherFailure;
   std::string ipopt_status;        ///< Ipopt's own name of the return status
+  std::string solver;              ///< the Ipopt build ascendo was compiled against ("Ipopt 3.11.9")
   int iterations = 0;
   double objective = 0.0;          ///< Σ costs, SI
   double max_constraint_violation = 0.0;  ///< canonical units (what Ipopt sees)
