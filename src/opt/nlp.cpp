@@ -7,18 +7,33 @@
 namespace ascendo::opt {
 
 namespace {
-/// Sorted unique (row, col) pairs and, for every input pair, its slot.
+/// Sorted unique (row, col) pairs and, for every input pair, its slot. Two stable
+/// counting sorts (by column, then by row) order the pairs in linear time; the
+/// problems here list tens of thousands of pairs, most of them repeated.
 struct Pattern {
   std::vector<Entry> unique;
-  void build(std::vector<Entry> all) {
-    std::sort(all.begin(), all.end());
-    all.erase(std::unique(all.begin(), all.end()), all.end());
-    unique = std::move(all);
-  }
-  int slot(const Entry& e) const {
-    const auto it = std::lower_bound(unique.begin(), unique.end(), e);
-    ASCENDO_CHECK(it != unique.end() && *it == e, "entry missing from the pattern");
-    return static_cast<int>(it - unique.begin());
+  std::vector<int> slot;  // per input pair, in input order
+  void build(const std::vector<Entry>& all, int rows, int cols) {
+    const std::size_t n = all.size();
+    std::vector<int> by_col(n), order(n), count;
+    count.assign(static_cast<std::size_t>(cols) + 1, 0);
+    for (const Entry& e : all) ++count[e.second + 1];
+    for (int c = 0; c < cols; ++c) count[c + 1] += count[c];
+    for (std::size_t i = 0; i < n; ++i) by_col[count[all[i].second]++] = static_cast<int>(i);
+    count.assign(static_cast<std::size_t>(rows) + 1, 0);
+    for (const Entry& e : all) ++count[e.first + 1];
+    for (int r = 0; r < rows; ++r) count[r + 1] += count[r];
+    for (std::size_t k = 0; k < n; ++k) {
+      const int i = by_col[k];
+      order[count[all[i].first]++] = i;
+    }
+    unique.clear();
+    slot.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Entry& e = all[order[k]];
+      if (unique.empty() || unique.back() != e) unique.push_back(e);
+      slot[order[k]] = static_cast<int>(unique.size()) - 1;
+    }
   }
 };
 Entry lower(const Entry& e) { return e.first >= e.second ? e : Entry(e.second, e.first); }
@@ -53,19 +68,18 @@ Nlp::Nlp(const Problem& p) : problem_(p), n_(p.num_variables()) {
     }
   }
   Pattern jac;
-  jac.build(std::move(all));
+  jac.build(all, m_, n_);
   for (const Entry& e : jac.unique) {
     jac_row_.push_back(e.first);
     jac_col_.push_back(e.second);
   }
   cjac_slot_.resize(cs.size());
   cjac_factor_.resize(cs.size());
-  std::size_t work = 0;
+  std::size_t work = 0, at = 0;
   for (std::size_t c = 0; c < cs.size(); ++c) {
-    for (const Entry& e : cjac[c]) {
-      cjac_slot_[c].push_back(jac.slot(e));
-      cjac_factor_[c].push_back(s[e.second] / gscale_[e.first]);
-    }
+    cjac_slot_[c].assign(jac.slot.begin() + at, jac.slot.begin() + at + cjac[c].size());
+    at += cjac[c].size();
+    for (const Entry& e : cjac[c]) cjac_factor_[c].push_back(s[e.second] / gscale_[e.first]);
     work = std::max(work, cjac[c].size());
   }
   // Hessian of the Lagrangian: constraints then costs.
@@ -87,33 +101,36 @@ Nlp::Nlp(const Problem& p) : problem_(p), n_(p.num_variables()) {
     fs[f]->gradient_structure(fgrad_var_[f]);
     fs[f]->hessian_structure(fhess[f]);
     for (Entry& e : fhess[f]) {
+      ASCENDO_CHECK(e.first >= 0 && e.first < n_ && e.second >= 0 && e.second < n_,
+                    "cost Hessian entry out of range");
       e = lower(e);
       all.push_back(e);
     }
+    for (int v : fgrad_var_[f]) ASCENDO_CHECK(v >= 0 && v < n_, "cost gradient variable out of range");
     work = std::max({work, fgrad_var_[f].size(), fhess[f].size()});
   }
   Pattern hes;
-  hes.build(std::move(all));
+  hes.build(all, n_, n_);
   for (const Entry& e : hes.unique) {
     hes_row_.push_back(e.first);
     hes_col_.push_back(e.second);
   }
   chess_slot_.resize(cs.size());
   chess_factor_.resize(cs.size());
+  at = 0;
   for (std::size_t c = 0; c < cs.size(); ++c) {
-    for (const Entry& e : chess[c]) {
-      chess_slot_[c].push_back(hes.slot(e));
-      chess_factor_[c].push_back(s[e.first] * s[e.second]);
-    }
+    chess_slot_[c].assign(hes.slot.begin() + at, hes.slot.begin() + at + chess[c].size());
+    at += chess[c].size();
+    for (const Entry& e : chess[c]) chess_factor_[c].push_back(s[e.first] * s[e.second]);
     work = std::max(work, chess[c].size());
   }
   fhess_slot_.resize(fs.size());
   fhess_factor_.resize(fs.size());
-  for (std::size_t f = 0; f < fs.size(); ++f)
-    for (const Entry& e : fhess[f]) {
-      fhess_slot_[f].push_back(hes.slot(e));
-      fhess_factor_[f].push_back(s[e.first] * s[e.second]);
-    }
+  for (std::size_t f = 0; f < fs.size(); ++f) {
+    fhess_slot_[f].assign(hes.slot.begin() + at, hes.slot.begin() + at + fhess[f].size());
+    at += fhess[f].size();
+    for (const Entry& e : fhess[f]) fhess_factor_[f].push_back(s[e.first] * s[e.second]);
+  }
   z_.resize(n_);
   work_.resize(std::max<std::size_t>(work, 1));
   lam_.resize(std::max(m_, 1));
