@@ -24,7 +24,29 @@ find_package(Ceres 2.0 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Ipopt: Debian's build through pkg-config, or another build of the user's choice
+# (a newer release, one with the HSL solvers, ...) with ASCENDO_IPOPT_DIR pointing at
+# a directory that holds libipopt.so (directly or under lib/) and the headers under
+# include/coin-or (Ipopt 3.14's layout) or include/coin.
+set(ASCENDO_IPOPT_DIR "" CACHE PATH "Use the Ipopt build in this directory instead of pkg-config's")
+if(ASCENDO_IPOPT_DIR)
+  find_path(ASCENDO_IPOPT_INCLUDE IpTNLP.hpp
+    PATHS ${ASCENDO_IPOPT_DIR}/include/coin-or ${ASCENDO_IPOPT_DIR}/include/coin NO_DEFAULT_PATH)
+  find_library(ASCENDO_IPOPT_LIBRARY NAMES ipopt libipopt.so.3
+    PATHS ${ASCENDO_IPOPT_DIR} ${ASCENDO_IPOPT_DIR}/lib NO_DEFAULT_PATH)
+  if(NOT ASCENDO_IPOPT_INCLUDE OR NOT ASCENDO_IPOPT_LIBRARY)
+    message(FATAL_ERROR "ASCENDO_IPOPT_DIR=${ASCENDO_IPOPT_DIR}: no IpTNLP.hpp under "
+                        "include/coin-or or include/coin, or no libipopt.so beside it or in lib/")
+  endif()
+  add_library(ascendo_ipopt_external SHARED IMPORTED)
+  set_target_properties(ascendo_ipopt_external PROPERTIES
+    IMPORTED_LOCATION ${ASCENDO_IPOPT_LIBRARY}
+    INTERFACE_INCLUDE_DIRECTORIES ${ASCENDO_IPOPT_INCLUDE})
+  add_library(PkgConfig::IPOPT ALIAS ascendo_ipopt_external)
+  message(STATUS "ascendo: Ipopt from ${ASCENDO_IPOPT_LIBRARY} (headers ${ASCENDO_IPOPT_INCLUDE})")
+else()
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+endif()
 
 # Warnings for ascendo's own translation units only.
 set(ASCENDO_WARNING_FLAGS -Wall -Wextra -Wpedantic)

@@ -245,6 +245,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   j["objective_kind"] = opt::to_string(goal.objective);
   j["status"] = opt::to_string(r.status);
   j["ipopt_status"] = r.ipopt_status;
+  j["solver"] = r.solver;
   j["iterations"] = r.iterations;
   j["objective"] = r.objective;
   j["max_constraint_violation"] = r.max_constraint_violation;
@@ -390,6 +391,7 @@ void add_optimize_command(CLI::App& app) {
     j["case"] = c.mission.name;
     j["status"] = opt::to_string(r.status);
     j["ipopt_status"] = r.ipopt_status;
+    j["solver"] = r.solver;
     j["iterations"] = r.iterations;
     j["objective"] = r.objective;
     j["max_constraint_violation"] = r.max_constraint_violation;

@@ -52,8 +52,10 @@ def timing_block(text):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--ascendo", default=os.path.join(ROOT, "build", "bin", "ascendo"),
-                    help="the ascendo executable")
+    ap.add_argument("--ascendo", action="append", default=None, metavar="[LABEL=]PATH",
+                    help="an ascendo executable; repeat it to time several builds (for example "
+                         "one linked against another Ipopt, see ASCENDO_IPOPT_DIR) in the same "
+                         "session; ratios are against the first (default build/bin/ascendo)")
     ap.add_argument("--fits", default=os.path.join(ROOT, "data", "fits"))
     ap.add_argument("--segments", type=int, default=20)
     ap.add_argument("--hessian", default="exact", choices=["exact", "lbfgs"])
@@ -72,14 +74,20 @@ def main():
     ap.add_argument("--timing", action="store_true",
                     help="one extra run of each with Ipopt's print_timing_statistics")
     args = ap.parse_args()
-    asc = os.path.abspath(args.ascendo)
+    builds = []
+    for spec in args.ascendo or [os.path.join(ROOT, "build", "bin", "ascendo")]:
+        label, sep, path = spec.partition("=")
+        if not sep:
+            label, path = "", spec
+        builds.append((label, os.path.abspath(path)))
+    asc = builds[0][1]
     fits = os.path.abspath(args.fits)
     work = tempfile.mkdtemp(prefix="ascendo-peer-")
     problem = os.path.join(work, "problem.json")
     common = ["--segments", str(args.segments), "--hessian", args.hessian, "--fits", fits]
     subprocess.run([asc, "optimize", *common, "--export-guess", problem], check=True, cwd=work)
     pin = ["taskset", "-c", args.cpu] if args.cpu else []
-    asc_cmd = [*pin, asc, "optimize", *common, "--json"]
+    asc_cmds = [[*pin, b, "optimize", *common, "--json"] for _, b in builds]
     cas_cmd = [*pin, sys.executable, os.path.join(HERE, "casadi_ascent.py"), problem, "--fits", fits]
 
     variants = [v for v in args.variants.split(",") if v]
@@ -97,11 +105,15 @@ def main():
                 print("casadi %s: C code generated and compiled once in %.1f s (not timed below)" %
                       (v, c["codegen_compile_wall_s"]), flush=True)
 
-    A, C = [], {v: [] for v in variants}
+    AA, C = [[] for _ in builds], {v: [] for v in variants}
+    names = ["ascendo" + (" " + l if l else "") for l, _ in builds]
     for k in range(args.runs):
-        a, _ = run_json(asc_cmd, cwd=work)
-        A.append(a)
-        line = "run %d: ascendo %.3f s (%d it)" % (k + 1, a["solve_time_s"], a["iterations"])
+        line = "run %d:" % (k + 1)
+        for b, cmd in enumerate(asc_cmds):
+            a, _ = run_json(cmd, cwd=work)
+            AA[b].append(a)
+            line += "%s %s %.3f s (%d it)" % ("," if b else "", names[b], a["solve_time_s"],
+                                             a["iterations"])
         for v in variants:
             c, _ = run_json(cas[v], cwd=work)
             C[v].append(c)
@@ -109,26 +121,35 @@ def main():
         print(line, flush=True)
 
     med = statistics.median
-    cols = ["ascendo"] + ["casadi " + v for v in variants]
-    last = [A[-1]] + [C[v][-1] for v in variants]
-    runs = [A] + [C[v] for v in variants]
-    wall = [med(a["solve_time_s"] for a in A)] + [med(c["solve_wall_s"] for c in C[v]) for v in variants]
-    cpu = [med(a["build_and_solve_cpu_s"] for a in A)] + \
+    A = AA[0]
+    nb = len(builds)
+    cols = names + ["casadi " + v for v in variants]
+    last = [R[-1] for R in AA] + [C[v][-1] for v in variants]
+    runs = AA + [C[v] for v in variants]
+    wall = [med(a["solve_time_s"] for a in R) for R in AA] + \
+        [med(c["solve_wall_s"] for c in C[v]) for v in variants]
+    cpu = [med(a["build_and_solve_cpu_s"] for a in R) for R in AA] + \
         [med(c["solve_cpu_s"] for c in C[v]) for v in variants]
-    total = [med(a["build_and_solve_wall_s"] for a in A)] + \
+    total = [med(a["build_and_solve_wall_s"] for a in R) for R in AA] + \
         [med(c["build_wall_s"] + c["solve_wall_s"] for c in C[v]) for v in variants]
     rows = [
-        ("status", [last[0]["ipopt_status"]] + [c["status"] for c in last[1:]]),
+        ("solver", [c.get("solver", "Ipopt") for c in last[:nb]] +
+         ["bundled Ipopt"] * len(variants)),
+        ("status", [c["ipopt_status"] for c in last[:nb]] + [c["status"] for c in last[nb:]]),
         ("iterations (median)", ["%g" % med(r["iterations"] for r in R) for R in runs]),
         ("objective [rad^2 s]", ["%.12g" % c["objective"] for c in last]),
         ("max scaled violation", ["%.1e" % c["max_constraint_violation"] for c in last]),
-        ("build wall [s] (median)", ["(in solve)"] +
+        ("build wall [s] (median)", ["(in solve)"] * nb +
          ["%.3f" % med(c["build_wall_s"] for c in C[v]) for v in variants]),
         ("solve wall [s] (median)", ["%.3f" % x for x in wall]),
         ("solve CPU [s] (median)", ["%.3f" % x for x in cpu]),
         ("build+solve wall [s] (median)", ["%.3f" % x for x in total]),
-        ("ratio solve wall / ascendo", ["1"] + ["%.2f" % (x / wall[0]) for x in wall[1:]]),
-        ("ratio solve CPU / ascendo", ["1"] + ["%.2f" % (x / cpu[0]) for x in cpu[1:]]),
+        ("ratio solve wall / " + names[0], ["%.2f" % (x / wall[0]) for x in wall]),
+        ("ratio solve CPU / " + names[0], ["%.2f" % (x / cpu[0]) for x in cpu]),
+        ("solve wall min-max [s]", ["%.3f-%.3f" % (min(a["solve_time_s"] for a in R),
+                                                   max(a["solve_time_s"] for a in R)) for R in AA] +
+         ["%.3f-%.3f" % (min(c["solve_wall_s"] for c in C[v]), max(c["solve_wall_s"] for c in C[v]))
+          for v in variants]),
     ]
     for key, fmt in (("r_km", "%.6f"), ("inertial_speed_mps", "%.6f"),
                      ("inertial_flight_angle_deg", "%.8f"), ("mass_kg", "%.6f")):
@@ -136,7 +157,7 @@ def main():
     print("\n%d segments per burn, %s Hessian, %d runs each (alternating)%s" %
           (args.segments, args.hessian, args.runs,
            ", pinned to core " + args.cpu if args.cpu else ""))
-    width = 18
+    width = 20
     print("  %-30s" % "" + "".join("%*s" % (width, c) for c in cols))
     for name, vals in rows:
         print("  %-30s" % name + "".join("%*s" % (width, x) for x in vals))
@@ -147,22 +168,23 @@ def main():
                med(c["solve_wall_s"] for c in C[v])))
 
     ok = True
-    for v in variants:
-        c = C[v][-1]
+    others = [(names[b], AA[b][-1]) for b in range(1, nb)] + [("casadi " + v, C[v][-1]) for v in variants]
+    for name, c in others:
         rel = abs(A[-1]["objective"] - c["objective"]) / abs(A[-1]["objective"])
-        same = rel <= args.rtol and c["success"] and \
+        same = rel <= args.rtol and c.get("success", c.get("status") == "solved") and \
             abs(A[-1]["injection"]["r_km"] - c["injection"]["r_km"]) < 1e-6 and \
             abs(A[-1]["injection"]["inertial_speed_mps"] - c["injection"]["inertial_speed_mps"]) < 1e-3 and \
             abs(A[-1]["injection"]["mass_kg"] - c["injection"]["mass_kg"]) < 1e-3
-        print("  casadi %s: objective agrees to %.1e relative, same injection: %s" %
-              (v, rel, "yes" if same else "NO"))
+        print("  %s: objective agrees to %.1e relative, same injection: %s" %
+              (name, rel, "yes" if same else "NO"))
         ok = ok and same
 
     if args.timing:
         with open(os.path.join(work, "ipopt.opt"), "w") as f:
             f.write("print_timing_statistics yes\nprint_level 5\n")
-        p = subprocess.run([*pin, asc, "optimize", *common], cwd=work, capture_output=True, text=True)
-        print("\n--- ascendo, Ipopt timing statistics ---\n" + timing_block(p.stdout))
+        for name, (_, b) in zip(names, builds):
+            p = subprocess.run([*pin, b, "optimize", *common], cwd=work, capture_output=True, text=True)
+            print("\n--- %s, Ipopt timing statistics ---\n" % name + timing_block(p.stdout))
         os.remove(os.path.join(work, "ipopt.opt"))
         for v in variants:
             p = subprocess.run(cas[v] + ["--timing", "--print-level", "5"], cwd=work,

@@ -7,9 +7,11 @@
 #include <limits>
 #include <sstream>
 
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpSolveStatistics.hpp>
-#include <coin/IpTNLP.hpp>
+// The include directory is Ipopt's own (pkg-config's -I.../coin, or ASCENDO_IPOPT_DIR).
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <IpoptConfig.h>
 
 #include "ascendo/opt/nlp.hpp"
 #include "ascendo/opt/solver.hpp"
@@ -235,6 +237,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options) {
   }
   res.status = map_status(st);
   res.ipopt_status = ipopt_name(st);
+  res.solver = std::string("Ipopt ") + IPOPT_VERSION;
   if (!tnlp->finalized_) res.iterations = std::max(res.iterations, tnlp->iterations_);
 
   // Last iterate (or the guess when Ipopt stopped before iterating).
