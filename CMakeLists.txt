@@ -29,6 +29,12 @@ find_package(PkgConfig REQUIRED)
 # a directory that holds libipopt.so (directly or under lib/) and the headers under
 # include/coin-or (Ipopt 3.14's layout) or include/coin.
 set(ASCENDO_IPOPT_DIR "" CACHE PATH "Use the Ipopt build in this directory instead of pkg-config's")
+if(NOT "${ASCENDO_IPOPT_DIR}" STREQUAL "${ASCENDO_IPOPT_DIR_FOUND}")
+  # A new directory: look again instead of keeping the cached results.
+  unset(ASCENDO_IPOPT_INCLUDE CACHE)
+  unset(ASCENDO_IPOPT_LIBRARY CACHE)
+endif()
+set(ASCENDO_IPOPT_DIR_FOUND "${ASCENDO_IPOPT_DIR}" CACHE INTERNAL "")
 if(ASCENDO_IPOPT_DIR)
   find_path(ASCENDO_IPOPT_INCLUDE IpTNLP.hpp
     PATHS ${ASCENDO_IPOPT_DIR}/include/coin-or ${ASCENDO_IPOPT_DIR}/include/coin NO_DEFAULT_PATH)
@@ -42,6 +48,10 @@ if(ASCENDO_IPOPT_DIR)
   set_target_properties(ascendo_ipopt_external PROPERTIES
     IMPORTED_LOCATION ${ASCENDO_IPOPT_LIBRARY}
     INTERFACE_INCLUDE_DIRECTORIES ${ASCENDO_IPOPT_INCLUDE})
+  if(ASCENDO_IPOPT_INCLUDE MATCHES "/coin$")
+    # Ipopt before 3.14 (include/coin) needs the define its pkg-config file carries.
+    set_property(TARGET ascendo_ipopt_external PROPERTY INTERFACE_COMPILE_DEFINITIONS HAVE_CSTDDEF)
+  endif()
   add_library(PkgConfig::IPOPT ALIAS ascendo_ipopt_external)
   message(STATUS "ascendo: Ipopt from ${ASCENDO_IPOPT_LIBRARY} (headers ${ASCENDO_IPOPT_INCLUDE})")
 else()

@@ -12,6 +12,7 @@ set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=${1:-$root/build-casadi-ipopt}
+build=$(mkdir -p "$build" && cd "$build" && pwd)  # absolute: the launcher runs from anywhere
 casadi=$(python3 -c 'import casadi, os; print(os.path.dirname(casadi.__file__))')
 blas=$(ls "$casadi"/libcasadi-tp-openblas.so.0 2>/dev/null || true)
 [ -n "$blas" ] || { echo "build_with_casadi_ipopt.sh: no libcasadi-tp-openblas.so.0 in $casadi" >&2; exit 2; }

@@ -79,7 +79,8 @@ def main():
         label, sep, path = spec.partition("=")
         if not sep:
             label, path = "", spec
-        builds.append((label, os.path.abspath(path)))
+        builds.append((label or (str(len(builds) + 1) if args.ascendo and len(args.ascendo) > 1 else ""),
+                       os.path.abspath(path)))
     asc = builds[0][1]
     fits = os.path.abspath(args.fits)
     work = tempfile.mkdtemp(prefix="ascendo-peer-")
@@ -167,11 +168,15 @@ def main():
               (v, ", ".join("%s %.3f" % kv for kv in sorted(cb.items())), sum(cb.values()),
                med(c["solve_wall_s"] for c in C[v])))
 
-    ok = True
+    def succeeded(c):
+        return c.get("success", c.get("status") in ("solved", "solved to acceptable level"))
+    ok = succeeded(A[-1])
+    if not ok:
+        print("  %s: did not solve (%s)" % (names[0], A[-1].get("ipopt_status")))
     others = [(names[b], AA[b][-1]) for b in range(1, nb)] + [("casadi " + v, C[v][-1]) for v in variants]
     for name, c in others:
         rel = abs(A[-1]["objective"] - c["objective"]) / abs(A[-1]["objective"])
-        same = rel <= args.rtol and c.get("success", c.get("status") == "solved") and \
+        same = rel <= args.rtol and succeeded(c) and \
             abs(A[-1]["injection"]["r_km"] - c["injection"]["r_km"]) < 1e-6 and \
             abs(A[-1]["injection"]["inertial_speed_mps"] - c["injection"]["inertial_speed_mps"]) < 1e-3 and \
             abs(A[-1]["injection"]["mass_kg"] - c["injection"]["mass_kg"]) < 1e-3

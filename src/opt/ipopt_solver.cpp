@@ -129,6 +129,9 @@ SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
     case Ipopt::Search_Direction_Becomes_Too_Small: return SolveStatus::kSearchDirectionTooSmall;
     case Ipopt::Maximum_Iterations_Exceeded: return SolveStatus::kMaxIterations;
     case Ipopt::Maximum_CpuTime_Exceeded: return SolveStatus::kMaxTime;
+#if IPOPT_VERSION_MAJOR * 100 + IPOPT_VERSION_MINOR >= 314
+    case Ipopt::Maximum_WallTime_Exceeded: return SolveStatus::kMaxTime;
+#endif
     case Ipopt::Restoration_Failed: return SolveStatus::kRestorationFailed;
     case Ipopt::Invalid_Number_Detected: return SolveStatus::kEvaluationError;
     case Ipopt::Not_Enough_Degrees_Of_Freedom:
@@ -151,6 +154,9 @@ const char* ipopt_name(Ipopt::ApplicationReturnStatus s) {
     case Ipopt::Restoration_Failed: return "Restoration_Failed";
     case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
     case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+#if IPOPT_VERSION_MAJOR * 100 + IPOPT_VERSION_MINOR >= 314
+    case Ipopt::Maximum_WallTime_Exceeded: return "Maximum_WallTime_Exceeded";
+#endif
     case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
     case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
     case Ipopt::Invalid_Option: return "Invalid_Option";
