@@ -38,7 +38,38 @@ struct OptimizeArgs {
   double coast_max_s = 0.0;          // --coast-max: free coast before the last stage
   double max_q_kpa = 0.0, max_q_alpha_kpa_deg = 0.0, max_aoa_deg = 0.0;  // path limits (0: none)
   double cutoff_min_s = 0.0;         // --cutoff-min: the last stage may cut off early
+  std::vector<std::string> cutoffs;  // --cutoff STAGE=MIN_S: that stage may cut off early
 };
+
+// Per-stage minimum burns from --cutoff STAGE=MIN_S options (stages 1-based).
+std::vector<double> parse_cutoffs(const std::vector<std::string>& items, std::size_t stages) {
+  std::vector<double> mins;
+  for (const std::string& item : items) {
+    const auto eq = item.find('=');
+    std::size_t used_k = 0, used_v = 0;
+    int stage = 0;
+    double value = 0.0;
+    if (eq != std::string::npos) {
+      try {
+        stage = std::stoi(item.substr(0, eq), &used_k);
+        value = std::stod(item.substr(eq + 1), &used_v);
+      } catch (const std::exception&) {
+        used_k = used_v = 0;
+      }
+    }
+    if (eq == std::string::npos || used_k == 0 || used_k != eq || used_v == 0 ||
+        used_v != item.size() - eq - 1)
+      throw InputError("command line", "--cutoff", "expected STAGE=MIN_S (numbers), got '" + item + "'");
+    if (stage < 1 || static_cast<std::size_t>(stage) > stages)
+      throw InputError("command line", "--cutoff", "no stage " + std::to_string(stage) + " (the vehicle has " +
+                                                      std::to_string(stages) + ")");
+    if (!(std::isfinite(value) && value > 0.0))
+      throw InputError("command line", "--cutoff " + std::to_string(stage), "the minimum burn must be positive");
+    mins.resize(stages, 0.0);
+    mins[static_cast<std::size_t>(stage - 1)] = value;
+  }
+  return mins;
+}
 
 // Orbit elements from --target KEY=VALUE options (altitudes in km, angles in deg).
 opt::OrbitTarget parse_targets(const std::vector<std::string>& items) {
@@ -227,6 +258,9 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   goal.limits.max_angle_of_attack_deg = a.max_aoa_deg;
   goal.limits.validate();
   goal.last_burn_min_s = a.cutoff_min_s;
+  goal.stage_burn_min_s = parse_cutoffs(a.cutoffs, c.mission.vehicle.stages.size());
+  if (goal.last_burn_min_s > 0.0 && !goal.stage_burn_min_s.empty() && goal.stage_burn_min_s.back() > 0.0)
+    throw InputError("command line", "--cutoff", "the last stage's cut-off is given twice (--cutoff-min too)");
   if (!(a.coast_max_s >= 0.0 && std::isfinite(a.coast_max_s)))
     throw InputError("command line", "--coast-max", "must be finite and not negative");
   if (a.coast_max_s > 0.0) {
@@ -269,6 +303,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   }
   j["burn_phases"] = burn_phases;
   j["last_burn_s"] = run.solution.last_burn_s;
+  j["stage_burn_s"] = run.solution.stage_burn_s;
   j["path"] = {{"max_q_kpa", run.solution.path.max_dynamic_pressure_pa / 1e3},
                {"max_q_alpha_kpa_deg", run.solution.path.max_q_alpha_pa_rad / 1e3 * kDegPerRad},
                {"max_angle_of_attack_deg", run.solution.path.max_angle_of_attack_deg}};
@@ -357,6 +392,9 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--max-aoa-deg", a->max_aoa_deg, "Angle-of-attack bound in every burn of stage 1, boosters included [deg]");
   cmd->add_option("--cutoff-min", a->cutoff_min_s,
                   "Let the last stage cut off early (liquid), after at least this many seconds of burn");
+  cmd->add_option("--cutoff", a->cutoffs,
+                  "STAGE=MIN_S, repeatable: let that stage (1-based) cut off early (liquid) after at least "
+                  "MIN_S seconds of burn; its unburnt propellant separates with it");
   cmd->callback([a] {
     if (a->segments < 2)
       throw InputError("command line", "--segments", "must be at least 2, got " + std::to_string(a->segments));
@@ -369,7 +407,7 @@ void add_optimize_command(CLI::App& app) {
     const opt::OptimiserModels models = opt::load_optimiser_models(c.mission, a->fits_dir);
     if (!a->targets.empty() || !a->maximize.empty() || a->allow_yaw || a->coast_max_s != 0.0 ||
         a->max_q_kpa != 0.0 || a->max_q_alpha_kpa_deg != 0.0 || a->max_aoa_deg != 0.0 ||
-        a->cutoff_min_s != 0.0) {
+        a->cutoff_min_s != 0.0 || !a->cutoffs.empty()) {
       run_orbit_targeting(*a, c, models, so);
       return;
     }

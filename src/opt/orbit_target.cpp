@@ -92,20 +92,33 @@ void add_objective(AscentProblem& ap, AscentObjective objective) {
   }
 }
 
+namespace {
+/// A per-stage goal field spread over the spec's burns: burn k gets the value of its
+/// stage where `at(k)` holds (a stage's first or last burn), 0 elsewhere.
+template <class At>
+std::vector<double> per_burn(const AscentSpec& spec, const std::vector<double>& per_stage,
+                             const char* key, At at) {
+  const std::size_t stages = static_cast<std::size_t>(spec.stage_of_burn(spec.stages.size() - 1));
+  if (per_stage.size() != stages)
+    throw InputError("orbit goal", key, "one value per stage (" + std::to_string(stages) + ")");
+  std::vector<double> out(spec.stages.size(), 0.0);
+  for (std::size_t k = 0; k < spec.stages.size(); ++k)
+    if (at(k)) out[k] = per_stage[static_cast<std::size_t>(spec.stage_of_burn(k) - 1)];
+  return out;
+}
+}  // namespace
+
 AscentSpec orbit_spec(const AscentSpec& spec, const OrbitGoal& goal) {
   AscentSpec s = spec;
   if (!goal.target.empty()) s.injection_target = false;
   if (goal.objective == AscentObjective::kMaximumPayload) s.free_payload = true;
-  if (!goal.coast_max_s.empty()) {
-    // Per stage in the goal, per burn in the spec: a coast precedes a stage's first burn.
-    const std::size_t stages = static_cast<std::size_t>(spec.stage_of_burn(spec.stages.size() - 1));
-    if (goal.coast_max_s.size() != stages)
-      throw InputError("orbit goal", "coast_max_s", "one value per stage (" + std::to_string(stages) + ")");
-    s.coast_max_s.assign(spec.stages.size(), 0.0);
-    for (std::size_t k = 0; k < spec.stages.size(); ++k)
-      if (spec.starts_stage(k)) s.coast_max_s[k] = goal.coast_max_s[static_cast<std::size_t>(spec.stage_of_burn(k) - 1)];
-  }
+  // A coast precedes a stage's first burn; a cut-off ends its last.
+  if (!goal.coast_max_s.empty())
+    s.coast_max_s = per_burn(spec, goal.coast_max_s, "coast_max_s", [&](std::size_t k) { return spec.starts_stage(k); });
   s.last_burn_min_s = goal.last_burn_min_s;
+  if (!goal.stage_burn_min_s.empty())
+    s.burn_min_s = per_burn(spec, goal.stage_burn_min_s, "stage_burn_min_s",
+                            [&](std::size_t k) { return spec.ends_stage(k); });
   if (goal.objective != AscentObjective::kMinimumSteering) {
     if (!(goal.steering_regularisation >= 0.0))
       throw InputError("orbit goal", "steering_regularisation", "must not be negative");
@@ -138,15 +151,17 @@ OrbitSolution solve_orbit_ascent_smooth(const AscentSpec& spec, const OptimiserM
       out.coast_s[static_cast<std::size_t>(s.stage_of_burn(k) - 1)] =
           out.result.z[ap.problem.phase(ap.coasts[c++]).duration];
   if (!out.result.phases.empty()) {
-    // The burn of the last stage: its phases (more than one with boosters), from its
-    // ignition (lift-off for a single stage, whose first phase starts at start_time_s).
+    // The burn of each stage: its phases (more than one with boosters), from its
+    // ignition (lift-off for stage 1, whose first phase starts at start_time_s).
     const int last_stage = s.stage_of_burn(s.stages.size() - 1);
-    out.last_burn_s = s.stage_of_burn(0) == last_stage ? s.start_time_s : 0.0;
+    out.stage_burn_s.assign(static_cast<std::size_t>(last_stage), 0.0);
+    out.stage_burn_s[0] = s.start_time_s;
     std::size_t burn = 0;
     for (const PhaseTrajectory& ph : out.result.phases) {
       if (ph.control.empty() || ph.control.front().size() == 0) continue;  // a coast
-      if (s.stage_of_burn(burn++) == last_stage) out.last_burn_s += ph.end_time_s() - ph.start_time_s();
+      out.stage_burn_s[static_cast<std::size_t>(s.stage_of_burn(burn++) - 1)] += ph.end_time_s() - ph.start_time_s();
     }
+    out.last_burn_s = out.stage_burn_s.back();
     out.final_mass_kg = out.result.phases.back().state.back()(6);
     out.achieved = final_elements(s.earth, out.result);
     out.path = path_extremes(s.earth, models.atmosphere, out.result);
@@ -162,11 +177,17 @@ OrbitAscentRun solve_orbit_from_simulation(const Mission& mission, const SimOpti
   if (max_solves < 1) throw InputError("orbit goal", "max_solves", "at least one solve");
   OrbitAscentRun run;
   run.mission = mission;
-  if (goal.last_burn_min_s > 0.0)
-    for (const BoosterGroup& b : mission.vehicle.boosters)
-      if (b.stage == static_cast<int>(mission.vehicle.stages.size()))
-        throw InputError(mission.source, "vehicle.boosters",
-                         "an early cut-off needs a last stage without boosters");
+  const std::size_t n_stages = mission.vehicle.stages.size();
+  if (!goal.stage_burn_min_s.empty() && goal.stage_burn_min_s.size() != n_stages)
+    throw InputError("orbit goal", "stage_burn_min_s", "one value per stage (" + std::to_string(n_stages) + ")");
+  const auto cuts_off = [&](std::size_t stage) {  // 0-based
+    return (stage + 1 == n_stages && goal.last_burn_min_s > 0.0) ||
+           (stage < goal.stage_burn_min_s.size() && goal.stage_burn_min_s[stage] > 0.0);
+  };
+  for (const BoosterGroup& b : mission.vehicle.boosters)
+    if (b.stage >= 1 && cuts_off(static_cast<std::size_t>(b.stage - 1)))
+      throw InputError(mission.source, "vehicle.boosters",
+                       "an early cut-off needs a stage without boosters (stage " + std::to_string(b.stage) + ")");
   if (!goal.coast_max_s.empty()) {
     if (goal.coast_max_s.size() != mission.vehicle.stages.size())
       throw InputError("orbit goal", "coast_max_s", "one value per stage");
@@ -198,13 +219,17 @@ OrbitAscentRun solve_orbit_from_simulation(const Mission& mission, const SimOpti
     }
     warm = &previous;
   }
-  if (goal.last_burn_min_s > 0.0) {
-    // Only a stage burning alone can cut off (checked before the solve).
-    Stage& last = run.mission.vehicle.stages.back();
-    const double unburnt = last.mdot_kgps() * (last.burn_time_s - run.solution.last_burn_s);
-    last.propellant_kg -= unburnt;
-    last.structure_kg += unburnt;
-    last.burn_time_s = run.solution.last_burn_s;
+  // A stage that cut off is re-flown with the burn it made; its unburnt propellant
+  // counts as structure (it separates with the stage, or stays in the final mass).
+  // Only a stage burning alone can cut off (checked before the solve).
+  for (std::size_t k = 0; k < n_stages && run.solution.result.solved(); ++k) {
+    if (!cuts_off(k)) continue;
+    Stage& st = run.mission.vehicle.stages[k];
+    const double burn = run.solution.stage_burn_s.at(k);
+    const double unburnt = st.mdot_kgps() * (st.burn_time_s - burn);
+    st.propellant_kg -= unburnt;
+    st.structure_kg += unburnt;
+    st.burn_time_s = burn;
   }
   run.resimulated = resimulate(run.mission, sim, run.solution.result);
   return run;

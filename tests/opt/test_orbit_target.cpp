@@ -9,6 +9,7 @@
 
 #include "ascendo/core/angles.hpp"
 #include "ascendo/io/case_file.hpp"
+#include "ascendo/opt/from_simulation.hpp"
 #include "ascendo/opt/orbit_target.hpp"
 
 namespace {
@@ -351,6 +352,80 @@ TEST(OrbitTarget, EarlyCutOffMaximisesFinalMass) {
   EXPECT_NEAR(re.perigee_radius_m() - earth.radius_m, 271.56e3, 1e3);
   EXPECT_NEAR(re.apogee_radius_m() - earth.radius_m, 271.56e3, 1e3);
   EXPECT_LT(re.e, 1e-3);
+}
+
+// Stage 2 allowed to cut off early (a liquid stage in the middle of the stack), the
+// paper's 200 kg fixed and the steering minimised into the 271.56 km circular
+// orbit, which the full burns overshoot (the vehicle lifts 286 kg there): the
+// optimiser shortens burn 2, the unburnt propellant separates with stage 2 (the
+// mass jump at the staging is structure + ṁ × the time cut), and the vehicle
+// re-flown with the shortened burn reaches the orbit and drops a stage 2 of that
+// mass. (The steering cost is not compared with the all-burns-fixed solve: the
+// problem is not convex, and from the same gravity-turn guess Ipopt ends in a
+// different local minimum, 0.622 against 0.594 rad² s.)
+TEST(OrbitTarget, MiddleStageCutOffSeparatesItsUnburntPropellant) {
+  const EarthModel earth = EarthModel::paper();
+  const CaseFile c = load_default_case();
+  const OptimiserModels models = load_optimiser_models(c.mission, fits_dir());
+  OrbitGoal goal;
+  goal.target.circular_altitude_m = 271.56e3;
+  goal.objective = AscentObjective::kMinimumSteering;
+  const OrbitAscentRun fixed = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
+  goal.stage_burn_min_s = {0.0, 20.0, 0.0};
+  const OrbitAscentRun run = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
+  ASSERT_TRUE(fixed.solution.result.solved()) << fixed.solution.result.ipopt_status;
+  const SolveResult& r = run.solution.result;
+  ASSERT_TRUE(r.solved()) << r.ipopt_status;
+  const Stage& s2 = c.mission.vehicle.stages[1];
+  const double burn2 = run.solution.stage_burn_s.at(1);
+  std::printf("stage 2 burns %.3f s of %.3f; steering %.6g rad^2 s (all burns fixed: %.6g)\n", burn2,
+              s2.burn_time_s, r.objective, fixed.solution.result.objective);
+  EXPECT_LT(burn2, s2.burn_time_s - 1.0);
+  EXPECT_GT(burn2, 20.0);
+  EXPECT_NEAR(run.solution.stage_burn_s.at(2), c.mission.vehicle.stages[2].burn_time_s, 1e-9);
+  EXPECT_EQ(run.solution.payload_kg, c.mission.vehicle.payload_kg);
+  // The mass jump between burns 2 and 3 (no coasts, so phases 1 and 2).
+  ASSERT_EQ(r.phases.size(), 3u);
+  const double unburnt = s2.mdot_kgps() * (s2.burn_time_s - burn2);
+  EXPECT_NEAR(r.phases[1].state.back()(6) - r.phases[2].state.front()(6), s2.structure_kg + unburnt, 1e-6);
+  ASSERT_TRUE(run.resimulated.has_value());
+  const OrbitalElements& re = run.resimulated->orbit;
+  EXPECT_NEAR(re.perigee_radius_m() - earth.radius_m, 271.56e3, 1e3);
+  EXPECT_NEAR(re.apogee_radius_m() - earth.radius_m, 271.56e3, 1e3);
+  EXPECT_LT(re.e, 1e-3);
+  const BodyTrajectory* stage2 = nullptr;
+  for (const BodyTrajectory& b : run.resimulated->simulation.bodies)
+    if (b.stage == 2) stage2 = &b;
+  ASSERT_NE(stage2, nullptr);
+  ASSERT_FALSE(stage2->samples.empty());
+  EXPECT_NEAR(stage2->samples.front().mass_kg, s2.structure_kg + unburnt, 1e-6);
+}
+
+// A cut-off is refused for a burn that does not end its stage and for a stage
+// with strap-on boosters.
+TEST(OrbitTarget, CutOffNeedsALoneStageEnd) {
+  const CaseFile c = load_default_case();
+  AscentSpec spec = ascent_setup_from_simulation(c.mission, c.sim, AscentTarget{}, 4).spec;
+  spec.burn_min_s = {0.0, 20.0, 0.0};
+  spec.burn_stage = {1, 1, 2};  // burn 2 is the second phase of stage 1: fine
+  EXPECT_NO_THROW(spec.validate());
+  spec.burn_min_s = {20.0, 0.0, 0.0};  // burn 1 is followed by stage 1's second phase
+  EXPECT_THROW(spec.validate(), InputError);
+  spec.burn_stage.clear();
+  spec.burn_min_s = {0.0, 20.0, 0.0};
+  spec.last_burn_min_s = 10.0;
+  EXPECT_NO_THROW(spec.validate());
+  spec.burn_min_s = {0.0, 0.0, 20.0};  // the last burn's cut-off given twice
+  EXPECT_THROW(spec.validate(), InputError);
+  // Stage 1 of the Andøya vehicle burns beside strap-on boosters.
+  const CaseFile b = load_case_file(std::string(ASCENDO_SOURCE_DIR) + "/data/cases/boosters_andoya.toml");
+  const OptimiserModels models = load_optimiser_models(b.mission, fits_dir());
+  OrbitGoal goal;
+  goal.target.circular_altitude_m = 300e3;
+  goal.stage_burn_min_s = {20.0, 0.0, 0.0};
+  EXPECT_THROW(solve_orbit_from_simulation(b.mission, b.sim, models, goal, 4), InputError);
+  goal.stage_burn_min_s = {0.0, 20.0};  // one value per stage
+  EXPECT_THROW(solve_orbit_from_simulation(b.mission, b.sim, models, goal, 4), InputError);
 }
 
 // An orbit beyond the vehicle's energy ends with Ipopt's infeasibility status, and

@@ -98,6 +98,18 @@ struct AscentSpec {
   /// [last_burn_min_s, burn time] (measured from its ignition), the unburnt propellant
   /// stays in the final mass. 0: the full burn (solid motor).
   double last_burn_min_s = 0.0;
+  /// Per burn (empty: none): > 0 lets that burn, which must be the last of its stage,
+  /// cut off early (a liquid stage) after at least this much burn, measured like
+  /// last_burn_min_s. The unburnt propellant separates with the stage (or, for the
+  /// last burn, stays in the final mass). The last burn may use either field.
+  std::vector<double> burn_min_s;
+  /// The shortest burn allowed for burn k (0: the full burn).
+  double burn_min_of(std::size_t k) const {
+    if (k + 1 == stages.size() && last_burn_min_s > 0.0) return last_burn_min_s;
+    return k < burn_min_s.size() ? burn_min_s[k] : 0.0;
+  }
+  /// Whether burn k is the last of its stage (the only burns that may cut off).
+  bool ends_stage(std::size_t k) const { return k + 1 == stages.size() || starts_stage(k + 1); }
   std::vector<int> segments;            ///< per burn; empty: `default_segments` each
   int default_segments = 20;
   /// Per burn: the 1-based core stage it belongs to. A vehicle with strap-on
@@ -173,6 +185,20 @@ struct AscentSpec {
         throw InputError(f, "coast_max_s[" + std::to_string(k) + "]",
                          k == 0 ? "must be 0 (no coast before stage 1)" : "must be finite and not negative");
     if (coast_segments < 1) throw InputError(f, "coast_segments", "at least one segment");
+    if (!burn_min_s.empty()) {
+      if (burn_min_s.size() != stages.size()) throw InputError(f, "burn_min_s", "one value per burn");
+      for (std::size_t k = 0; k < burn_min_s.size(); ++k) {
+        const std::string key = "burn_min_s[" + std::to_string(k) + "]";
+        const double b = burn_min_s[k];
+        if (!(std::isfinite(b) && b >= 0.0)) throw InputError(f, key, "must be finite and not negative");
+        if (b == 0.0) continue;
+        if (!ends_stage(k)) throw InputError(f, key, "only the last burn of a stage can cut off early");
+        if (!(b < stages[k].burn_time_s && (k > 0 || b > start_time_s)))
+          throw InputError(f, key, "must lie in (0, burn time) (and after the start for burn 0)");
+      }
+      if (last_burn_min_s > 0.0 && burn_min_s.back() > 0.0)
+        throw InputError(f, "burn_min_s", "the last burn's cut-off is set twice (last_burn_min_s too)");
+    }
     if (!(last_burn_min_s >= 0.0 && last_burn_min_s < stages.back().burn_time_s &&
           (stages.size() > 1 || last_burn_min_s == 0.0 || last_burn_min_s > start_time_s)))
       throw InputError(f, "last_burn_min_s",
@@ -315,6 +341,19 @@ AscentDynamics<Atmosphere, DragCoefficient> ascent_dynamics(const AscentSpec& sp
   return {spec.earth, atm, cd, s.thrust_N(), s.mass_flow_kgps(), spec.reference_area_m2};
 }
 
+/// Links burn k to the phase that follows it: the state carries over, less the
+/// structure dropped at the end of the burn and, for a burn that may cut off, the
+/// propellant it leaves unburnt, ṁ (D_nominal − D).
+template <class Next>
+void link_after_burn(Problem& p, const AscentSpec& spec, std::size_t k, PhaseHandle<7, 3, 0> burn,
+                     Next next) {
+  std::vector<double> jump(7, 0.0), per_second(7, 0.0);
+  jump[6] = -spec.stages[k].structure_kg;
+  if (spec.burn_min_of(k) > 0.0) per_second[6] = spec.stages[k].mass_flow_kgps();
+  const double nominal = spec.stages[k].burn_time_s - (k == 0 ? spec.start_time_s : 0.0);
+  p.link_phases(burn, next, jump, per_second, nominal);
+}
+
 /// Builds the transcription of the paper's problem. The guess must hold one
 /// sampled phase per stage.
 template <class Atmosphere, class DragCoefficient>
@@ -332,14 +371,15 @@ AscentProblem build_ascent_problem(const AscentSpec& spec, const Atmosphere& atm
                                 {spec.free_payload ? spec.payload_upper_kg : spec.payload_kg},
                                 {std::max(spec.payload_kg, 1.0)}, {spec.payload_kg});
   double t0 = spec.start_time_s;
-  double coast_total = 0.0;  // the latest ignition is t0 + the sum of the coasts so far
+  double coast_total = 0.0;   // the latest ignition is t0 + the sum of the coasts so far
+  double cutoff_total = 0.0;  // the earliest is t0 − the sum of the cut-off margins so far
   for (std::size_t k = 0; k < spec.stages.size(); ++k) {
     const double cmax = spec.coast_max_of(k);
     if (k > 0 && cmax > 0.0) {
       PhaseSpec cs;
       cs.name = "coast before burn " + std::to_string(k + 1);
       cs.segments = spec.coast_segments;
-      cs.start_time_lower_s = t0;
+      cs.start_time_lower_s = t0 - cutoff_total;
       cs.start_time_upper_s = t0 + coast_total;
       cs.duration_lower_s = 1e-3;
       cs.duration_upper_s = cmax;
@@ -362,20 +402,20 @@ AscentProblem build_ascent_problem(const AscentSpec& spec, const Atmosphere& atm
         cg.control = {Eigen::VectorXd(0), Eigen::VectorXd(0)};
       }
       p.set_phase_guess(c, cg);
-      std::vector<double> jump(7, 0.0);
-      jump[6] = -spec.stages[k - 1].structure_kg;
-      p.link_phases(out.burns[k - 1], c, jump);
+      link_after_burn(p, spec, k - 1, out.burns[k - 1], c);
       coast_total += cmax;
     }
     PhaseSpec ps;
     ps.name = "burn " + std::to_string(k + 1);
     ps.segments = spec.segments_of(k);
     const double D = spec.stages[k].burn_time_s - (k == 0 ? spec.start_time_s : 0.0);
-    ps.start_time_lower_s = t0;
+    ps.start_time_lower_s = t0 - cutoff_total;
     ps.start_time_upper_s = t0 + coast_total;
     ps.duration_lower_s = ps.duration_upper_s = D;
-    if (k + 1 == spec.stages.size() && spec.last_burn_min_s > 0.0)  // cut-off allowed
-      ps.duration_lower_s = spec.last_burn_min_s - (k == 0 ? spec.start_time_s : 0.0);
+    if (spec.burn_min_of(k) > 0.0) {  // cut-off allowed
+      ps.duration_lower_s = spec.burn_min_of(k) - (k == 0 ? spec.start_time_s : 0.0);
+      cutoff_total += D - ps.duration_lower_s;
+    }
     ps.time_scale_s = Tu;
     ps.state_lower = {-2 * L, -2 * L, -2 * L, -2 * V, -2 * V, -2 * V, 1.0};
     ps.state_upper = {2 * L, 2 * L, 2 * L, 2 * V, 2 * V, 2 * V, 2 * M};
@@ -434,9 +474,7 @@ AscentProblem build_ascent_problem(const AscentSpec& spec, const Atmosphere& atm
     if (k > 0 && cmax > 0.0) {
       p.link_phases(out.coasts.back(), h, std::vector<double>(7, 0.0));
     } else if (k > 0) {
-      std::vector<double> jump(7, 0.0);
-      jump[6] = -spec.stages[k - 1].structure_kg;
-      p.link_phases(out.burns[k - 1], h, jump);
+      link_after_burn(p, spec, k - 1, out.burns[k - 1], h);
     }
     t0 += D;
   }

@@ -229,6 +229,11 @@ struct OrbitGoal {
   /// (AscentSpec::last_burn_min_s); with kMaximumFinalMass the unburnt propellant
   /// is the gain.
   double last_burn_min_s = 0.0;
+  /// Per core stage (empty: none; entry k for stage k + 1): > 0 lets that stage cut
+  /// off early after at least this much burn from its ignition; its unburnt
+  /// propellant separates with it. The last stage may use either field. A stage
+  /// with strap-on boosters cannot cut off.
+  std::vector<double> stage_burn_min_s;
 };
 
 /// The constraint functions of the target, at the inertial state x (6 values),
@@ -344,6 +349,7 @@ struct OrbitSolution {
   double final_mass_kg = 0.0;    ///< at the end of the last burn
   std::vector<double> coast_s;   ///< per stage: the coast before its ignition (0: none)
   double last_burn_s = 0.0;      ///< duration of the last burn (its burn time unless cut off)
+  std::vector<double> stage_burn_s;  ///< per core stage: its burn from ignition to cut-off or burnout
   PathExtremes path;             ///< q, q·α, α extremes of the collocation solution
   OrbitalElements achieved;      ///< osculating elements of the final collocation state
 };

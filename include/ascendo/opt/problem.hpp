@@ -344,9 +344,12 @@ struct PlainCost {
 template <int NX>
 struct LinkFunction {
   std::array<double, NX> jump;
+  std::array<double, NX> per_second{};  ///< jump change per second of D_a above nominal
+  double nominal = 0.0;
   template <class T>
   void operator()(const T* in, const Site<2 * NX + 3>&, T* out) const {
-    for (int i = 0; i < NX; ++i) out[i] = in[NX + i] - in[i] - jump[i];
+    for (int i = 0; i < NX; ++i)
+      out[i] = in[NX + i] - in[i] - jump[i] - per_second[i] * (in[2 * NX + 1] - nominal);
     out[NX] = in[2 * NX + 2] - in[2 * NX] - in[2 * NX + 1];
   }
 };
@@ -452,14 +455,22 @@ class Problem {
   }
 
   /// Continuity of state and time from the end of `a` to the start of `b`, with a
-  /// jump added to the state (e.g. −structure mass at a staging).
+  /// jump added to the state (e.g. −structure mass at a staging). With
+  /// `jump_per_second`, the jump changes by that much per second by which a's
+  /// duration exceeds `nominal_duration_s` (the propellant a stage that cuts off
+  /// early leaves unburnt: +ṁ per second).
   template <int NX, int NUa, int NPa, int NUb, int NPb>
   void link_phases(PhaseHandle<NX, NUa, NPa> a, PhaseHandle<NX, NUb, NPb> b,
-                   const std::vector<double>& state_jump) {
+                   const std::vector<double>& state_jump,
+                   const std::vector<double>& jump_per_second = {}, double nominal_duration_s = 0.0) {
     if (static_cast<int>(state_jump.size()) != NX)
       throw InputError("", "link_phases", "the state jump needs one value per state");
-    std::array<double, NX> jump{};
-    std::copy(state_jump.begin(), state_jump.end(), jump.begin());
+    if (!jump_per_second.empty() && static_cast<int>(jump_per_second.size()) != NX)
+      throw InputError("", "link_phases", "the jump rate needs one value per state");
+    detail::LinkFunction<NX> link{};
+    std::copy(state_jump.begin(), state_jump.end(), link.jump.begin());
+    std::copy(jump_per_second.begin(), jump_per_second.end(), link.per_second.begin());
+    link.nominal = nominal_duration_s;
     const PhaseLayout& La = phase(a);
     const PhaseLayout& Lb = phase(b);
     Site<2 * NX + 3> s;
@@ -475,7 +486,7 @@ class Problem {
     scale[NX] = scale_[La.duration];
     using LF = detail::LinkFunction<NX>;
     add_constraint(std::make_unique<SiteConstraint<2 * NX + 3, NX + 1, LF>>(
-        "linkage " + La.name + " -> " + Lb.name, LF{jump}, std::vector<Site<2 * NX + 3>>{s},
+        "linkage " + La.name + " -> " + Lb.name, link, std::vector<Site<2 * NX + 3>>{s},
         zero, zero, scale));
   }
 
