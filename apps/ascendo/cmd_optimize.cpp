@@ -1,6 +1,7 @@
 // `ascendo optimize`: the paper's minimum-steering ascent by direct collocation,
 // started from the simulated gravity turn and re-flown with the CVODE simulator.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -41,32 +42,41 @@ struct OptimizeArgs {
   std::vector<std::string> cutoffs;  // --cutoff STAGE=MIN_S: that stage may cut off early
 };
 
-// Per-stage minimum burns from --cutoff STAGE=MIN_S options (stages 1-based).
-std::vector<double> parse_cutoffs(const std::vector<std::string>& items, std::size_t stages) {
+// Per-stage minimum burns from --cutoff STAGE=MIN_S options (stages 1-based): STAGE
+// in digits, MIN_S a plain decimal number below that stage's burn time.
+std::vector<double> parse_cutoffs(const std::vector<std::string>& items, const Vehicle& vehicle) {
+  const std::size_t stages = vehicle.stages.size();
   std::vector<double> mins;
   for (const std::string& item : items) {
     const auto eq = item.find('=');
-    std::size_t used_k = 0, used_v = 0;
-    int stage = 0;
+    const std::string ks = eq == std::string::npos ? "" : item.substr(0, eq);
+    const std::string vs = eq == std::string::npos ? "" : item.substr(eq + 1);
+    const bool digits = !ks.empty() && ks.find_first_not_of("0123456789") == std::string::npos;
+    const bool decimal = !vs.empty() && vs.find_first_not_of("0123456789.eE+-") == std::string::npos &&
+                         (std::isdigit(static_cast<unsigned char>(vs[0])) || vs[0] == '.');
+    std::size_t used = 0;
     double value = 0.0;
-    if (eq != std::string::npos) {
+    if (decimal) {
       try {
-        stage = std::stoi(item.substr(0, eq), &used_k);
-        value = std::stod(item.substr(eq + 1), &used_v);
+        value = std::stod(vs, &used);
       } catch (const std::exception&) {
-        used_k = used_v = 0;
+        used = 0;
       }
     }
-    if (eq == std::string::npos || used_k == 0 || used_k != eq || used_v == 0 ||
-        used_v != item.size() - eq - 1)
+    if (!digits || !decimal || used != vs.size())
       throw InputError("command line", "--cutoff", "expected STAGE=MIN_S (numbers), got '" + item + "'");
-    if (stage < 1 || static_cast<std::size_t>(stage) > stages)
-      throw InputError("command line", "--cutoff", "no stage " + std::to_string(stage) + " (the vehicle has " +
+    const unsigned long stage = ks.size() > 3 ? 0 : std::stoul(ks);
+    if (stage < 1 || stage > stages)
+      throw InputError("command line", "--cutoff", "no stage " + ks + " (the vehicle has " +
                                                       std::to_string(stages) + ")");
-    if (!(std::isfinite(value) && value > 0.0))
-      throw InputError("command line", "--cutoff " + std::to_string(stage), "the minimum burn must be positive");
+    const std::string key = "--cutoff " + std::to_string(stage);
+    const double burn = vehicle.stages[stage - 1].burn_time_s;
+    if (!(std::isfinite(value) && value > 0.0 && value < burn))
+      throw InputError("command line", key, "the minimum burn must lie in (0, " + std::to_string(burn) +
+                                                " s), the stage's burn time");
     mins.resize(stages, 0.0);
-    mins[static_cast<std::size_t>(stage - 1)] = value;
+    if (mins[stage - 1] > 0.0) throw InputError("command line", key, "given twice");
+    mins[stage - 1] = value;
   }
   return mins;
 }
@@ -258,7 +268,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   goal.limits.max_angle_of_attack_deg = a.max_aoa_deg;
   goal.limits.validate();
   goal.last_burn_min_s = a.cutoff_min_s;
-  goal.stage_burn_min_s = parse_cutoffs(a.cutoffs, c.mission.vehicle.stages.size());
+  goal.stage_burn_min_s = parse_cutoffs(a.cutoffs, c.mission.vehicle);
   if (goal.last_burn_min_s > 0.0 && !goal.stage_burn_min_s.empty() && goal.stage_burn_min_s.back() > 0.0)
     throw InputError("command line", "--cutoff", "the last stage's cut-off is given twice (--cutoff-min too)");
   if (!(a.coast_max_s >= 0.0 && std::isfinite(a.coast_max_s)))
@@ -343,6 +353,10 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
               opt::to_string(r.status), r.ipopt_status.c_str(), r.iterations, run.solves, run.solve_wall_s);
   std::printf("  payload: %.3f kg, final mass: %.3f kg, last burn %.3f s\n", run.solution.payload_kg,
               run.solution.final_mass_kg, run.solution.last_burn_s);
+  for (std::size_t k = 0; k + 1 < goal.stage_burn_min_s.size(); ++k)
+    if (goal.stage_burn_min_s[k] > 0.0)
+      std::printf("  stage %zu burns %.3f s of %.3f s\n", k + 1, run.solution.stage_burn_s.at(k),
+                  c.mission.vehicle.stages[k].burn_time_s);
   for (std::size_t k = 0; k < run.solution.coast_s.size(); ++k)
     if (run.solution.coast_s[k] > 0.0) std::printf("  coast before stage %zu: %.3f s\n", k + 1, run.solution.coast_s[k]);
   std::printf("  max q: %.3f kPa, max q-alpha: %.3f kPa deg, max angle of attack: %.3f deg\n",

@@ -116,9 +116,15 @@ AscentSpec orbit_spec(const AscentSpec& spec, const OrbitGoal& goal) {
   if (!goal.coast_max_s.empty())
     s.coast_max_s = per_burn(spec, goal.coast_max_s, "coast_max_s", [&](std::size_t k) { return spec.starts_stage(k); });
   s.last_burn_min_s = goal.last_burn_min_s;
-  if (!goal.stage_burn_min_s.empty())
+  if (!goal.stage_burn_min_s.empty()) {
     s.burn_min_s = per_burn(spec, goal.stage_burn_min_s, "stage_burn_min_s",
                             [&](std::size_t k) { return spec.ends_stage(k); });
+    for (std::size_t k = 0; k < s.burn_min_s.size(); ++k)
+      if (s.burn_min_s[k] > 0.0 && !spec.starts_stage(k))
+        throw InputError("orbit goal", "stage_burn_min_s[" + std::to_string(spec.stage_of_burn(k) - 1) + "]",
+                         "stage " + std::to_string(spec.stage_of_burn(k)) +
+                             " burns in several phases (boosters) and cannot cut off");
+  }
   if (goal.objective != AscentObjective::kMinimumSteering) {
     if (!(goal.steering_regularisation >= 0.0))
       throw InputError("orbit goal", "steering_regularisation", "must not be negative");

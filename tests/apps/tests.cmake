@@ -58,10 +58,11 @@ if(TARGET ascendo_cli)
   add_test(NAME cli_optimize_boosters_five_elements
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml;--json;--fits;${_fits};--maximize;payload;--allow-yaw;--target;perigee_km=250;--target;apogee_km=800;--target;inclination_deg=89.8;--target;raan_deg=15.2;--target;arg_perigee_deg=120" -DRC=0
       "-DREGEX=\"payload_kg\": 2[0-9][0-9]\\..*\"status\": \"solved\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
-  # Stage 2 cut off early into a circular orbit the full burns overshoot.
+  # Stage 2 cut off early into a circular orbit the full burns overshoot: its burn
+  # (188.44 s in full) must end before 188 s.
   add_test(NAME cli_optimize_middle_stage_cutoff
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--json;--fits;${_fits};--target;circular_km=271.56;--cutoff;2=20" -DRC=0
-      "-DREGEX=\"stage_burn_s\": \\[[^0-9]*[0-9.]+,[^0-9]*1[0-7][0-9]\\.[0-9]+,.*\"status\": \"solved\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+      "-DREGEX=\"stage_burn_s\": \\[[^0-9]*[0-9.]+,[^0-9]*1([0-7][0-9]|8[0-7])\\.[0-9]+,.*\"status\": \"solved\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   add_test(NAME cli_optimize_bad_cutoff_stage
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--fits;${_fits};--target;circular_km=300;--cutoff;4=20" -DRC=2
       "-DREGEX=--cutoff: no stage 4 .the vehicle has 3." -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "ascendo/core/angles.hpp"
@@ -401,31 +403,46 @@ TEST(OrbitTarget, MiddleStageCutOffSeparatesItsUnburntPropellant) {
   EXPECT_NEAR(stage2->samples.front().mass_kg, s2.structure_kg + unburnt, 1e-6);
 }
 
-// A cut-off is refused for a burn that does not end its stage and for a stage
-// with strap-on boosters.
-TEST(OrbitTarget, CutOffNeedsALoneStageEnd) {
+// A cut-off is refused, with the key named, for a stage that burns in several
+// phases and for a stage with strap-on boosters.
+std::string input_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+TEST(OrbitTarget, CutOffNeedsAStageBurningAlone) {
   const CaseFile c = load_default_case();
   AscentSpec spec = ascent_setup_from_simulation(c.mission, c.sim, AscentTarget{}, 4).spec;
   spec.burn_min_s = {0.0, 20.0, 0.0};
-  spec.burn_stage = {1, 1, 2};  // burn 2 is the second phase of stage 1: fine
   EXPECT_NO_THROW(spec.validate());
-  spec.burn_min_s = {20.0, 0.0, 0.0};  // burn 1 is followed by stage 1's second phase
-  EXPECT_THROW(spec.validate(), InputError);
-  spec.burn_stage.clear();
-  spec.burn_min_s = {0.0, 20.0, 0.0};
   spec.last_burn_min_s = 10.0;
   EXPECT_NO_THROW(spec.validate());
   spec.burn_min_s = {0.0, 0.0, 20.0};  // the last burn's cut-off given twice
-  EXPECT_THROW(spec.validate(), InputError);
+  EXPECT_NE(input_error_of([&] { spec.validate(); }).find("burn_min_s"), std::string::npos);
+  spec.last_burn_min_s = 0.0;
+  spec.burn_stage = {1, 1, 2};  // stage 1 burns in two phases
+  for (const std::vector<double>& mins : {std::vector<double>{0.0, 20.0, 0.0}, std::vector<double>{20.0, 0.0, 0.0}}) {
+    spec.burn_min_s = mins;
+    EXPECT_NE(input_error_of([&] { spec.validate(); }).find("burns in one phase"), std::string::npos);
+  }
   // Stage 1 of the Andøya vehicle burns beside strap-on boosters.
   const CaseFile b = load_case_file(std::string(ASCENDO_SOURCE_DIR) + "/data/cases/boosters_andoya.toml");
   const OptimiserModels models = load_optimiser_models(b.mission, fits_dir());
   OrbitGoal goal;
   goal.target.circular_altitude_m = 300e3;
   goal.stage_burn_min_s = {20.0, 0.0, 0.0};
-  EXPECT_THROW(solve_orbit_from_simulation(b.mission, b.sim, models, goal, 4), InputError);
+  const auto solve = [&] { solve_orbit_from_simulation(b.mission, b.sim, models, goal, 4); };
+  EXPECT_NE(input_error_of(solve).find("vehicle.boosters"), std::string::npos);
   goal.stage_burn_min_s = {0.0, 20.0};  // one value per stage
-  EXPECT_THROW(solve_orbit_from_simulation(b.mission, b.sim, models, goal, 4), InputError);
+  EXPECT_NE(input_error_of(solve).find("stage_burn_min_s: one value per stage"), std::string::npos);
+  // Through orbit_spec, the spec of its three phases of stage 1.
+  goal.stage_burn_min_s = {100.0, 0.0, 0.0};
+  const AscentSpec bs = ascent_setup_from_simulation(b.mission, b.sim, AscentTarget{}, 4).spec;
+  EXPECT_NE(input_error_of([&] { orbit_spec(bs, goal); }).find("several phases"), std::string::npos);
 }
 
 // An orbit beyond the vehicle's energy ends with Ipopt's infeasibility status, and

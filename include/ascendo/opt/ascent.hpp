@@ -35,7 +35,8 @@
 ///  - Options for other goals (used by opt/orbit_target.hpp): no injection
 ///    conditions (`injection_target`), a weighted steering cost, unpowered coasts of
 ///    free duration before an ignition (`coast_max_s`) and an early cut-off of the
-///    last burn (`last_burn_min_s`).
+///    last burn (`last_burn_min_s`) or of any stage burning in one phase
+///    (`burn_min_s`), its unburnt propellant separating with it.
 ///  - Canonical units: Re, sqrt(μ/Re), the start mass and sqrt(Re³/μ).
 
 #include <array>
@@ -98,11 +99,24 @@ struct AscentSpec {
   /// [last_burn_min_s, burn time] (measured from its ignition), the unburnt propellant
   /// stays in the final mass. 0: the full burn (solid motor).
   double last_burn_min_s = 0.0;
-  /// Per burn (empty: none): > 0 lets that burn, which must be the last of its stage,
-  /// cut off early (a liquid stage) after at least this much burn, measured like
-  /// last_burn_min_s. The unburnt propellant separates with the stage (or, for the
-  /// last burn, stays in the final mass). The last burn may use either field.
+  /// Per burn (empty: none): > 0 lets that burn, which must be its stage's only
+  /// burn (no boosters), cut off early (a liquid stage) after at least this much
+  /// burn from its ignition (from lift-off for burn 0). The unburnt propellant
+  /// separates with the stage (or, for the last burn, stays in the final mass). The
+  /// last burn may use either field.
   std::vector<double> burn_min_s;
+  /// The duration burn k has when it burns to the end (burn 0 starts at start_time_s).
+  double nominal_duration_s(std::size_t k) const {
+    return stages.at(k).burn_time_s - (k == 0 ? start_time_s : 0.0);
+  }
+  /// The mass burn k leaves behind at its end when it lasted `duration_s`: its
+  /// structure and, for a burn that may cut off, the propellant it left unburnt.
+  double dropped_after_burn_kg(std::size_t k, double duration_s) const {
+    const double unburnt = burn_min_of(k) > 0.0
+                               ? stages.at(k).mass_flow_kgps() * (nominal_duration_s(k) - duration_s)
+                               : 0.0;
+    return stages.at(k).structure_kg + unburnt;
+  }
   /// The shortest burn allowed for burn k (0: the full burn).
   double burn_min_of(std::size_t k) const {
     if (k + 1 == stages.size() && last_burn_min_s > 0.0) return last_burn_min_s;
@@ -192,7 +206,8 @@ struct AscentSpec {
         const double b = burn_min_s[k];
         if (!(std::isfinite(b) && b >= 0.0)) throw InputError(f, key, "must be finite and not negative");
         if (b == 0.0) continue;
-        if (!ends_stage(k)) throw InputError(f, key, "only the last burn of a stage can cut off early");
+        if (!(starts_stage(k) && ends_stage(k)))
+          throw InputError(f, key, "only a stage that burns in one phase (no boosters) can cut off early");
         if (!(b < stages[k].burn_time_s && (k > 0 || b > start_time_s)))
           throw InputError(f, key, "must lie in (0, burn time) (and after the start for burn 0)");
       }
@@ -347,10 +362,11 @@ AscentDynamics<Atmosphere, DragCoefficient> ascent_dynamics(const AscentSpec& sp
 template <class Next>
 void link_after_burn(Problem& p, const AscentSpec& spec, std::size_t k, PhaseHandle<7, 3, 0> burn,
                      Next next) {
+  // −dropped(D) = −dropped(D_nominal) + ṁ (D − D_nominal) for a burn that may cut off.
+  const double nominal = spec.nominal_duration_s(k);
   std::vector<double> jump(7, 0.0), per_second(7, 0.0);
-  jump[6] = -spec.stages[k].structure_kg;
-  if (spec.burn_min_of(k) > 0.0) per_second[6] = spec.stages[k].mass_flow_kgps();
-  const double nominal = spec.stages[k].burn_time_s - (k == 0 ? spec.start_time_s : 0.0);
+  jump[6] = -spec.dropped_after_burn_kg(k, nominal);
+  per_second[6] = spec.dropped_after_burn_kg(k, nominal - 1.0) - spec.dropped_after_burn_kg(k, nominal);
   p.link_phases(burn, next, jump, per_second, nominal);
 }
 
@@ -408,7 +424,7 @@ AscentProblem build_ascent_problem(const AscentSpec& spec, const Atmosphere& atm
     PhaseSpec ps;
     ps.name = "burn " + std::to_string(k + 1);
     ps.segments = spec.segments_of(k);
-    const double D = spec.stages[k].burn_time_s - (k == 0 ? spec.start_time_s : 0.0);
+    const double D = spec.nominal_duration_s(k);
     ps.start_time_lower_s = t0 - cutoff_total;
     ps.start_time_upper_s = t0 + coast_total;
     ps.duration_lower_s = ps.duration_upper_s = D;
@@ -632,7 +648,7 @@ Vec7<double> resimulate_rk4(const AscentSpec& spec, const Atmosphere& atm,
     for (int s = 0; s < segments; ++s)
       x = rk4_integrate(f, ph.start_time_s() + s * hseg, x, ph.start_time_s() + (s + 1) * hseg,
                         static_cast<std::size_t>(sub));
-    if (k + 1 < spec.stages.size()) x(6) -= spec.stages[k].structure_kg;
+    if (k + 1 < spec.stages.size()) x(6) -= spec.dropped_after_burn_kg(k, ph.end_time_s() - ph.start_time_s());
   }
   return x;
 }
