@@ -403,6 +403,53 @@ TEST(OrbitTarget, MiddleStageCutOffSeparatesItsUnburntPropellant) {
   EXPECT_NEAR(stage2->samples.front().mass_kg, s2.structure_kg + unburnt, 1e-6);
 }
 
+// The other two shapes of a cut-off: stage 1 (its burn counted from lift-off, the
+// optimisation starting after the rise and kick), and stage 2 followed by a free
+// coast (the unburnt propellant leaves before the coast, whose mass is constant).
+TEST(OrbitTarget, FirstStageAndCoastedCutOffsDropTheirUnburntPropellant) {
+  const EarthModel earth = EarthModel::paper();
+  const CaseFile c = load_default_case();
+  const OptimiserModels models = load_optimiser_models(c.mission, fits_dir());
+  for (const int stage : {1, 2}) {
+    OrbitGoal goal;
+    goal.target.circular_altitude_m = 271.56e3;
+    goal.objective = AscentObjective::kMinimumSteering;
+    goal.stage_burn_min_s.assign(3, 0.0);
+    goal.stage_burn_min_s[static_cast<std::size_t>(stage - 1)] = 60.0;
+    if (stage == 2) goal.coast_max_s = {0.0, 0.0, 200.0};
+    const OrbitAscentRun run = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
+    const SolveResult& r = run.solution.result;
+    ASSERT_TRUE(r.solved()) << "stage " << stage << ": " << r.ipopt_status;
+    const Stage& st = c.mission.vehicle.stages[static_cast<std::size_t>(stage - 1)];
+    const double burn = run.solution.stage_burn_s.at(static_cast<std::size_t>(stage - 1));
+    const double unburnt = st.mdot_kgps() * (st.burn_time_s - burn);
+    std::printf("stage %d burns %.3f s of %.3f, %.1f kg unburnt\n", stage, burn, st.burn_time_s, unburnt);
+    EXPECT_LT(burn, st.burn_time_s - 1.0);
+    // Phases: burn 1, burn 2, [coast], burn 3; the drop follows the cut burn.
+    const std::size_t cut = static_cast<std::size_t>(stage - 1);
+    ASSERT_EQ(r.phases.size(), stage == 2 ? 4u : 3u);
+    EXPECT_NEAR(r.phases[cut].state.back()(6) - r.phases[cut + 1].state.front()(6), st.structure_kg + unburnt,
+                1e-6);
+    if (stage == 2) {
+      EXPECT_GT(run.solution.coast_s.at(2), 1.0);
+      EXPECT_NEAR(r.phases[2].state.front()(6), r.phases[2].state.back()(6), 1e-9);  // coast
+    }
+    ASSERT_TRUE(run.resimulated.has_value());
+    const OrbitalElements& re = run.resimulated->orbit;
+    EXPECT_NEAR(re.perigee_radius_m() - earth.radius_m, 271.56e3, 1e3);
+    EXPECT_NEAR(re.apogee_radius_m() - earth.radius_m, 271.56e3, 1e3);
+    EXPECT_LT(re.e, 1e-3);
+    int dropped = 0;
+    for (const BodyTrajectory& b : run.resimulated->simulation.bodies)
+      if (b.stage == stage) {
+        ++dropped;
+        ASSERT_FALSE(b.samples.empty());
+        EXPECT_NEAR(b.samples.front().mass_kg, st.structure_kg + unburnt, 1e-6);
+      }
+    EXPECT_EQ(dropped, 1);
+  }
+}
+
 // A cut-off is refused, with the key named, for a stage that burns in several
 // phases and for a stage with strap-on boosters.
 std::string input_error_of(const std::function<void()>& f) {
