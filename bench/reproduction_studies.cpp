@@ -144,13 +144,8 @@ void sweep(const CaseFile& base) {
     const SimulationResult r = simulate(m, base.sim);
     const FlightEvent* b1 = r.find(EventKind::kBurnout, 0, 1);
     const FlightEvent* b2 = r.find(EventKind::kBurnout, 0, 2);
-    const FlightEvent* i1 = nullptr;
-    const FlightEvent* i2 = nullptr;
-    for (const FlightEvent& e : r.events) {
-      if (e.kind != EventKind::kImpact) continue;
-      if (r.bodies[e.body].stage == 1) i1 = &e;
-      if (r.bodies[e.body].stage == 2) i2 = &e;
-    }
+    const FlightEvent* i1 = r.find(EventKind::kImpact, r.stage_body(1));
+    const FlightEvent* i2 = r.find(EventKind::kImpact, r.stage_body(2));
     std::printf("| %.0f | %.0f / %.0f | %.0f / %.0f | %.0f / %.0f | %.1f | %.2f / %.2f | %.2f N %.2f E, t %.0f s | %.2f N %.2f E, t %.0f s |\n",
                 m.azimuth_deg, b1->at.speed_mps, b1->at.inertial_speed_mps, b2->at.speed_mps,
                 b2->at.inertial_speed_mps, r.injection->speed_mps, r.injection->inertial_speed_mps,
@@ -182,13 +177,8 @@ void fits_study(const CaseFile& base) {
     if (v.smooth_cd) m.vehicle.aero.cd_model = SmoothCd::from_json(dir + "cd_paper.json");
     const SimulationResult r = simulate(m, base.sim);
     if (!v.smooth_atm && !v.smooth_cd) ref = *r.injection;
-    const FlightEvent* i1 = nullptr;
-    const FlightEvent* i2 = nullptr;
-    for (const FlightEvent& e : r.events) {
-      if (e.kind != EventKind::kImpact) continue;
-      if (r.bodies[e.body].stage == 1) i1 = &e;
-      if (r.bodies[e.body].stage == 2) i2 = &e;
-    }
+    const FlightEvent* i1 = r.find(EventKind::kImpact, r.stage_body(1));
+    const FlightEvent* i2 = r.find(EventKind::kImpact, r.stage_body(2));
     std::printf("| %s | %.4f (%+.2f m) | %.4f (%+.4f) | %.5f (%+.5f) | %.0f | %.4f N %.4f E | %.4f N %.4f E |\n", v.label,
                 r.injection->r_m / 1e3, r.injection->r_m - ref.r_m, r.injection->inertial_speed_mps,
                 r.injection->inertial_speed_mps - ref.inertial_speed_mps, r.injection->inertial_flight_angle_deg,

@@ -81,10 +81,7 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
     const FlightEvent* bo = r.find(EventKind::kBurnout, 0, k);
     if (!bo) bo = r.find(EventKind::kSeparation, 0, k);
     s["burnout"] = burnout_json(bo);
-    int body = -1;
-    for (std::size_t b = 0; b < r.bodies.size(); ++b) {
-      if (r.bodies[b].stage == k) body = static_cast<int>(b);
-    }
+    const int body = r.stage_body(k);
     const FlightEvent* ap = body >= 0 ? r.find(EventKind::kApogee, body) : r.find(EventKind::kApogee, 0, k);
     s["apogee"] = apogee_json(ap);
     s["impact"] = impact_json(body >= 0 ? r.find(EventKind::kImpact, body) : nullptr);
@@ -104,9 +101,7 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
     s["ignition_t_s"] = ig ? json(ig->at.t_s) : json(nullptr);
     const FlightEvent* bo = r.find(EventKind::kBurnout, 0, 0, id);
     s["burnout"] = burnout_json(bo);
-    int body = -1;
-    for (std::size_t b = 0; b < r.bodies.size(); ++b)
-      if (r.bodies[b].booster == id) body = static_cast<int>(b);
+    const int body = r.booster_body(id);
     s["apogee"] = apogee_json(body >= 0 ? r.find(EventKind::kApogee, body) : nullptr);
     s["impact"] = impact_json(body >= 0 ? r.find(EventKind::kImpact, body) : nullptr);
     boosters.push_back(s);

@@ -83,6 +83,18 @@ const FlightEvent* SimulationResult::find(EventKind kind, int body, int stage, i
   return nullptr;
 }
 
+int SimulationResult::stage_body(int stage) const {
+  for (std::size_t b = 1; b < bodies.size(); ++b)
+    if (bodies[b].stage == stage && bodies[b].booster == 0) return static_cast<int>(b);
+  return -1;
+}
+
+int SimulationResult::booster_body(int group) const {
+  for (std::size_t b = 1; b < bodies.size(); ++b)
+    if (bodies[b].booster == group) return static_cast<int>(b);
+  return -1;
+}
+
 const FlightEvent* SimulationResult::max_q() const {
   const FlightEvent* best = nullptr;
   for (const FlightEvent& e : events) {

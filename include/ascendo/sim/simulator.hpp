@@ -128,6 +128,11 @@ struct SimulationResult {
   const FlightEvent* find(EventKind kind, int body = 0, int stage = 0, int booster = 0) const;
   /// The largest-q event of the vehicle.
   const FlightEvent* max_q() const;
+  /// Index into `bodies` of the separated body of core stage `stage` (1-based), or
+  /// of booster group `group` (1-based); -1 when there is none (find() then finds
+  /// nothing for it).
+  int stage_body(int stage) const;
+  int booster_body(int group) const;
 };
 
 /// Derived flight quantities of a state (altitude, Mach, q, speeds, angles, ...).
