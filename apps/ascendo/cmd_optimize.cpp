@@ -252,6 +252,17 @@ void write_problem_json(const std::string& path, const opt::AscentSetup& setup,
   out << j.dump(1) << "\n";  // nlohmann_json writes doubles round-trip exact
 }
 
+// The keys every optimize JSON starts with: the case and how the solve ended.
+nlohmann::json solve_json(const std::string& case_name, const opt::SolveResult& r) {
+  return {{"case", case_name},
+          {"status", opt::to_string(r.status)},
+          {"ipopt_status", r.ipopt_status},
+          {"solver", r.solver},
+          {"iterations", r.iterations},
+          {"objective", r.objective},
+          {"max_constraint_violation", r.max_constraint_violation}};
+}
+
 // --target / --maximize: the orbit-targeting solve (opt/orbit_target.hpp), with the
 // payload's effect on the start state iterated and the answer re-flown with CVODE.
 void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::OptimiserModels& models,
@@ -284,15 +295,8 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
       opt::solve_orbit_from_simulation(c.mission, c.sim, models, goal, a.segments, so, a.allow_yaw);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const opt::SolveResult& r = run.solution.result;
-  nlohmann::json j;
-  j["case"] = c.mission.name;
+  nlohmann::json j = solve_json(c.mission.name, r);
   j["objective_kind"] = opt::to_string(goal.objective);
-  j["status"] = opt::to_string(r.status);
-  j["ipopt_status"] = r.ipopt_status;
-  j["solver"] = r.solver;
-  j["iterations"] = r.iterations;
-  j["objective"] = r.objective;
-  j["max_constraint_violation"] = r.max_constraint_violation;
   j["solves"] = run.solves;
   j["solve_time_s"] = run.solve_wall_s;
   j["total_wall_s"] = wall_s;
@@ -439,14 +443,7 @@ void add_optimize_command(CLI::App& app) {
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const opt::SolveResult& r = sol.result;
 
-    nlohmann::json j;
-    j["case"] = c.mission.name;
-    j["status"] = opt::to_string(r.status);
-    j["ipopt_status"] = r.ipopt_status;
-    j["solver"] = r.solver;
-    j["iterations"] = r.iterations;
-    j["objective"] = r.objective;
-    j["max_constraint_violation"] = r.max_constraint_violation;
+    nlohmann::json j = solve_json(c.mission.name, r);
     j["solve_time_s"] = r.wall_time_s;  // Ipopt's solve, wall time
     j["build_and_solve_wall_s"] = wall_s;
     j["build_and_solve_cpu_s"] = cpu_s;

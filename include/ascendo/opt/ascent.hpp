@@ -245,6 +245,21 @@ T angle_squared(const Vec3<T>& u, const Vec3<T>& w) {
   return e * e;
 }
 
+/// The drag factor k = ½ ρ |v_rel| Cd(Mach) A of a body at ECI position r and
+/// velocity v, so that the drag is −k v_rel; `v_rel` receives the velocity relative
+/// to the air. Shared by the burn and coast dynamics (one operation order, so both
+/// record the same AD tape).
+template <class T, class Atmosphere, class DragCoefficient>
+T drag_factor(const EarthModel& earth, const Atmosphere& atmosphere, const DragCoefficient& cd,
+              double reference_area_m2, const Vec3<T>& r, const Vec3<T>& v, Vec3<T>& v_rel) {
+  using std::sqrt;
+  v_rel = relative_velocity(earth, r, v);
+  const T speed_rel = sqrt(v_rel.squaredNorm());
+  const auto air = atmosphere.at(sqrt(r.squaredNorm()) - earth.radius_m);
+  const T mach = speed_rel / air.speed_of_sound_mps;
+  return 0.5 * air.density_kgpm3 * speed_rel * cd(mach) * reference_area_m2;
+}
+
 /// Equations of motion of one burn in the optimiser's form.
 template <class Atmosphere, class DragCoefficient>
 struct AscentDynamics {
@@ -262,13 +277,8 @@ struct AscentDynamics {
     const Vec3<T> r(x[0], x[1], x[2]);
     const Vec3<T> v(x[3], x[4], x[5]);
     const Vec3<T> dir(u[0], u[1], u[2]);
-    const Vec3<T> v_rel = relative_velocity(earth, r, v);
-    const T speed_rel = sqrt(v_rel.squaredNorm());
-    const T altitude = sqrt(r.squaredNorm()) - earth.radius_m;
-    const auto air = atmosphere.at(altitude);
-    const T mach = speed_rel / air.speed_of_sound_mps;
-    // Drag q Cd A along −v_rel: (½ ρ |v_rel| Cd A) v_rel.
-    const T k_drag = 0.5 * air.density_kgpm3 * speed_rel * cd(mach) * reference_area_m2;
+    Vec3<T> v_rel;
+    const T k_drag = drag_factor(earth, atmosphere, cd, reference_area_m2, r, v, v_rel);
     const Vec3<T> force = (thrust_N / sqrt(dir.squaredNorm())) * dir - k_drag * v_rel;
     Vec7<T> xx;
     xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
@@ -288,15 +298,10 @@ struct CoastDynamics {
 
   template <class T>
   void operator()(const T&, const T* x, const T*, const T*, T* dx) const {
-    using std::sqrt;
     const Vec3<T> r(x[0], x[1], x[2]);
     const Vec3<T> v(x[3], x[4], x[5]);
-    const Vec3<T> v_rel = relative_velocity(earth, r, v);
-    const T speed_rel = sqrt(v_rel.squaredNorm());
-    const auto air = atmosphere.at(sqrt(r.squaredNorm()) - earth.radius_m);
-    const T mach = speed_rel / air.speed_of_sound_mps;
-    const T k_drag = 0.5 * air.density_kgpm3 * speed_rel * cd(mach) * reference_area_m2;
-    const Vec3<T> force = -k_drag * v_rel;
+    Vec3<T> v_rel;
+    const Vec3<T> force = -drag_factor(earth, atmosphere, cd, reference_area_m2, r, v, v_rel) * v_rel;
     Vec7<T> xx;
     xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
     const Vec7<T> d = cartesian_derivative(earth, xx, force, T(0.0));
@@ -362,11 +367,11 @@ AscentDynamics<Atmosphere, DragCoefficient> ascent_dynamics(const AscentSpec& sp
 template <class Next>
 void link_after_burn(Problem& p, const AscentSpec& spec, std::size_t k, PhaseHandle<7, 3, 0> burn,
                      Next next) {
-  // −dropped(D) = −dropped(D_nominal) + ṁ (D − D_nominal) for a burn that may cut off.
+  // −dropped(D) = −structure + ṁ (D − D_nominal) for a burn that may cut off.
   const double nominal = spec.nominal_duration_s(k);
   std::vector<double> jump(7, 0.0), per_second(7, 0.0);
   jump[6] = -spec.dropped_after_burn_kg(k, nominal);
-  per_second[6] = spec.dropped_after_burn_kg(k, nominal - 1.0) - spec.dropped_after_burn_kg(k, nominal);
+  if (spec.burn_min_of(k) > 0.0) per_second[6] = spec.stages[k].mass_flow_kgps();
   p.link_phases(burn, next, jump, per_second, nominal);
 }
 
