@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -423,12 +424,14 @@ CaseFile load_case_with_vehicle(const std::string& case_path, const std::string&
   }
   {
     // The file's keys replace the case's; keys it lacks (aerodynamics, say) stay.
-    // Its relative file paths are relative to the vehicle file itself.
+    // Its relative file paths are relative to the vehicle file itself; made
+    // absolute, they pass through `build`'s join with the case's own directory.
     for (const auto& [k, v] : *vt) {
       const std::string key(k.str());
       if ((key == "cd_table" || key == "cd_fit") && v.is_string()) {
         const std::string rel = **v.as_string();
-        target->insert_or_assign(k, join_path(dir_of(vehicle_path), rel));
+        const std::string path = join_path(dir_of(vehicle_path), rel);
+        target->insert_or_assign(k, std::filesystem::absolute(path).lexically_normal().string());
       } else {
         target->insert_or_assign(k, v);
       }

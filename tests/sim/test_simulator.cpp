@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "ascendo/core/angles.hpp"
 #include "ascendo/dynamics/cartesian.hpp"
@@ -231,3 +233,24 @@ TEST(Simulator, EventSamplesAreMarkedInTheTrajectory) {
   EXPECT_EQ(marked, vehicle_events);
 }
 }  // namespace
+
+// A vehicle file's relative Cd path is relative to the vehicle file, whatever
+// directory the case lives in: here the case is in tests/data/cases and the vehicle
+// file, given by a relative path, in a directory below the working directory.
+TEST(CaseFile, VehicleFileCdPathIsRelativeToTheVehicleFile) {
+  namespace fs = std::filesystem;
+  const std::string dir = "vehicle-file-cd-path";
+  fs::create_directories(dir);
+  fs::copy_file(std::string(ASCENDO_SOURCE_DIR) + "/data/aero/cd_paper.csv", dir + "/cd_copy.csv",
+                fs::copy_options::overwrite_existing);
+  {
+    std::ofstream v(dir + "/vehicle.toml");
+    v << "[vehicle]\ncd_table = \"cd_copy.csv\"\n";
+  }
+  const std::string case_path = std::string(ASCENDO_SOURCE_DIR) + "/tests/data/cases/good_paper.toml";
+  const ascendo::CaseFile plain = ascendo::load_case_file(case_path);
+  const ascendo::CaseFile with = ascendo::load_case_with_vehicle(case_path, dir + "/vehicle.toml");
+  for (const double mach : {0.3, 0.95, 1.2, 3.0})
+    EXPECT_EQ(with.mission.vehicle.aero.cd(mach), plain.mission.vehicle.aero.cd(mach)) << mach;
+  fs::remove_all(dir);
+}
