@@ -44,7 +44,10 @@ namespace {
 std::string csv_text(const std::string& v) {
   if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
   std::string q = "\"";
-  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : v) {
+    if (c == '"') q += '"';  // a quote is doubled
+    q += c;
+  }
   return q + "\"";
 }
 }  // namespace

@@ -70,13 +70,20 @@ inline double rsqrt(double x) { return x <= 0.0 ? 0.0 : std::sqrt(x); }
 
 N_Vector_ID get_id(N_Vector) { return SUNDIALS_NVEC_CUSTOM; }
 
-N_Vector clone_empty(N_Vector w) {
-  if (w == nullptr) return nullptr;
+// A block wired to its own header and operation table (table and data unset).
+Block* alloc(SUNContext ctx) {
   auto* b = new (std::nothrow) Block{};
   if (b == nullptr) return nullptr;
   b->header.content = b;
   b->header.ops = &b->ops;
-  b->header.sunctx = w->sunctx;
+  b->header.sunctx = ctx;
+  return b;
+}
+
+N_Vector clone_empty(N_Vector w) {
+  if (w == nullptr) return nullptr;
+  Block* b = alloc(w->sunctx);
+  if (b == nullptr) return nullptr;
   b->ops = *w->ops;
   return &b->header;
 }
@@ -359,11 +366,8 @@ int linear_combination_array(int nvec, int nsum, double* c, N_Vector** X, N_Vect
 
 // A new vector with the operation table filled in.
 N_Vector make(SUNContext ctx) {
-  auto* b = new (std::nothrow) Block{};
+  Block* b = alloc(ctx);
   if (b == nullptr) return nullptr;
-  b->header.content = b;
-  b->header.ops = &b->ops;
-  b->header.sunctx = ctx;
   b->data = b->storage;
   _generic_N_Vector_Ops& o = b->ops;
   o.nvgetvectorid = get_id;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <deque>
 #include <limits>
+#include <optional>
 
 #include "ascendo/core/angles.hpp"
 #include "ascendo/core/error.hpp"
@@ -364,20 +365,19 @@ class Runner {
         while (t < t1) {
           double t_end = t1;
           Steering s = turn;
-          EventKind end_kind = EventKind::kBurnout;
-          bool has_end = false;
+          std::optional<EventKind> end;  // the rise or the kick ends within this burn
           if (k == 0 && t < t_rise) {
             s = Steering::kVertical;
-            if (t_rise <= t1) { t_end = t_rise; end_kind = EventKind::kEndOfRise; has_end = true; }
-          } else if (k == 0 && t < t_kick_end && m_.pitch.kick_duration_s > 0.0) {
+            if (t_rise <= t1) { t_end = t_rise; end = EventKind::kEndOfRise; }
+          } else if (k == 0 && t < t_kick_end) {  // t >= t_rise: a zero kick never gets here
             s = Steering::kKick;
-            if (t_kick_end <= t1) { t_end = t_kick_end; end_kind = EventKind::kEndOfKick; has_end = true; }
+            if (t_kick_end <= t1) { t_end = t_kick_end; end = EventKind::kEndOfKick; }
           }
           const FlightSystem sys(m_, s, bp.thrust_N, bp.mdot_kgps, true, law_, pn);
           if (segment(0, sn, sys, t, x, t_end) == SegmentEnd::kImpact)
             return crashed(t, "during the burn of stage " + std::to_string(sn));
           t = t_end;
-          if (has_end) add_event(end_kind, 0, sn, t, x);
+          if (end) add_event(*end, 0, sn, t, x);
         }
         rec.end = describe_state(m_, t, x);
         res_.burns.push_back(std::move(rec));

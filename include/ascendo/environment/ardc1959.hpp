@@ -43,16 +43,9 @@ namespace ascendo {
 
 namespace detail {
 
-struct Ardc1959Layer {
-  double base_geopotential_m;
-  double gradient_Kpm;
-  double base_temperature_K;
-  double base_pressure_Pa;
-};
-
 /// Base pressures follow from the layer definition with R = 287.04 J/(kg·K);
 /// tests/environment/test_atmosphere.cpp recomputes them.
-inline constexpr Ardc1959Layer kArdc1959Layers[] = {
+inline constexpr LinearLayer kArdc1959Layers[] = {
     {0.0, -6.5e-3, 288.16, 101325.0},
     {11000.0, 0.0, 216.66, 22631.88140127611},
     {25000.0, 3.0e-3, 216.66, 2488.6071310545472},
@@ -61,8 +54,6 @@ inline constexpr Ardc1959Layer kArdc1959Layers[] = {
     {79000.0, 0.0, 165.66, 1.0094488842037466},
     {90000.0, 4.0e-3, 165.66, 0.10443700508494726},
 };
-inline constexpr std::size_t kArdc1959LayerCount =
-    sizeof(kArdc1959Layers) / sizeof(kArdc1959Layers[0]);
 
 }  // namespace detail
 
@@ -113,8 +104,7 @@ class Ardc1959 {
  private:
   template <class T>
   static AtmosphereState<T> layers(const T& z_m, double z) {
-    return detail::linear_layers_state(detail::kArdc1959Layers, detail::kArdc1959LayerCount,
-                                       kGasConstant_JpkgK, z_m, z);
+    return detail::linear_layers_state(detail::kArdc1959Layers, kGasConstant_JpkgK, z_m, z);
   }
 
   template <class T>

@@ -18,13 +18,20 @@
 
 namespace ascendo::detail {
 
-/// The state at geometric altitude z_m (value z) for `count` layers of type Layer
-/// (fields base_geopotential_m, gradient_Kpm, base_temperature_K, base_pressure_Pa)
-/// with gas constant R (J/(kg K)): temperature_K is the molecular-scale temperature
-/// T_M, density P/(R T_M), speed of sound sqrt(gamma R T_M).
-template <class T, class Layer>
-AtmosphereState<T> linear_layers_state(const Layer* layers, std::size_t count,
-                                       double gas_constant_JpkgK, const T& z_m, double z) {
+/// One layer: geopotential base, gradient of T_M, and T_M and P at the base.
+struct LinearLayer {
+  double base_geopotential_m;
+  double gradient_Kpm;
+  double base_temperature_K;
+  double base_pressure_Pa;
+};
+
+/// The state at geometric altitude z_m (value z) in a table of `count` layers with
+/// gas constant R (J/(kg K)): temperature_K is the molecular-scale temperature T_M,
+/// density P/(R T_M), speed of sound sqrt(gamma R T_M).
+template <class T, std::size_t count>
+AtmosphereState<T> linear_layers_state(const LinearLayer (&layers)[count], double gas_constant_JpkgK,
+                                       const T& z_m, double z) {
   using std::exp;
   using std::log;
   using std::sqrt;
@@ -32,7 +39,7 @@ AtmosphereState<T> linear_layers_state(const Layer* layers, std::size_t count,
   const double h_value = geopotential_altitude_m(z);
   std::size_t i = count - 1;
   while (i > 0 && h_value < layers[i].base_geopotential_m) --i;
-  const Layer& layer = layers[i];
+  const LinearLayer& layer = layers[i];
   const T dh = geopotential_altitude_m(z_m) - layer.base_geopotential_m;
   T tm, p;
   if (layer.gradient_Kpm == 0.0) {

@@ -37,17 +37,9 @@ namespace ascendo {
 
 namespace detail {
 
-/// One layer of the lower atmosphere (geopotential base, gradient, base T_M and P).
-struct Us1976Layer {
-  double base_geopotential_m;
-  double gradient_Kpm;
-  double base_temperature_K;
-  double base_pressure_Pa;
-};
-
 /// Base pressures follow from the layer definition (P0 = 101325 Pa, hydrostatics with
 /// g0 M0 / R*); tests/environment/test_atmosphere.cpp recomputes them.
-inline constexpr Us1976Layer kUs1976Layers[] = {
+inline constexpr LinearLayer kUs1976Layers[] = {
     {0.0, -6.5e-3, 288.15, 101325.0},
     {11000.0, 0.0, 216.65, 22632.063973462926},
     {20000.0, 1.0e-3, 216.65, 5474.8886696777763},
@@ -56,7 +48,6 @@ inline constexpr Us1976Layer kUs1976Layers[] = {
     {51000.0, -2.8e-3, 270.65, 66.938873118687368},
     {71000.0, -2.0e-3, 214.65, 3.9564204280407314},
 };
-inline constexpr std::size_t kUs1976LayerCount = sizeof(kUs1976Layers) / sizeof(kUs1976Layers[0]);
 
 /// M/M0 at geometric altitudes 80.0, 80.5, ..., 86.0 km (the standard's Table 8).
 inline constexpr double kUs1976MolecularWeightRatio[] = {
@@ -355,8 +346,7 @@ class UsStandard1976 {
  private:
   template <class T>
   static AtmosphereState<T> lower(const T& z_m, double z) {
-    AtmosphereState<T> s = detail::linear_layers_state(detail::kUs1976Layers, detail::kUs1976LayerCount,
-                                                       kGasConstant_JpkgK, z_m, z);
+    AtmosphereState<T> s = detail::linear_layers_state(detail::kUs1976Layers, kGasConstant_JpkgK, z_m, z);
     s.temperature_K = s.temperature_K * molecular_weight_ratio(z_m, z);  // kinetic temperature
     return s;
   }
