@@ -134,11 +134,6 @@ opt::HessianMode hessian_from_string(const std::string& s) {
   throw InputError("command line", "--hessian", "expected exact or lbfgs, got '" + s + "'");
 }
 
-OrbitalElements orbit_of(const EarthModel& earth, const FlightPoint& p) {
-  return elements_from_state(earth.mu_m3ps2, Vec3<double>(p.x_eci.head<3>()),
-                             Vec3<double>(p.x_eci.segment<3>(3)));
-}
-
 // The largest angle between the thrust and the Earth-relative velocity over the
 // collocation points.
 double max_steering_angle_deg(const EarthModel& earth, const opt::SolveResult& r) {
@@ -252,9 +247,11 @@ void write_problem_json(const std::string& path, const opt::AscentSetup& setup,
   out << j.dump(1) << "\n";  // nlohmann_json writes doubles round-trip exact
 }
 
-// The keys every optimize JSON starts with: the case and how the solve ended.
-nlohmann::json solve_json(const std::string& case_name, const opt::SolveResult& r) {
+// The keys every optimize JSON starts with: the case, its models and how the solve ended.
+nlohmann::json solve_json(const std::string& case_name, const opt::OptimiserModels& models,
+                          const opt::SolveResult& r) {
   return {{"case", case_name},
+          {"models", {{"atmosphere", models.atmosphere_file}, {"cd", models.cd_file}}},
           {"status", opt::to_string(r.status)},
           {"ipopt_status", r.ipopt_status},
           {"solver", r.solver},
@@ -295,14 +292,13 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
       opt::solve_orbit_from_simulation(c.mission, c.sim, models, goal, a.segments, so, a.allow_yaw);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const opt::SolveResult& r = run.solution.result;
-  nlohmann::json j = solve_json(c.mission.name, r);
+  nlohmann::json j = solve_json(c.mission.name, models, r);
   j["objective_kind"] = opt::to_string(goal.objective);
   j["solves"] = run.solves;
   j["solve_time_s"] = run.solve_wall_s;
   j["total_wall_s"] = wall_s;
   j["segments_per_burn"] = a.segments;
   j["allow_yaw"] = a.allow_yaw;
-  j["models"] = {{"atmosphere", models.atmosphere_file}, {"cd", models.cd_file}};
   j["payload_kg"] = run.solution.payload_kg;
   j["final_mass_kg"] = run.solution.final_mass_kg;
   j["coast_before_stage_s"] = run.solution.coast_s;
@@ -310,7 +306,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   nlohmann::json burn_phases = nlohmann::json::array();
   std::size_t burn = 0;
   for (const opt::PhaseTrajectory& ph : r.phases) {
-    if (ph.state.empty() || ph.control.empty() || ph.control.front().size() == 0) continue;  // a coast
+    if (ph.is_coast()) continue;
     burn_phases.push_back({{"stage", run.setup.spec.stage_of_burn(burn++)}, {"t_begin_s", ph.start_time_s()},
                            {"t_end_s", ph.end_time_s()}, {"mass_begin_kg", ph.state.front()(6)},
                            {"mass_end_kg", ph.state.back()(6)}});
@@ -338,7 +334,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   const FlightPoint col = opt::collocation_injection(run.mission, r);
   opt::SolveResult burns = r;  // the steered phases (a coast has no control)
   burns.phases.erase(std::remove_if(burns.phases.begin(), burns.phases.end(),
-                                    [](const opt::PhaseTrajectory& ph) { return ph.control.front().size() == 0; }),
+                                    [](const opt::PhaseTrajectory& ph) { return ph.is_coast(); }),
                      burns.phases.end());
   if (!a.csv_dir.empty()) write_files_atomically(a.csv_dir, optimize_csv_files(run.mission, burns, re));
   if (a.json) {
@@ -443,7 +439,7 @@ void add_optimize_command(CLI::App& app) {
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const opt::SolveResult& r = sol.result;
 
-    nlohmann::json j = solve_json(c.mission.name, r);
+    nlohmann::json j = solve_json(c.mission.name, models, r);
     j["solve_time_s"] = r.wall_time_s;  // Ipopt's solve, wall time
     j["build_and_solve_wall_s"] = wall_s;
     j["build_and_solve_cpu_s"] = cpu_s;
@@ -451,7 +447,6 @@ void add_optimize_command(CLI::App& app) {
     j["hessian"] = a->hessian;
     j["payload_kg"] = setup.spec.payload_kg;
     if (!r.phases.empty()) j["final_mass_kg"] = r.phases.back().state.back()(6);
-    j["models"] = {{"atmosphere", models.atmosphere_file}, {"cd", models.cd_file}};
     const auto& tg = setup.spec.target;
     j["target"] = {{"r_km", tg.radius_m / 1e3},
                    {"inertial_speed_mps", tg.speed_mps},
@@ -472,7 +467,7 @@ void add_optimize_command(CLI::App& app) {
     if (a->json) {
       j["max_steering_angle_deg"] = max_eps;
       j["injection"] = injection_json(col);
-      j["orbit"] = orbit_json(c.mission.earth, orbit_of(c.mission.earth, col));
+      j["orbit"] = orbit_json(c.mission.earth, opt::final_elements(c.mission.earth, r));
       j["resimulated"] = {{"injection", injection_json(re.injection)},
                           {"orbit", orbit_json(c.mission.earth, re.orbit)}};
       std::cout << j.dump(2) << "\n";

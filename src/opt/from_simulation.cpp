@@ -95,7 +95,6 @@ AscentSetup ascent_setup_from_simulation(const Mission& mission, const SimOption
                      "the vehicle climbs vertically where the optimisation starts (end of the "
                      "pitch kick): the steering plane is undefined; give a kick or an initial "
                      "flight angle");
-  out.start = kick->at;
   out.guess_injection = *gt.injection;
   s.start_time_s = kick->at.t_s;
   s.start_state = kick->at.x_eci;
@@ -203,7 +202,7 @@ Resimulation resimulate(const Mission& mission, const SimOptions& sim, const Sol
   // StagingPlan::coast_before_s.
   std::vector<PhaseTrajectory> burns;
   for (const PhaseTrajectory& ph : result.phases)
-    if (!ph.control.empty() && ph.control.front().size() > 0) burns.push_back(ph);
+    if (!ph.is_coast()) burns.push_back(ph);
   const std::size_t nb = mission.vehicle.burn_phases().size();
   if (burns.size() != nb)
     throw InputError(mission.source, "vehicle.stages",

@@ -164,7 +164,7 @@ OrbitSolution solve_orbit_ascent_smooth(const AscentSpec& spec, const OptimiserM
     out.stage_burn_s[0] = s.start_time_s;
     std::size_t burn = 0;
     for (const PhaseTrajectory& ph : out.result.phases) {
-      if (ph.control.empty() || ph.control.front().size() == 0) continue;  // a coast
+      if (ph.is_coast()) continue;
       out.stage_burn_s[static_cast<std::size_t>(s.stage_of_burn(burn++) - 1)] += ph.end_time_s() - ph.start_time_s();
     }
     out.last_burn_s = out.stage_burn_s.back();
@@ -218,7 +218,7 @@ OrbitAscentRun solve_orbit_from_simulation(const Mission& mission, const SimOpti
     previous.phases.clear();
     previous.coasts.assign(run.setup.spec.stages.size(), PhaseGuess{});
     for (const PhaseTrajectory& ph : run.solution.result.phases) {
-      if (ph.control.front().size() == 0)  // a coast, before the next burn
+      if (ph.is_coast())  // before the next burn
         previous.coasts[previous.phases.size()] = guess_from(ph);
       else
         previous.phases.push_back(guess_from(ph));

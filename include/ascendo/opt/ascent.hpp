@@ -245,15 +245,13 @@ T angle_squared(const Vec3<T>& u, const Vec3<T>& w) {
   return e * e;
 }
 
-/// The drag factor k = ½ ρ |v_rel| Cd(Mach) A of a body at ECI position r and
-/// velocity v, so that the drag is −k v_rel; `v_rel` receives the velocity relative
-/// to the air. Shared by the burn and coast dynamics (one operation order, so both
-/// record the same AD tape).
+/// The drag factor k = ½ ρ |v_rel| Cd(Mach) A of a body at ECI position r moving
+/// at v_rel relative to the air, so that the drag is −k v_rel. Shared by the burn
+/// and coast dynamics (one operation order, so both record the same AD tape).
 template <class T, class Atmosphere, class DragCoefficient>
 T drag_factor(const EarthModel& earth, const Atmosphere& atmosphere, const DragCoefficient& cd,
-              double reference_area_m2, const Vec3<T>& r, const Vec3<T>& v, Vec3<T>& v_rel) {
+              double reference_area_m2, const Vec3<T>& r, const Vec3<T>& v_rel) {
   using std::sqrt;
-  v_rel = relative_velocity(earth, r, v);
   const T speed_rel = sqrt(v_rel.squaredNorm());
   const auto air = atmosphere.at(sqrt(r.squaredNorm()) - earth.radius_m);
   const T mach = speed_rel / air.speed_of_sound_mps;
@@ -277,8 +275,8 @@ struct AscentDynamics {
     const Vec3<T> r(x[0], x[1], x[2]);
     const Vec3<T> v(x[3], x[4], x[5]);
     const Vec3<T> dir(u[0], u[1], u[2]);
-    Vec3<T> v_rel;
-    const T k_drag = drag_factor(earth, atmosphere, cd, reference_area_m2, r, v, v_rel);
+    const Vec3<T> v_rel = relative_velocity(earth, r, v);
+    const T k_drag = drag_factor(earth, atmosphere, cd, reference_area_m2, r, v_rel);
     const Vec3<T> force = (thrust_N / sqrt(dir.squaredNorm())) * dir - k_drag * v_rel;
     Vec7<T> xx;
     xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
@@ -300,8 +298,8 @@ struct CoastDynamics {
   void operator()(const T&, const T* x, const T*, const T*, T* dx) const {
     const Vec3<T> r(x[0], x[1], x[2]);
     const Vec3<T> v(x[3], x[4], x[5]);
-    Vec3<T> v_rel;
-    const Vec3<T> force = -drag_factor(earth, atmosphere, cd, reference_area_m2, r, v, v_rel) * v_rel;
+    const Vec3<T> v_rel = relative_velocity(earth, r, v);
+    const Vec3<T> force = -drag_factor(earth, atmosphere, cd, reference_area_m2, r, v_rel) * v_rel;
     Vec7<T> xx;
     xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
     const Vec7<T> d = cartesian_derivative(earth, xx, force, T(0.0));
@@ -370,7 +368,7 @@ void link_after_burn(Problem& p, const AscentSpec& spec, std::size_t k, PhaseHan
   // −dropped(D) = −structure + ṁ (D − D_nominal) for a burn that may cut off.
   const double nominal = spec.nominal_duration_s(k);
   std::vector<double> jump(7, 0.0), per_second(7, 0.0);
-  jump[6] = -spec.dropped_after_burn_kg(k, nominal);
+  jump[6] = -spec.stages[k].structure_kg;
   if (spec.burn_min_of(k) > 0.0) per_second[6] = spec.stages[k].mass_flow_kgps();
   p.link_phases(burn, next, jump, per_second, nominal);
 }
@@ -610,7 +608,7 @@ AscentGuess gravity_turn_guess_rk4(const AscentSpec& spec, const Atmosphere& atm
       dyn(tt, y.data(), u.data(), static_cast<const double*>(nullptr), d.data());
       return d;
     };
-    const double D = spec.stages[k].burn_time_s - (k == 0 ? spec.start_time_s : 0.0);
+    const double D = spec.nominal_duration_s(k);
     const int steps = std::max(2, static_cast<int>(std::ceil(D / dt)));
     const double h = D / steps;
     PhaseGuess pg;

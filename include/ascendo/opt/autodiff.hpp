@@ -184,8 +184,7 @@ class Tape {
   int size() const { return static_cast<int>(nodes_.size()); }
   /// Input k: a node without parents whose gradient is the k-th unit vector.
   int input(int k) {
-    const int id = open(Node{-1, -1, 0.0, 0.0, 0.0, 0.0, 0.0});
-    grad(id).setZero();
+    const int id = open(Node{-1, -1, 0.0, 0.0, 0.0, 0.0, 0.0});  // gradient zeroed by open()
     grad(id)(k) = 1.0;
     return id;
   }

@@ -43,7 +43,6 @@ namespace ascendo::opt {
 struct AscentSetup {
   AscentSpec spec;
   AscentGuess guess;
-  FlightPoint start;            ///< simulated hand-over point (the fixed start state)
   FlightPoint guess_injection;  ///< the gravity turn's injection (end of the last burn)
 };
 

@@ -198,7 +198,7 @@ template <class Atmosphere>
 PathExtremes path_extremes(const EarthModel& earth, const Atmosphere& atm, const SolveResult& result) {
   PathExtremes e;
   for (const PhaseTrajectory& ph : result.phases) {
-    if (ph.control.empty() || ph.control.front().size() != 3) continue;
+    if (ph.is_coast()) continue;
     for (std::size_t j = 0; j < ph.time_s.size(); ++j) {
       const Eigen::VectorXd& x = ph.state[j];
       const Vec3<double> r = x.head<3>(), u = ph.control[j].head<3>();

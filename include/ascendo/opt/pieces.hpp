@@ -235,10 +235,6 @@ class SiteCost final : public CostTerm {
     constexpr int kPacked = NIN * (NIN + 1) / 2;
     double* v = values;
     for (const auto& site : sites_) {
-      if (weight == 0.0) {
-        for (int k = 0; k < kPacked; ++k) *v++ = 0.0;
-        continue;
-      }
       double in[NIN], grad[NIN];
       for (int i = 0; i < NIN; ++i) in[i] = z[site.input[i]];
       weighted_hessian<NIN, 1>(

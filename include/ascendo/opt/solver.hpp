@@ -65,6 +65,9 @@ struct PhaseTrajectory {
   std::vector<Eigen::VectorXd> control;     ///< u at each point
   Eigen::VectorXd params;                   ///< static parameters of the dynamics
 
+  /// A phase without controls: an unpowered coast (burns have a thrust direction).
+  bool is_coast() const { return control.empty() || control.front().size() == 0; }
+
   double start_time_s() const { return time_s.front(); }
   double end_time_s() const { return time_s.back(); }
   /// Cubic Hermite state at t (clamped to the phase).
