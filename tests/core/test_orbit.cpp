@@ -88,4 +88,25 @@ TEST(Orbit, PaperInclinationFormula) {
   EXPECT_NEAR(ascendo::rad_to_deg(i), 46.25009, 1e-5);  // printed as 46.2
 }
 
+TEST(Orbit, PaperInclinationFormulaIsThePlaneOfTheLaunchHeading) {
+  // Independently: on a non-rotating Earth a horizontal velocity at heading A (from
+  // north towards east) at latitude phi spans, with the radius, the orbit plane; its
+  // inclination is that of the state (r, v) by elements_from_state. At A = 45 deg
+  // sin A = cos A, so only other headings tell the formula from a swapped one.
+  const double lon = 0.7;  // any longitude: the inclination does not depend on it
+  for (double lat_deg : {0.0, 12.0555555555555556, 28.5, 45.0, 69.3, -33.0}) {
+    for (double az_deg : {0.0, 10.0, 30.0, 45.0, 60.0, 90.0, 120.0, 150.0, 200.0, 270.0, 330.0}) {
+      const double lat = ascendo::deg_to_rad(lat_deg), az = ascendo::deg_to_rad(az_deg);
+      const Vec3<double> up(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+      const Vec3<double> east(-std::sin(lon), std::cos(lon), 0.0);
+      const Vec3<double> north = up.cross(east);
+      const Vec3<double> r = 6.4e6 * up;
+      const Vec3<double> v = 7.6e3 * (std::sin(az) * east + std::cos(az) * north);
+      const OrbitalElements el = ascendo::elements_from_state(kMu, r, v);
+      EXPECT_NEAR(ascendo::inclination_from_azimuth_rad(az, lat), el.i_rad, 1e-8)
+          << "latitude " << lat_deg << " deg, azimuth " << az_deg << " deg";
+    }
+  }
+}
+
 }  // namespace
