@@ -8,6 +8,23 @@ if(TARGET ascendo_cli)
   add_dependencies(test_apps_size ascendo_cli)
 endif()
 
+# ascendo_cli_json(NAME ARGS arg... EXPECT "PATH=VALUE~TOL"|"PATH==TEXT" ...): run
+# `ascendo ARGS`, parse its JSON and compare the values (tests/apps/cli_json_check.py).
+# Each caller says where its tolerances come from.
+if(TARGET ascendo_cli)
+  find_program(ASCENDO_PYTHON NAMES python3 REQUIRED)
+  set(ASCENDO_CLI_JSON_CHECK ${CMAKE_CURRENT_LIST_DIR}/cli_json_check.py)
+  function(ascendo_cli_json name)
+    cmake_parse_arguments(A "" "" "ARGS;EXPECT" ${ARGN})
+    set(_expect)
+    foreach(_e IN LISTS A_EXPECT)
+      list(APPEND _expect --expect "${_e}")
+    endforeach()
+    add_test(NAME ${name}
+      COMMAND ${ASCENDO_PYTHON} ${ASCENDO_CLI_JSON_CHECK} ${_expect} -- $<TARGET_FILE:ascendo_cli> ${A_ARGS})
+  endfunction()
+endif()
+
 # `ascendo simulate` on bad case files: a message naming the file and key, exit
 # status 2, and no output files.
 if(TARGET ascendo_cli)
@@ -34,9 +51,24 @@ if(TARGET ascendo_cli)
   add_test(NAME cli_simulate_boosters_json
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml;--json" -DRC=0
       "-DREGEX=\"boosters\": \\[.*\"name\": \"air-lit\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
-  add_test(NAME cli_simulate_default_json
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;--json" -DRC=0
-      "-DREGEX=\"inertial_flight_angle_deg\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  # The paper case's injection, orbit, q_max and stage-2 impact (docs/reproduction.md,
+  # "The flight"). Tolerance: 2 x the integrator's own error at the case's tolerances
+  # (rtol 1e-9, atol 1 mm, 1 um/s, 10 g), measured as the change when the case is flown
+  # at rtol 1e-12 with atol 1000 x smaller (the converged row of the tolerance study):
+  # r 1.31 m, V 3.9 mm/s, flight angle 4.7e-5 deg, a 5.4 m, i 1.9e-6 deg, q_max
+  # 0.010 Pa, stage-2 impact 1.2 ms and 2e-7 deg (stage 1). The paper's inclination
+  # formula is closed-form: rounding only.
+  ascendo_cli_json(cli_simulate_default_json ARGS simulate --json EXPECT
+    "reached_orbit==true"
+    "injection.r_km=6649.700000~0.0027"
+    "injection.inertial_speed_mps=8110.70554~0.008"
+    "injection.inertial_flight_angle_deg=88.028583~1.0e-4"
+    "orbit.a_km=7367.6145~0.011"
+    "orbit.inclination_deg=38.625673~4e-6"
+    "orbit.paper_inclination_deg=46.25008962~1e-8"
+    "max_q.q_pa=35599.809~0.02"
+    "stages[0].impact.latitude_deg=15.1952402~4e-7"
+    "stages[1].impact.t_s=785.16819~0.0024")
   add_test(NAME cli_sweep_bad_range
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;sweep;--azimuths;90:0:15" -DRC=2
       "-DREGEX=--azimuths: expected START:STOP:STEP" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
@@ -45,9 +77,22 @@ endif()
 # a solve stopped by the iteration limit exits 3.
 if(TARGET ascendo_cli)
   set(_fits ${PROJECT_SOURCE_DIR}/data/fits)
-  add_test(NAME cli_optimize_default_json
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--json;--fits;${_fits}" -DRC=0
-      "-DREGEX=\"resimulated\".*\"status\": \"solved\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  # The minimum-steering solve to Table 3 and its CVODE re-flight (docs/reproduction.md,
+  # "Optimised pitch program", 20 segments). Tolerances: 2 x the change when the case
+  # (start state, solve and re-flight) is run at rtol 1e-12 with atol 1000 x smaller:
+  # J 9.8e-8, re-flown r 4.2e-5 km, V 7.5e-6 m/s, angle 9.4e-7 deg; no less than
+  # Ipopt's tol (1e-8 in canonical units: 6.4e-5 km, 7.9e-5 m/s) for the values the
+  # injection constraints fix. The collocation orbit follows from those: a to 1 m.
+  ascendo_cli_json(cli_optimize_default_json ARGS optimize --json --fits ${_fits} EXPECT
+    "status==solved"
+    "objective=1.75557065~2e-7"
+    "injection.r_km=6649.7~1e-4"
+    "injection.inertial_speed_mps=8041.57~1e-4"
+    "injection.inertial_flight_angle_deg=90.94~1e-6"
+    "orbit.a_km=7218.6173~1e-3"
+    "resimulated.injection.r_km=6649.680141~1e-4"
+    "resimulated.injection.inertial_speed_mps=8041.558448~2e-5"
+    "resimulated.injection.inertial_flight_angle_deg=90.9404088~2e-6")
   add_test(NAME cli_optimize_bad_segments
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--segments;1;--fits;${_fits}" -DRC=2
       "-DREGEX=--segments: must be at least 2" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
@@ -55,14 +100,41 @@ if(TARGET ascendo_cli)
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--hessian;bfgs;--fits;${_fits}" -DRC=2
       "-DREGEX=--hessian: expected exact or lbfgs" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   # Strap-on boosters to a five-element elliptic orbit from Andøya, maximum payload.
-  add_test(NAME cli_optimize_boosters_five_elements
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml;--json;--fits;${_fits};--maximize;payload;--allow-yaw;--target;perigee_km=250;--target;apogee_km=800;--target;inclination_deg=89.8;--target;raan_deg=15.2;--target;arg_perigee_deg=120" -DRC=0
-      "-DREGEX=\"payload_kg\": 2[0-9][0-9]\\..*\"status\": \"solved\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
-  # Stage 2 cut off early into a circular orbit the full burns overshoot: its burn
-  # (188.44 s in full) must end before 188 s.
-  add_test(NAME cli_optimize_middle_stage_cutoff
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--json;--fits;${_fits};--target;circular_km=271.56;--cutoff;2=20" -DRC=0
-      "-DREGEX=\"stage_burn_s\": \\[[^0-9]*[0-9.]+,[^0-9]*1([0-7][0-9]|8[0-7])\\.[0-9]+,.*\"status\": \"solved\"" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  # docs/optimizer.md: 275.8 kg, re-flown 250.005 x 799.996 km, i 89.8, RAAN 15.2,
+  # arg. of perigee 119.999 deg. Tolerances: the payload loop stops when the payload
+  # moves by less than 0.01 kg (solve_orbit_from_simulation), so 0.01 kg; the re-flown
+  # elements 2 x their change at rtol 1e-12, atol 1000 x smaller (perigee 7.3e-5 km,
+  # apogee 5.1e-4 km, arg. of perigee 4e-6 deg), the plane angles, which the solve
+  # fixes, to Ipopt's tol (1e-8 rad = 6e-7 deg) rounded up to 1e-6 deg.
+  ascendo_cli_json(cli_optimize_boosters_five_elements
+    ARGS optimize ${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml --json --fits ${_fits}
+      --maximize payload --allow-yaw --target perigee_km=250 --target apogee_km=800
+      --target inclination_deg=89.8 --target raan_deg=15.2 --target arg_perigee_deg=120
+    EXPECT
+    "status==solved"
+    "payload_kg=275.80508~0.01"
+    "resimulated.orbit.perigee_alt_km=250.005397~2e-4"
+    "resimulated.orbit.apogee_alt_km=799.996363~1e-3"
+    "resimulated.orbit.inclination_deg=89.800002~1e-6"
+    "resimulated.orbit.raan_deg=15.200004~1e-6"
+    "resimulated.orbit.arg_perigee_deg=119.999013~1e-5")
+  # Stage 2 cut off early into a circular orbit the full burns overshoot (188.44 s in
+  # full; docs/optimizer.md: 179.72 s, re-flown 271.46 x 271.56 km). The stage burns
+  # ending at 310.17 s leave 2529.80 kg at its cut-off (structure, stage 3 and 338.5 kg
+  # unburnt). Tolerances: 2 x the change at rtol 1e-12, atol 1000 x smaller (burn
+  # 4.4e-7 s, J 7.6e-9, perigee 6.3e-5 km, apogee 3.6e-5 km) but no less than Ipopt's
+  # tol in canonical units for the free duration (1e-8 x 806 s = 8e-6 s -> 1e-5 s, and
+  # mdot x 1e-5 s = 4e-4 kg for the mass).
+  ascendo_cli_json(cli_optimize_middle_stage_cutoff
+    ARGS optimize --json --fits ${_fits} --target circular_km=271.56 --cutoff 2=20 EXPECT
+    "status==solved"
+    "stage_burn_s[0]=130.455708~1e-9"
+    "stage_burn_s[1]=179.716042~1e-5"
+    "stage_burn_s[2]=150.054299~1e-9"
+    "burn_phases[1].mass_end_kg=2529.80394~1e-3"
+    "objective=0.62246588~2e-8"
+    "resimulated.orbit.perigee_alt_km=271.464454~2e-4"
+    "resimulated.orbit.apogee_alt_km=271.562500~1e-4")
   add_test(NAME cli_optimize_bad_cutoff_stage
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--fits;${_fits};--target;circular_km=300;--cutoff;4=20" -DRC=2
       "-DREGEX=--cutoff: no stage 4 .the vehicle has 3." -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
