@@ -90,9 +90,15 @@ TEST(OptFromSimulation, SolvedPaperProblemResimulatesWithCvode) {
               sim.inertial_speed_mps, sim.inertial_flight_angle_deg);
   EXPECT_NEAR(sim.t_s, col.t_s, 1e-9);
   EXPECT_NEAR(sim.mass_kg, col.mass_kg, 1e-6);
-  EXPECT_NEAR(sim.r_m, col.r_m, 500.0);
-  EXPECT_NEAR(sim.inertial_speed_mps, col.inertial_speed_mps, 0.5);
-  EXPECT_NEAR(sim.inertial_flight_angle_deg, col.inertial_flight_angle_deg, 0.02);
+  // The re-flown injection differs from the collocation one by the transcription
+  // error of the 20-segment mesh, measured: -19.9 m, -0.0116 m/s, +0.00041 deg
+  // (docs/reproduction.md, "Optimised pitch program"). The re-flight's own integrator
+  // error is 0.04 m (case at rtol 1e-12, atol 1000 x smaller). Bound: 1.5 x the
+  // measured gap, so that a transcription that converges worse (a wrong defect
+  // weight, a control interpolant of lower order) fails.
+  EXPECT_NEAR(sim.r_m, col.r_m, 1.5 * 19.9);
+  EXPECT_NEAR(sim.inertial_speed_mps, col.inertial_speed_mps, 1.5 * 0.0116);
+  EXPECT_NEAR(sim.inertial_flight_angle_deg, col.inertial_flight_angle_deg, 1.5 * 0.00041);
   EXPECT_TRUE(re.simulation.reached_orbit);
 
   // The gap is the transcription's, not the fits': the smooth Cd in the simulator,

@@ -205,10 +205,17 @@ TEST(Simulator, FittedModelsFlyTheSameAscent) {
   const double dr = std::fabs(a.injection->r_m - b.injection->r_m);
   const double dv = std::fabs(a.injection->inertial_speed_mps - b.injection->inertial_speed_mps);
   EXPECT_GT(dr + dv, 0.0);  // a different model, not the same one twice
-  EXPECT_LT(dr, 5e3);
-  EXPECT_LT(dv, 10.0);
+  // Measured: the fits move the injection by 1.06 m and 1.6 mm/s (docs/reproduction.md,
+  // "Smooth fits in place of the tables"). Each flight carries its own integrator
+  // error, up to 1.31 m and 3.9 mm/s at the case's tolerances (change at rtol 1e-12,
+  // atol 1000 x smaller). Bound: 2 x measured + 2 x the integrator error.
+  EXPECT_LT(dr, 2.0 * 1.06 + 2.0 * 1.31);
+  EXPECT_LT(dv, 2.0 * 0.0016 + 2.0 * 0.0039);
+  // q_max moves by 85 Pa (0.24 %, measured); the fits' own errors bound it: density
+  // within 0.25 % below 120 km, Cd within 0.0005 at the nodes, of Cd = 0.281 at
+  // Mach 1.5 (0.18 %).
   EXPECT_NEAR(a.max_q()->at.dynamic_pressure_pa, b.max_q()->at.dynamic_pressure_pa,
-              0.01 * a.max_q()->at.dynamic_pressure_pa);
+              (0.0025 + 0.0018) * a.max_q()->at.dynamic_pressure_pa);
 }
 }  // namespace
 
