@@ -18,13 +18,14 @@ import sys
 
 
 def lookup(doc, path):
-    """The value at a dotted path such as `a.b[2].c`."""
+    """The value at a dotted path such as `a.b[2].c` (or `[0].a` into a list)."""
     value = doc
     for part in path.split("."):
-        m = re.fullmatch(r"([^\[\]]+)((?:\[\d+\])*)", part)
+        m = re.fullmatch(r"([^\[\]]*)((?:\[\d+\])*)", part)
         if not m:
             raise KeyError(f"bad path element '{part}' in '{path}'")
-        value = value[m.group(1)]
+        if m.group(1):
+            value = value[m.group(1)]
         for index in re.findall(r"\[(\d+)\]", m.group(2)):
             value = value[int(index)]
     return value
@@ -60,6 +61,14 @@ def check(doc, expectations):
     return failures
 
 
+def report(failures, summary):
+    """Prints the failures and a summary line; the exit status."""
+    for f in failures:
+        print("FAIL " + f)
+    print(summary)
+    return 1 if failures else 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rc", type=int, default=0, help="expected exit status")
@@ -80,10 +89,7 @@ def main():
         print(f"stdout is not one JSON document: {e}\n{run.stdout[:2000]}")
         return 1
     failures = check(doc, expectations)
-    for f in failures:
-        print("FAIL " + f)
-    print(f"{len(expectations) - len(failures)} of {len(expectations)} values as expected")
-    return 1 if failures else 0
+    return report(failures, f"{len(expectations) - len(failures)} of {len(expectations)} values as expected")
 
 
 if __name__ == "__main__":
