@@ -44,6 +44,7 @@ PAYLOAD = ["--maximize", "payload"]
 COMMANDS = {
     "sim": ["simulate", "--json"],
     "sweep": ["sweep", "--azimuths", "0:90:15", "--json"],
+    "sim_fits": ["simulate", "tests/data/cases/good_paper_smooth.toml", "--json"],
     "size": ["size", "--json"],
     "size_g98": ["size", "--g0", "9.8", "--json"],
     "size_inferred": ["size", "--dv", "9500", "--ve", "2158.2", "--g0", "9.8", "--json"],
