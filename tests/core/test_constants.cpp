@@ -68,6 +68,29 @@ TEST(Constants, CaseFilesFlyThePublishedEarth) {
       "boosters_andoya.toml");
 }
 
+TEST(Constants, DefaultCaseHoldsThePapersVehicleAndSite) {
+  // Murcia-Piñeros & Portilla (2013): launch site 12°3'20" N, 72°9'35" W (Sect. 5),
+  // Table 1 masses (stage III structure 117.87 kg instead of the printed 117.85, see
+  // docs/reproduction.md item 2), payload 200 kg, ve = 2160 m/s, Table 2 thrusts.
+  const ascendo::Mission m = ascendo::load_default_case().mission;
+  EXPECT_NEAR(m.site.latitude_deg, 12.0 + 3.0 / 60.0 + 20.0 / 3600.0, 1e-13);
+  EXPECT_NEAR(m.site.longitude_deg, -(72.0 + 9.0 / 60.0 + 35.0 / 3600.0), 1e-13);
+  EXPECT_EQ(m.azimuth_deg, 45.0);
+  EXPECT_EQ(m.vehicle.payload_kg, 200.0);
+  const double propellant[] = {50416.36, 7313.36, 1060.87};
+  const double structure[] = {5601.81, 812.60, 117.87};
+  const double thrust[] = {834761.0, 83831.0, 15271.0};
+  ASSERT_EQ(m.vehicle.stages.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const ascendo::Stage& st = m.vehicle.stages[k];
+    EXPECT_EQ(st.propellant_kg, propellant[k]) << "stage " << k + 1;
+    EXPECT_EQ(st.structure_kg, structure[k]) << "stage " << k + 1;
+    EXPECT_EQ(st.exhaust_velocity_mps, 2160.0) << "stage " << k + 1;
+    // The burn times are ve m_prop / T rounded to the microsecond: thrust to 0.01 N.
+    EXPECT_NEAR(st.thrust_N(), thrust[k], 0.01) << "stage " << k + 1;
+  }
+}
+
 TEST(Constants, StandardGravityAndAngles) {
   EXPECT_EQ(ascendo::kG0_mps2, kCgpmG0_mps2);
   EXPECT_EQ(ascendo::kPi, M_PI);
