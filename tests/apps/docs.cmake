@@ -10,3 +10,9 @@ if(TARGET ascendo_cli)
       docs/reproduction.md docs/optimizer.md)
   set_tests_properties(docs_numbers_match_commands PROPERTIES TIMEOUT 300 LABELS docs PROCESSORS 2)
 endif()
+# The checker itself, on small documents with a stand-in for ascendo: wrong, edited and
+# unmarked numbers must fail.
+if(ASCENDO_PYTHON)
+  add_test(NAME docs_checker_self_test
+    COMMAND ${ASCENDO_PYTHON} ${PROJECT_SOURCE_DIR}/tests/docs/test_check_docs.py)
+endif()
