@@ -17,7 +17,8 @@ COMMANDS; `name:` switches the command for the entries after it), or an expressi
 the paths in braces, `{path}` or `{other:path}`. SHOWN is the number exactly as the next
 block of the document prints it (a space inside it written `_`). Two things must hold:
 the value rounds to SHOWN at SHOWN's last digit, and SHOWN occurs in the block after the
-comment (the next paragraph, list or table). So a changed answer and an edited number
+comment. (EXPR=SHOWN~U also accepts a value within U of a rounding boundary, for a value
+that lies closer to one than its stated numerical uncertainty U.) (the next paragraph, list or table). So a changed answer and an edited number
 both fail.
 
 Every block of a checked document that contains a digit (outside code, indented command
@@ -95,8 +96,9 @@ def shown_pattern(shown):
 
 
 class Entry:
-    def __init__(self, doc, line, command, expr, shown):
+    def __init__(self, doc, line, command, expr, shown, slack=0.0):
         self.doc, self.line, self.command, self.expr, self.shown = doc, line, command, expr, shown
+        self.slack = slack  # the value's own numerical uncertainty, when stated
         self.paths = []  # (command, path) pairs the expression reads
         if "{" in expr:
             for ref in re.findall(r"\{([^}]+)\}", expr):
@@ -129,9 +131,10 @@ def parse_check_body(doc, line, body):
             if "=" not in token:
                 raise ValueError(f"{doc}:{line + offset}: '{token}' is not EXPR=SHOWN")
             expr, shown = token.rsplit("=", 1)
+            shown, _, slack = shown.partition("~")
             if command is None and ":" not in expr.split("{")[0]:
                 raise ValueError(f"{doc}:{line + offset}: no command named before '{token}'")
-            entries.append(Entry(doc, line + offset, command, expr, shown))
+            entries.append(Entry(doc, line + offset, command, expr, shown, float(slack or 0.0)))
     return entries
 
 
@@ -262,7 +265,7 @@ def main():
             problems.append(f"{e.where()}: {e.expr}: {ex!r}")
             continue
         checked += 1
-        if abs(value - shown_value) > half_unit * (1.0 + 1e-9):
+        if abs(value - shown_value) > half_unit * (1.0 + 1e-9) + e.slack:
             problems.append(f"{e.where()}: {e.expr} = {value!r}, the document prints {e.shown}")
         if not shown_pattern(e.shown).search(e.block):
             problems.append(f"{e.where()}: {e.shown} (for {e.expr}) does not occur in the block after the comment")
