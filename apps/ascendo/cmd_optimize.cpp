@@ -18,6 +18,7 @@
 #include "ascendo/io/trajectory_csv.hpp"
 #include "ascendo/opt/from_simulation.hpp"
 #include "ascendo/opt/orbit_target.hpp"
+#include "ascendo/opt/verify.hpp"
 #include "commands.hpp"
 #include "report.hpp"
 
@@ -40,7 +41,70 @@ struct OptimizeArgs {
   double max_q_kpa = 0.0, max_q_alpha_kpa_deg = 0.0, max_aoa_deg = 0.0;  // path limits (0: none)
   double cutoff_min_s = 0.0;         // --cutoff-min: the last stage may cut off early
   std::vector<std::string> cutoffs;  // --cutoff STAGE=MIN_S: that stage may cut off early
+  std::vector<std::string> reflight_tols;  // --reflight-tol KEY=VALUE
 };
+
+// The VALUE of a KEY=VALUE option as a number (all of it); InputError naming `option`.
+double option_number(const std::string& text, const std::string& option) {
+  double value = 0.0;
+  std::size_t used = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw InputError("command line", option, "not a number: '" + text + "'");
+  return value;
+}
+
+// --reflight-tol KEY=VALUE options over the default tolerances; a key given twice is
+// refused.
+opt::ReflightTolerances parse_reflight_tolerances(const std::vector<std::string>& items) {
+  opt::ReflightTolerances tol;
+  std::vector<std::string> seen;
+  for (const std::string& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw InputError("command line", "--reflight-tol", "expected KEY=VALUE, got '" + item + "'");
+    const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
+    const std::string option = "--reflight-tol " + key;
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw InputError("command line", option, "given twice");
+    seen.push_back(key);
+    const double value = option_number(text, option);
+    try {
+      tol.set(key, value);
+    } catch (const InputError& e) {
+      throw InputError("command line", option, e.problem());
+    }
+  }
+  return tol;
+}
+
+nlohmann::json verification_json(const opt::ReflightCheck& check) {
+  nlohmann::json checks = nlohmann::json::array();
+  for (const opt::ReflightCheckItem& c : check.checks)
+    checks.push_back({{"name", c.name}, {"target", c.target}, {"reflown", c.reflown},
+                      {"difference", c.difference}, {"tolerance", c.tolerance}, {"passed", c.passed}});
+  return {{"what", "CVODE re-flight with the mission's own models against the target"},
+          {"passed", check.passed()}, {"checks", checks}};
+}
+
+void print_verification(const opt::ReflightCheck& check) {
+  std::printf("\n  verification (CVODE re-flight against the target): %s\n",
+              check.passed() ? "passed" : "FAILED");
+  std::printf("  %-26s %16s %16s %12s %10s\n", "check", "target", "re-flown", "difference", "tolerance");
+  for (const opt::ReflightCheckItem& c : check.checks)
+    std::printf("  %-26s %16.6f %16.6f %12.6f %10.4g  %s\n", c.name.c_str(), c.target, c.reflown,
+                c.difference, c.tolerance, c.passed ? "ok" : "MISMATCH");
+}
+
+// A solved problem whose re-flight misses the target is not an answer: exit 4.
+void require_verified(const opt::ReflightCheck& check) {
+  if (!check.passed())
+    throw VerificationError("the CVODE re-flight misses the target (status reflight_mismatch): " +
+                            check.failures());
+}
 
 // Per-stage minimum burns from --cutoff STAGE=MIN_S options (stages 1-based): STAGE
 // in digits, MIN_S a plain decimal number below that stage's burn time.
@@ -89,15 +153,7 @@ opt::OrbitTarget parse_targets(const std::vector<std::string>& items) {
     if (eq == std::string::npos)
       throw InputError("command line", "--target", "expected KEY=VALUE, got '" + item + "'");
     const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
-    double value = 0.0;
-    std::size_t used = 0;
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size())
-      throw InputError("command line", "--target " + key, "not a number: '" + text + "'");
+    const double value = option_number(text, "--target " + key);
     if (key == "circular_km") t.circular_altitude_m = value * 1e3;
     else if (key == "a_km") t.semi_major_axis_m = value * 1e3;
     else if (key == "e") t.eccentricity = value;
@@ -263,7 +319,7 @@ nlohmann::json solve_json(const std::string& case_name, const opt::OptimiserMode
 // --target / --maximize: the orbit-targeting solve (opt/orbit_target.hpp), with the
 // payload's effect on the start state iterated and the answer re-flown with CVODE.
 void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::OptimiserModels& models,
-                         const opt::SolverOptions& so) {
+                         const opt::SolverOptions& so, const opt::ReflightTolerances& tol) {
   opt::OrbitGoal goal;
   goal.target = parse_targets(a.targets);
   if (!goal.target.empty()) goal.target.validate(c.mission.earth);
@@ -331,6 +387,11 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
                      " (" + r.ipopt_status + ")");
   }
   const opt::Resimulation& re = *run.resimulated;
+  const opt::ReflightCheck check = goal.target.empty()
+                                       ? opt::verify_reflight(run.setup.spec.target, re.injection, tol)
+                                       : opt::verify_reflight(goal.target, c.mission.earth, re.orbit, tol);
+  j["status"] = opt::verified_status(r, check);
+  j["verification"] = verification_json(check);
   const FlightPoint col = opt::collocation_injection(run.mission, r);
   opt::SolveResult burns = r;  // the steered phases (a coast has no control)
   burns.phases.erase(std::remove_if(burns.phases.begin(), burns.phases.end(),
@@ -343,6 +404,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
     j["resimulated"] = {{"injection", injection_json(re.injection)},
                         {"orbit", orbit_json(c.mission.earth, re.orbit)}};
     std::cout << j.dump(2) << "\n";
+    require_verified(check);
     return;
   }
   const auto& el = run.solution.achieved;
@@ -350,7 +412,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   std::printf("ascendo optimize: %s, %s, target %s\n", c.mission.name.c_str(), opt::to_string(goal.objective),
               j["target"].dump().c_str());
   std::printf("  status: %s (%s), %d iterations in the last of %d solves, %.3f s Ipopt wall\n",
-              opt::to_string(r.status), r.ipopt_status.c_str(), r.iterations, run.solves, run.solve_wall_s);
+              opt::verified_status(r, check), r.ipopt_status.c_str(), r.iterations, run.solves, run.solve_wall_s);
   std::printf("  payload: %.3f kg, final mass: %.3f kg, last burn %.3f s\n", run.solution.payload_kg,
               run.solution.final_mass_kg, run.solution.last_burn_s);
   for (std::size_t k = 0; k + 1 < goal.stage_burn_min_s.size(); ++k)
@@ -373,6 +435,8 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   std::printf("  %-26s %14.4f %14.4f\n", "argument of perigee [deg]", rad_to_deg(el.arg_perigee_rad),
               rad_to_deg(re.orbit.arg_perigee_rad));
   print_comparison(col, re.injection);
+  print_verification(check);
+  require_verified(check);
 }
 
 }  // namespace
@@ -409,6 +473,11 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--cutoff", a->cutoffs,
                   "STAGE=MIN_S, repeatable: let that stage (1-based) cut off early (liquid) after at least "
                   "MIN_S seconds of burn; its unburnt propellant separates with it");
+  cmd->add_option("--reflight-tol", a->reflight_tols,
+                  std::string("KEY=VALUE, repeatable: how far the CVODE re-flight may land from the target before "
+                              "the answer counts as wrong (status reflight_mismatch, exit 4); keys ") +
+                      opt::kReflightToleranceKeys +
+                      "; defaults 1 km, 1 m/s, 0.02 deg, 5 km, 0.001, 0.02 deg, 0.5 deg (docs/optimizer.md)");
   cmd->callback([a] {
     if (a->segments < 2)
       throw InputError("command line", "--segments", "must be at least 2, got " + std::to_string(a->segments));
@@ -417,12 +486,13 @@ void add_optimize_command(CLI::App& app) {
     if (a->max_iterations < 0)
       throw InputError("command line", "--max-iterations", "must not be negative");
     so.max_iterations = a->max_iterations;
+    const opt::ReflightTolerances tol = parse_reflight_tolerances(a->reflight_tols);
     const CaseFile c = load_case_or_default(a->case_path);
     const opt::OptimiserModels models = opt::load_optimiser_models(c.mission, a->fits_dir);
     if (!a->targets.empty() || !a->maximize.empty() || a->allow_yaw || a->coast_max_s != 0.0 ||
         a->max_q_kpa != 0.0 || a->max_q_alpha_kpa_deg != 0.0 || a->max_aoa_deg != 0.0 ||
         a->cutoff_min_s != 0.0 || !a->cutoffs.empty()) {
-      run_orbit_targeting(*a, c, models, so);
+      run_orbit_targeting(*a, c, models, so, tol);
       return;
     }
     const opt::AscentSetup setup =
@@ -462,6 +532,9 @@ void add_optimize_command(CLI::App& app) {
     }
     const FlightPoint col = opt::collocation_injection(c.mission, r);
     const opt::Resimulation re = opt::resimulate(c.mission, c.sim, r);
+    const opt::ReflightCheck check = opt::verify_reflight(tg, re.injection, tol);
+    j["status"] = opt::verified_status(r, check);
+    j["verification"] = verification_json(check);
     const double max_eps = max_steering_angle_deg(c.mission.earth, r);
     if (!a->csv_dir.empty()) write_files_atomically(a->csv_dir, optimize_csv_files(c.mission, r, re));
     if (a->json) {
@@ -471,6 +544,7 @@ void add_optimize_command(CLI::App& app) {
       j["resimulated"] = {{"injection", injection_json(re.injection)},
                           {"orbit", orbit_json(c.mission.earth, re.orbit)}};
       std::cout << j.dump(2) << "\n";
+      require_verified(check);
       return;
     }
     std::printf("ascendo optimize: %s\n", c.mission.name.c_str());
@@ -480,12 +554,14 @@ void add_optimize_command(CLI::App& app) {
     std::printf("  status: %s (%s)\n  iterations: %d\n  objective: %.6e rad^2 s\n"
                 "  max constraint violation: %.3e\n  solve time: %.3f s (build and solve: %.3f s wall, %.3f s CPU)\n"
                 "  max steering angle: %.4f deg\n\n",
-                opt::to_string(r.status), r.ipopt_status.c_str(), r.iterations, r.objective,
+                opt::verified_status(r, check), r.ipopt_status.c_str(), r.iterations, r.objective,
                 r.max_constraint_violation, r.wall_time_s, wall_s, cpu_s, max_eps);
     print_comparison(col, re.injection);
     std::printf("\n  target: r = %.4f km, inertial V = %.4f m/s, inertial flight angle = %.4f deg\n",
                 tg.radius_m / 1e3, tg.speed_mps, tg.flight_angle_deg);
     if (!a->csv_dir.empty()) std::printf("  pitch program and trajectories written to %s/\n", a->csv_dir.c_str());
+    print_verification(check);
+    require_verified(check);
   });
 }
 

@@ -10,6 +10,13 @@
 int main(int argc, char** argv) {
   CLI::App app{"ascendo: launch-vehicle ascent design (sizing, simulation, optimisation)"};
   app.require_subcommand(1);
+  app.footer(
+      "Exit status:\n"
+      "  0  success (for optimize: solved and verified by the CVODE re-flight)\n"
+      "  1  internal error\n"
+      "  2  bad input: a case file, table, fit file or option (the message names the file and key)\n"
+      "  3  solver failure: not converged, no orbit reached, no root found\n"
+      "  4  verification failure: optimize's re-flight misses the target (status reflight_mismatch)");
   ascendo::cli::add_simulate_command(app);
   ascendo::cli::add_sweep_command(app);
   ascendo::cli::add_calibrate_command(app);
@@ -27,6 +34,9 @@ int main(int argc, char** argv) {
   } catch (const ascendo::SolveError& e) {
     std::fprintf(stderr, "ascendo: solve failed: %s\n", e.what());
     return 3;
+  } catch (const ascendo::VerificationError& e) {
+    std::fprintf(stderr, "ascendo: verification failed: %s\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ascendo: error: %s\n", e.what());
     return 1;

@@ -8,6 +8,7 @@ ascendo_library(ascendo_opt opt
     ${PROJECT_SOURCE_DIR}/src/opt/ipopt_solver.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/from_simulation.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/orbit_target.cpp
+    ${PROJECT_SOURCE_DIR}/src/opt/verify.cpp
   PUBLIC ascendo::sim ascendo::fit_models
   PRIVATE PkgConfig::IPOPT)
 target_link_libraries(ascendo_all INTERFACE ascendo::opt)

@@ -2,6 +2,8 @@
 /// \file
 /// ascendo's three tiers of failure:
 ///  1. bad user input  -> ascendo::InputError (names the file, the key, the problem);
+///     a numerical procedure that fails -> ascendo::SolveError; an answer that its
+///     independent check contradicts -> ascendo::VerificationError;
 ///  2. broken internal invariant -> ASCENDO_CHECK aborts with a message;
 ///  3. debug-only assumptions -> assert().
 /// Code inside solver callbacks returns false instead of throwing.
@@ -39,6 +41,13 @@ class InputError : public std::runtime_error {
 /// A numerical procedure that could not produce a result (integrator failure,
 /// root find without a bracket, ...). Carries a plain message.
 class SolveError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A result that was computed but failed its independent check (an optimised
+/// ascent whose CVODE re-flight misses the target). Carries the failed checks.
+class VerificationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -1,0 +1,92 @@
+#pragma once
+/// \file
+/// Judging the CVODE re-flight of an optimised ascent against its target.
+///
+/// The collocation solution satisfies its terminal conditions to Ipopt's tolerance
+/// by construction, so it proves nothing about the trajectory the vehicle would
+/// fly. The independent check is the re-flight (`resimulate`): the optimised thrust
+/// direction replayed open loop by the CVODE simulator with the mission's own
+/// models (tables, not fits). `verify_reflight` compares the re-flown end of the
+/// last burn with what was asked for, one check per target quantity, and a result
+/// is only "solved" when every check passes.
+///
+///  - The paper's injection state (AscentTarget): radius, speed and flight angle in
+///    the target's frame (inertial for the paper).
+///  - An orbit target (OrbitTarget): each requested element of the re-flown
+///    osculating orbit; a circular target checks the perigee and the apogee
+///    altitude against the circular altitude.
+///
+/// The default tolerances and the measurements behind them are in
+/// docs/optimizer.md ("Verification"). Check names carry their unit
+/// ("r_km", "inertial_speed_mps", "perigee_alt_km", "e", "raan_deg", ...): the values
+/// of a check are in that unit.
+
+#include <string>
+#include <vector>
+
+#include "ascendo/core/orbit.hpp"
+#include "ascendo/opt/ascent.hpp"
+#include "ascendo/opt/orbit_target.hpp"
+#include "ascendo/sim/simulator.hpp"
+
+namespace ascendo::opt {
+
+/// How far the re-flight may land from the target. SI except the angles.
+struct ReflightTolerances {
+  double radius_m = 1000.0;          ///< injection radius
+  double speed_mps = 1.0;            ///< injection speed
+  double flight_angle_deg = 0.02;    ///< injection flight angle
+  double altitude_m = 5000.0;        ///< circular, perigee and apogee altitudes, semi-major axis
+  double eccentricity = 1e-3;
+  double angle_deg = 0.02;           ///< inclination and right ascension of the node
+  double arg_perigee_deg = 0.5;      ///< argument of perigee
+
+  /// Throws InputError (file "reflight tolerances") for a tolerance that is not
+  /// finite and positive.
+  void validate() const;
+
+  /// Sets the tolerance named by `key` (the keys of `--reflight-tol`: r_km, v_mps,
+  /// gamma_deg, alt_km, e, angle_deg, argp_deg) from `value` in that key's unit.
+  /// Throws InputError (file "reflight tolerances", key `key`) for an unknown key or
+  /// a value that is not finite and positive.
+  void set(const std::string& key, double value);
+};
+
+/// The `set` keys, comma-separated, for help texts and messages.
+inline constexpr const char* kReflightToleranceKeys = "r_km, v_mps, gamma_deg, alt_km, e, angle_deg, argp_deg";
+
+/// One compared quantity.
+struct ReflightCheckItem {
+  std::string name;          ///< with its unit: "r_km", "apogee_alt_km", "e", "inclination_deg", ...
+  double target = 0.0;
+  double reflown = 0.0;
+  double difference = 0.0;   ///< re-flown minus target (angles wrapped to (-180, 180])
+  double tolerance = 0.0;
+  bool passed = false;       ///< |difference| <= tolerance (false for a non-finite value)
+};
+
+/// Every check of one re-flight.
+struct ReflightCheck {
+  std::vector<ReflightCheckItem> checks;
+
+  /// True when there is at least one check and all of them passed.
+  bool passed() const;
+  /// The failed checks in one line: "r_km: re-flown 6646.355, target 6649.7,
+  /// difference -3.345 exceeds 1; ...". Empty when all passed.
+  std::string failures() const;
+};
+
+/// The status word a verified solve reports: "reflight_mismatch" when the solve
+/// converged but the check failed, otherwise to_string(result.status).
+const char* verified_status(const SolveResult& result, const ReflightCheck& check);
+
+/// The re-flown injection point against the paper's injection state.
+ReflightCheck verify_reflight(const AscentTarget& target, const FlightPoint& reflown,
+                              const ReflightTolerances& tolerances = {});
+
+/// The re-flown osculating orbit against each requested element (altitudes above
+/// `earth`'s radius). Throws InputError for an empty target.
+ReflightCheck verify_reflight(const OrbitTarget& target, const EarthModel& earth,
+                              const OrbitalElements& reflown, const ReflightTolerances& tolerances = {});
+
+}  // namespace ascendo::opt

@@ -1,0 +1,130 @@
+// Judging the re-flight of an optimised ascent (opt/verify.hpp).
+#include "ascendo/opt/verify.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "ascendo/core/angles.hpp"
+#include "ascendo/core/error.hpp"
+
+namespace ascendo::opt {
+namespace {
+
+constexpr const char* kWhere = "reflight tolerances";
+
+ReflightCheckItem item(const char* name, double target, double reflown, double tolerance,
+                       bool angle = false) {
+  ReflightCheckItem c;
+  c.name = name;
+  c.target = target;
+  c.reflown = reflown;
+  double d = reflown - target;
+  if (angle && std::isfinite(d)) {  // the short way round
+    d = std::remainder(d, 360.0);
+    if (d == -180.0) d = 180.0;
+  }
+  c.difference = d;
+  c.tolerance = tolerance;
+  c.passed = std::isfinite(d) && std::fabs(d) <= tolerance;
+  return c;
+}
+
+}  // namespace
+
+void ReflightTolerances::validate() const {
+  const auto need = [](double v, const char* key) {
+    if (!(std::isfinite(v) && v > 0.0)) throw InputError(kWhere, key, "must be finite and positive");
+  };
+  need(radius_m, "radius_m");
+  need(speed_mps, "speed_mps");
+  need(flight_angle_deg, "flight_angle_deg");
+  need(altitude_m, "altitude_m");
+  need(eccentricity, "eccentricity");
+  need(angle_deg, "angle_deg");
+  need(arg_perigee_deg, "arg_perigee_deg");
+}
+
+void ReflightTolerances::set(const std::string& key, double value) {
+  if (!(std::isfinite(value) && value > 0.0))
+    throw InputError(kWhere, key, "a tolerance must be finite and positive");
+  if (key == "r_km") radius_m = value * 1e3;
+  else if (key == "v_mps") speed_mps = value;
+  else if (key == "gamma_deg") flight_angle_deg = value;
+  else if (key == "alt_km") altitude_m = value * 1e3;
+  else if (key == "e") eccentricity = value;
+  else if (key == "angle_deg") angle_deg = value;
+  else if (key == "argp_deg") arg_perigee_deg = value;
+  else throw InputError(kWhere, key, std::string("unknown tolerance (") + kReflightToleranceKeys + ")");
+}
+
+bool ReflightCheck::passed() const {
+  if (checks.empty()) return false;
+  for (const ReflightCheckItem& c : checks)
+    if (!c.passed) return false;
+  return true;
+}
+
+std::string ReflightCheck::failures() const {
+  std::string s;
+  char buf[256];
+  for (const ReflightCheckItem& c : checks) {
+    if (c.passed) continue;
+    std::snprintf(buf, sizeof buf, "%s%s: re-flown %.6g, target %.6g, difference %.4g exceeds %.4g",
+                  s.empty() ? "" : "; ", c.name.c_str(), c.reflown, c.target, c.difference, c.tolerance);
+    s += buf;
+  }
+  if (checks.empty()) s = "nothing was checked";
+  return s;
+}
+
+const char* verified_status(const SolveResult& result, const ReflightCheck& check) {
+  if (result.solved() && !check.passed()) return "reflight_mismatch";
+  return to_string(result.status);
+}
+
+ReflightCheck verify_reflight(const AscentTarget& target, const FlightPoint& reflown,
+                              const ReflightTolerances& tol) {
+  tol.validate();
+  ReflightCheck out;
+  out.checks.push_back(item("r_km", target.radius_m / 1e3, reflown.r_m / 1e3, tol.radius_m / 1e3));
+  if (target.frame == VelocityFrameKind::kInertial) {
+    out.checks.push_back(item("inertial_speed_mps", target.speed_mps, reflown.inertial_speed_mps, tol.speed_mps));
+    out.checks.push_back(item("inertial_flight_angle_deg", target.flight_angle_deg,
+                              reflown.inertial_flight_angle_deg, tol.flight_angle_deg));
+  } else {
+    out.checks.push_back(item("speed_mps", target.speed_mps, reflown.speed_mps, tol.speed_mps));
+    out.checks.push_back(item("flight_angle_deg", target.flight_angle_deg, reflown.flight_angle_deg,
+                              tol.flight_angle_deg));
+  }
+  return out;
+}
+
+ReflightCheck verify_reflight(const OrbitTarget& target, const EarthModel& earth,
+                              const OrbitalElements& el, const ReflightTolerances& tol) {
+  tol.validate();
+  if (target.empty()) throw InputError("orbit target", "", "no element is requested");
+  const double Re = earth.radius_m;
+  const double hp_km = (el.perigee_radius_m() - Re) / 1e3;
+  // A hyperbolic re-flight has no apogee.
+  const double ha_km = el.e < 1.0 ? (el.apogee_radius_m() - Re) / 1e3 : HUGE_VAL;
+  const double alt_km = tol.altitude_m / 1e3;
+  ReflightCheck out;
+  auto& c = out.checks;
+  if (target.circular_altitude_m) {
+    c.push_back(item("perigee_alt_km", *target.circular_altitude_m / 1e3, hp_km, alt_km));
+    c.push_back(item("apogee_alt_km", *target.circular_altitude_m / 1e3, ha_km, alt_km));
+  }
+  if (target.semi_major_axis_m) c.push_back(item("a_km", *target.semi_major_axis_m / 1e3, el.a_m / 1e3, alt_km));
+  if (target.eccentricity) c.push_back(item("e", *target.eccentricity, el.e, tol.eccentricity));
+  if (target.perigee_altitude_m) c.push_back(item("perigee_alt_km", *target.perigee_altitude_m / 1e3, hp_km, alt_km));
+  if (target.apogee_altitude_m) c.push_back(item("apogee_alt_km", *target.apogee_altitude_m / 1e3, ha_km, alt_km));
+  if (target.inclination_deg)
+    c.push_back(item("inclination_deg", *target.inclination_deg, rad_to_deg(el.i_rad), tol.angle_deg));
+  if (target.raan_deg) c.push_back(item("raan_deg", *target.raan_deg, rad_to_deg(el.raan_rad), tol.angle_deg, true));
+  if (target.arg_perigee_deg)
+    c.push_back(item("arg_perigee_deg", *target.arg_perigee_deg, rad_to_deg(el.arg_perigee_rad),
+                     tol.arg_perigee_deg, true));
+  return out;
+}
+
+}  // namespace ascendo::opt

@@ -1,0 +1,196 @@
+// Judging a re-flight (opt/verify.hpp): each check against an analytic orbit, the
+// angle wrap, a hyperbolic re-flight, the tolerance keys, and the paper's solve at
+// 2 and 20 segments per burn re-flown by CVODE (the coarse mesh misses the target).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ascendo/core/angles.hpp"
+#include "ascendo/io/case_file.hpp"
+#include "ascendo/opt/from_simulation.hpp"
+#include "ascendo/opt/verify.hpp"
+
+namespace {
+
+using namespace ascendo;
+using namespace ascendo::opt;
+
+const ReflightCheckItem* find(const ReflightCheck& c, const std::string& name) {
+  for (const auto& i : c.checks)
+    if (i.name == name) return &i;
+  return nullptr;
+}
+
+// The state at perigee of an orbit with perigee and apogee radii rp, ra and
+// inclination i (node on the x axis, perigee at the node).
+OrbitalElements orbit_at_perigee(const EarthModel& earth, double rp, double ra, double i_rad,
+                                 double dv_mps = 0.0) {
+  const double a = 0.5 * (rp + ra);
+  const double v = std::sqrt(earth.mu_m3ps2 * (2.0 / rp - 1.0 / a)) + dv_mps;
+  return elements_from_state(earth.mu_m3ps2, Vec3<double>(rp, 0.0, 0.0),
+                             Vec3<double>(0.0, v * std::cos(i_rad), v * std::sin(i_rad)));
+}
+
+TEST(Verify, InjectionStateChecks) {
+  const AscentTarget t;
+  FlightPoint p;
+  p.r_m = t.radius_m + 900.0;
+  p.inertial_speed_mps = t.speed_mps - 0.9;
+  p.inertial_flight_angle_deg = t.flight_angle_deg + 0.019;
+  ReflightCheck c = verify_reflight(t, p);
+  ASSERT_EQ(c.checks.size(), 3u);
+  EXPECT_TRUE(c.passed()) << c.failures();
+  EXPECT_TRUE(c.failures().empty());
+  EXPECT_NEAR(find(c, "r_km")->difference, 0.9, 1e-9);
+  // 1.1 km off: the radius alone fails, with the numbers in the message.
+  p.r_m = t.radius_m - 1100.0;
+  c = verify_reflight(t, p);
+  EXPECT_FALSE(c.passed());
+  EXPECT_FALSE(find(c, "r_km")->passed);
+  EXPECT_TRUE(find(c, "inertial_speed_mps")->passed);
+  EXPECT_NEAR(find(c, "r_km")->difference, -1.1, 1e-9);
+  EXPECT_NE(c.failures().find("r_km: re-flown 6648.6, target 6649.7, difference -1.1 exceeds 1"),
+            std::string::npos)
+      << c.failures();
+  // A wider tolerance from the --reflight-tol key accepts it.
+  ReflightTolerances tol;
+  tol.set("r_km", 2.0);
+  EXPECT_TRUE(verify_reflight(t, p, tol).passed());
+  // A NaN never passes.
+  p.inertial_speed_mps = std::nan("");
+  EXPECT_FALSE(verify_reflight(t, p, tol).passed());
+}
+
+TEST(Verify, EarthRelativeFrameChecksRelativeSpeed) {
+  AscentTarget t;
+  t.frame = VelocityFrameKind::kEarthRelative;
+  t.speed_mps = 7600.0;
+  t.flight_angle_deg = 90.0;
+  FlightPoint p;
+  p.r_m = t.radius_m;
+  p.speed_mps = 7600.5;
+  p.flight_angle_deg = 90.01;
+  p.inertial_speed_mps = 8000.0;  // not the target's frame: not compared
+  const ReflightCheck c = verify_reflight(t, p);
+  EXPECT_TRUE(c.passed()) << c.failures();
+  EXPECT_NE(find(c, "speed_mps"), nullptr);
+  EXPECT_EQ(find(c, "inertial_speed_mps"), nullptr);
+}
+
+TEST(Verify, OrbitElementsAgainstVisViva) {
+  const EarthModel earth = EarthModel::paper();
+  const double Re = earth.radius_m;
+  OrbitTarget t;
+  t.perigee_altitude_m = 250e3;
+  t.apogee_altitude_m = 800e3;
+  t.inclination_deg = 89.8;
+  const double rp = Re + 250e3, ra = Re + 800e3, i = 89.8 * kRadPerDeg;
+  EXPECT_TRUE(verify_reflight(t, earth, orbit_at_perigee(earth, rp, ra, i)).passed());
+  // 2 m/s more at perigee: the apogee rises by what vis-viva says, beyond 5 km.
+  const double v = std::sqrt(earth.mu_m3ps2 * (2.0 / rp - 2.0 / (rp + ra))) + 2.0;
+  const double a_new = 1.0 / (2.0 / rp - v * v / earth.mu_m3ps2);
+  const double dra_km = (2.0 * a_new - rp - ra) / 1e3;
+  ASSERT_GT(dra_km, 5.0);
+  const ReflightCheck c = verify_reflight(t, earth, orbit_at_perigee(earth, rp, ra, i, 2.0));
+  EXPECT_FALSE(c.passed());
+  EXPECT_TRUE(find(c, "perigee_alt_km")->passed);
+  EXPECT_TRUE(find(c, "inclination_deg")->passed);
+  EXPECT_FALSE(find(c, "apogee_alt_km")->passed);
+  EXPECT_NEAR(find(c, "apogee_alt_km")->difference, dra_km, 1e-6);
+}
+
+TEST(Verify, CircularTargetChecksBothApsides) {
+  const EarthModel earth = EarthModel::paper();
+  OrbitTarget t;
+  t.circular_altitude_m = 300e3;
+  const double r = earth.radius_m + 300e3;
+  const ReflightCheck ok = verify_reflight(t, earth, orbit_at_perigee(earth, r, r, 0.5));
+  ASSERT_EQ(ok.checks.size(), 2u);
+  EXPECT_TRUE(ok.passed()) << ok.failures();
+  // The coarse mesh: perigee 165.6 km, apogee 298.7 km.
+  const ReflightCheck bad =
+      verify_reflight(t, earth, orbit_at_perigee(earth, earth.radius_m + 165.6e3, earth.radius_m + 298.7e3, 0.5));
+  EXPECT_FALSE(bad.passed());
+  EXPECT_NEAR(find(bad, "perigee_alt_km")->difference, -134.4, 1e-6);
+}
+
+TEST(Verify, NodeDifferenceTakesTheShortWayRound) {
+  const EarthModel earth = EarthModel::paper();
+  OrbitTarget t;
+  t.circular_altitude_m = 400e3;
+  t.raan_deg = 359.99;
+  OrbitalElements el;
+  el.a_m = earth.radius_m + 400e3;
+  el.e = 0.0;
+  el.raan_rad = 0.005 * kRadPerDeg;
+  const ReflightCheck c = verify_reflight(t, earth, el);
+  EXPECT_NEAR(find(c, "raan_deg")->difference, 0.015, 1e-9);
+  EXPECT_TRUE(c.passed()) << c.failures();
+}
+
+TEST(Verify, HyperbolicReflightHasNoApogee) {
+  const EarthModel earth = EarthModel::paper();
+  OrbitTarget t;
+  t.circular_altitude_m = 300e3;
+  const double r = earth.radius_m + 300e3;
+  const double v_escape = std::sqrt(2.0 * earth.mu_m3ps2 / r);
+  const OrbitalElements el = elements_from_state(earth.mu_m3ps2, Vec3<double>(r, 0.0, 0.0),
+                                                 Vec3<double>(0.0, 1.1 * v_escape, 0.0));
+  ASSERT_GT(el.e, 1.0);
+  const ReflightCheck c = verify_reflight(t, earth, el);
+  EXPECT_TRUE(find(c, "perigee_alt_km")->passed);  // it does pass 300 km at perigee
+  EXPECT_FALSE(find(c, "apogee_alt_km")->passed);
+  EXPECT_FALSE(c.passed());
+}
+
+TEST(Verify, ToleranceKeys) {
+  ReflightTolerances tol;
+  tol.set("alt_km", 2.5);
+  tol.set("v_mps", 0.5);
+  tol.set("gamma_deg", 0.01);
+  tol.set("e", 1e-4);
+  tol.set("angle_deg", 0.1);
+  tol.set("argp_deg", 2.0);
+  EXPECT_DOUBLE_EQ(tol.altitude_m, 2500.0);
+  EXPECT_DOUBLE_EQ(tol.speed_mps, 0.5);
+  EXPECT_DOUBLE_EQ(tol.flight_angle_deg, 0.01);
+  EXPECT_DOUBLE_EQ(tol.eccentricity, 1e-4);
+  EXPECT_DOUBLE_EQ(tol.angle_deg, 0.1);
+  EXPECT_DOUBLE_EQ(tol.arg_perigee_deg, 2.0);
+  EXPECT_THROW(tol.set("r_m", 1.0), InputError);
+  EXPECT_THROW(tol.set("r_km", 0.0), InputError);
+  EXPECT_THROW(tol.set("r_km", -1.0), InputError);
+  EXPECT_THROW(tol.set("r_km", std::nan("")), InputError);
+  ReflightTolerances bad;
+  bad.eccentricity = HUGE_VAL;
+  EXPECT_THROW(bad.validate(), InputError);
+  EXPECT_THROW(verify_reflight(OrbitTarget{}, EarthModel::paper(), OrbitalElements{}), InputError);
+}
+
+// The paper's problem solved and re-flown: 20 segments per burn land within
+// 1 km / 1 m/s / 0.02 deg of the injection state (about 20 m, 12 mm/s), 2 segments
+// do not (the transcription error of the coarse mesh: about -3.3 km, -40 m/s).
+TEST(Verify, PaperSolveVerifiedOnlyOnAFineEnoughMesh) {
+  const CaseFile c = load_default_case();
+  const OptimiserModels models = load_optimiser_models(c.mission, std::string(ASCENDO_SOURCE_DIR) + "/data/fits");
+  for (const int segments : {2, 20}) {
+    const AscentSetup setup = ascent_setup_from_simulation(c.mission, c.sim, AscentTarget{}, segments);
+    const AscentSolution sol = solve_ascent_smooth(setup.spec, models, setup.guess);
+    ASSERT_TRUE(sol.result.solved()) << segments;
+    const Resimulation re = resimulate(c.mission, c.sim, sol.result);
+    const ReflightCheck check = verify_reflight(setup.spec.target, re.injection);
+    if (segments == 2) {
+      EXPECT_FALSE(check.passed());
+      EXPECT_STREQ(verified_status(sol.result, check), "reflight_mismatch");
+      EXPECT_LT(find(check, "r_km")->difference, -1.0);
+      EXPECT_LT(find(check, "inertial_speed_mps")->difference, -10.0);
+    } else {
+      EXPECT_TRUE(check.passed()) << check.failures();
+      EXPECT_STREQ(verified_status(sol.result, check), "solved");
+      EXPECT_LT(std::fabs(find(check, "r_km")->difference), 0.1);
+      EXPECT_LT(std::fabs(find(check, "inertial_speed_mps")->difference), 0.1);
+    }
+  }
+}
+
+}  // namespace
