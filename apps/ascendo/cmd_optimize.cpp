@@ -11,6 +11,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ascendo/core/angles.hpp"
@@ -171,6 +172,31 @@ opt::OrbitTarget parse_targets(const std::vector<std::string>& items) {
   return t;
 }
 
+// OrbitTarget::validate_for_site with its errors named by the --target keys
+// ("apogee_altitude and eccentricity" -> "--target apogee_km and e"), and a note on
+// stderr when the inclination needs a dog-leg.
+void validate_target(const opt::OrbitTarget& t, const Mission& m, bool allow_yaw) {
+  try {
+    t.validate_for_site(m.earth, m.site.latitude_deg, allow_yaw);
+  } catch (const InputError& e) {
+    static const std::pair<const char*, const char*> names[] = {
+        {"circular_altitude", "circular_km"}, {"semi_major_axis", "a_km"},   {"eccentricity", "e"},
+        {"perigee_altitude", "perigee_km"},   {"apogee_altitude", "apogee_km"}, {"inclination", "inclination_deg"},
+        {"raan", "raan_deg"},                 {"arg_perigee", "arg_perigee_deg"}};
+    std::string key = e.key();
+    for (const auto& [from, to] : names) {
+      const std::size_t at = key.find(from);
+      if (at != std::string::npos) key.replace(at, std::string(from).size(), to);
+    }
+    throw InputError("command line", "--target " + key, e.problem());
+  }
+  if (t.needs_dog_leg(m.site.latitude_deg))
+    std::fprintf(stderr,
+                 "ascendo optimize: note: inclination %.4g deg lies outside what a direct ascent from latitude "
+                 "%.4g deg reaches; the ascent must yaw to turn the plane (a dog-leg), at a cost in payload\n",
+                 *t.inclination_deg, m.site.latitude_deg);
+}
+
 nlohmann::json target_json(const opt::OrbitTarget& t) {
   nlohmann::json j = nlohmann::json::object();
   if (t.circular_altitude_m) j["circular_altitude_km"] = *t.circular_altitude_m / 1e3;
@@ -322,7 +348,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
                          const opt::SolverOptions& so, const opt::ReflightTolerances& tol) {
   opt::OrbitGoal goal;
   goal.target = parse_targets(a.targets);
-  if (!goal.target.empty()) goal.target.validate(c.mission.earth);
+  if (!goal.target.empty()) validate_target(goal.target, c.mission, a.allow_yaw);
   if (a.maximize.empty()) goal.objective = opt::AscentObjective::kMinimumSteering;
   else if (a.maximize == "payload") goal.objective = opt::AscentObjective::kMaximumPayload;
   else if (a.maximize == "final-mass") goal.objective = opt::AscentObjective::kMaximumFinalMass;

@@ -181,6 +181,8 @@ OrbitAscentRun solve_orbit_from_simulation(const Mission& mission, const SimOpti
                                            bool allow_yaw, int max_solves,
                                            double payload_tolerance_kg) {
   if (max_solves < 1) throw InputError("orbit goal", "max_solves", "at least one solve");
+  // A target the vehicle cannot reach is refused before any simulation or solve.
+  if (!goal.target.empty()) goal.target.validate_for_site(mission.earth, mission.site.latitude_deg, allow_yaw);
   OrbitAscentRun run;
   run.mission = mission;
   const std::size_t n_stages = mission.vehicle.stages.size();

@@ -413,8 +413,10 @@ class Runner {
         elements_from_state(m_.earth.mu_m3ps2, Vec3<double>(x.head<3>()), Vec3<double>(x.segment<3>(3)));
     res_.orbit = el;
     res_.reached_orbit = el.e < 1.0 && el.perigee_radius_m() > m_.earth.radius_m;
-    res_.termination = res_.reached_orbit
-                           ? "injection at the burnout of the last stage"
+    res_.termination = res_.reached_orbit ? "injection at the burnout of the last stage"
+                       : el.e >= 1.0
+                           ? "the last stage burnt out on an escape (hyperbolic) trajectory, e = " + num(el.e) +
+                                 ": not a closed orbit"
                            : "the last stage burnt out on a trajectory whose perigee (" +
                                  num((el.perigee_radius_m() - m_.earth.radius_m) / 1e3) +
                                  " km altitude) is below the surface";

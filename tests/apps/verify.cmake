@@ -59,3 +59,18 @@ if(TARGET ascendo_cli)
     COMMAND ${CMAKE_COMMAND} "-DCMD=${_cli};--help" -DRC=0
       "-DREGEX=Exit status:.*2  bad input.*3  solver failure.*4  verification failure" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 endif()
+
+# Targets the vehicle cannot reach are refused before any work, naming the keys.
+if(TARGET ascendo_cli)
+  add_test(NAME cli_verify_target_perigee_inside_the_earth
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--target;apogee_km=300;--target;e=0.05;--fits;${PROJECT_SOURCE_DIR}/data/fits"
+      -DRC=2 "-DREGEX=--target apogee_km and e: the perigee they imply .* lies at -336.0 km altitude"
+      -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_verify_target_escape
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--target;e=1.5;--fits;${PROJECT_SOURCE_DIR}/data/fits"
+      -DRC=2 "-DREGEX=--target e: e >= 1 is an escape" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_verify_target_inclination_below_latitude
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--target;circular_km=300;--target;inclination_deg=5;--fits;${PROJECT_SOURCE_DIR}/data/fits"
+      -DRC=2 "-DREGEX=--target inclination_deg: 5 deg is not reachable by a direct ascent from latitude 12.06 deg"
+      -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+endif()

@@ -4,3 +4,4 @@ ascendo_test(test_opt_from_simulation SOURCES opt/test_from_simulation.cpp LIBS 
 ascendo_test(test_opt_orbit_target SOURCES opt/test_orbit_target.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_boosters SOURCES opt/test_boosters_orbit.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_verify SOURCES opt/test_verify.cpp LIBS ascendo::opt ascendo::io)
+ascendo_test(test_opt_target_validation SOURCES opt/test_target_validation.cpp LIBS ascendo::opt ascendo::io)

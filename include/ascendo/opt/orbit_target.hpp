@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,22 +62,65 @@ struct OrbitTarget {
     return !circular_altitude_m && !semi_major_axis_m && !eccentricity && !perigee_altitude_m &&
            !apogee_altitude_m && !inclination_deg && !raan_deg && !arg_perigee_deg;
   }
-  /// Throws InputError (file "orbit target", key naming the element) for values out
-  /// of range, and for combinations that over-determine or degenerate the orbit.
+  /// The lowest perigee altitude a target may ask for. Below about 80 km the
+  /// atmosphere brings the vehicle down within a revolution (the Kármán line is at
+  /// 100 km; sounding trajectories are not orbits), so such a target is a mistake.
+  static constexpr double kMinimumPerigeeAltitude_m = 80e3;
+
+  /// The perigee radius the requested elements imply, when they fix it: circular;
+  /// perigee; a and e; apogee and e. None otherwise.
+  std::optional<double> implied_perigee_radius_m(const EarthModel& earth) const {
+    const double Re = earth.radius_m;
+    if (circular_altitude_m) return Re + *circular_altitude_m;
+    if (perigee_altitude_m) return Re + *perigee_altitude_m;
+    if (eccentricity && semi_major_axis_m) return *semi_major_axis_m * (1.0 - *eccentricity);
+    if (eccentricity && apogee_altitude_m) return (Re + *apogee_altitude_m) * (1.0 - *eccentricity) / (1.0 + *eccentricity);
+    return std::nullopt;
+  }
+
+  /// Throws InputError (file "orbit target", key naming the element or elements)
+  /// for values out of range, for combinations that over-determine or degenerate
+  /// the orbit, for an escape (e >= 1), and for a perigee (given or implied) below
+  /// kMinimumPerigeeAltitude_m.
   void validate(const EarthModel& earth) const {
     const char* f = "orbit target";
     if (empty()) throw InputError(f, "", "no element is requested");
-    const auto positive_altitude = [&](const std::optional<double>& h, const char* key) {
-      if (h && !(*h > 0.0 && *h < 1e9)) throw InputError(f, key, "must lie above the surface");
+    const double Re = earth.radius_m;
+    const double h_min = kMinimumPerigeeAltitude_m;
+    const auto km = [](double m) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.1f km", m / 1e3);
+      return std::string(buf);
     };
-    positive_altitude(circular_altitude_m, "circular_altitude");
-    positive_altitude(perigee_altitude_m, "perigee_altitude");
-    positive_altitude(apogee_altitude_m, "apogee_altitude");
-    if (semi_major_axis_m && !(*semi_major_axis_m > earth.radius_m))
-      throw InputError(f, "semi_major_axis", "must exceed the Earth radius");
-    if (eccentricity && !(*eccentricity > 0.0 && *eccentricity < 1.0))
+    const auto finite = [&](const std::optional<double>& v, const char* key) {
+      if (v && !std::isfinite(*v)) throw InputError(f, key, "must be a finite number");
+    };
+    finite(circular_altitude_m, "circular_altitude");
+    finite(semi_major_axis_m, "semi_major_axis");
+    finite(eccentricity, "eccentricity");
+    finite(perigee_altitude_m, "perigee_altitude");
+    finite(apogee_altitude_m, "apogee_altitude");
+    finite(inclination_deg, "inclination");
+    finite(raan_deg, "raan");
+    finite(arg_perigee_deg, "arg_perigee");
+    const auto altitude = [&](const std::optional<double>& h, const char* key) {
+      if (h && !(*h >= h_min && *h < 1e9))
+        throw InputError(f, key, "must lie between " + km(h_min) + " (the lowest perigee of an orbit) and " +
+                                     km(1e9) + ", got " + km(*h));
+    };
+    altitude(circular_altitude_m, "circular_altitude");
+    altitude(perigee_altitude_m, "perigee_altitude");
+    altitude(apogee_altitude_m, "apogee_altitude");
+    if (semi_major_axis_m && !(*semi_major_axis_m >= Re + h_min && *semi_major_axis_m < Re + 1e9))
+      throw InputError(f, "semi_major_axis",
+                       "must lie between the Earth radius + " + km(h_min) + " and + " + km(1e9) +
+                           " (the perigee is at most a), got " + km(*semi_major_axis_m));
+    if (eccentricity && *eccentricity >= 1.0)
       throw InputError(f, "eccentricity",
-                       "must lie in (0, 1); for e = 0 request a circular orbit");
+                       "e >= 1 is an escape (parabolic or hyperbolic) trajectory, not an orbit; the "
+                       "optimiser targets closed orbits, e in (0, 1)");
+    if (eccentricity && !(*eccentricity > 0.0))
+      throw InputError(f, "eccentricity", "must lie in (0, 1); for e = 0 request a circular orbit");
     if (circular_altitude_m &&
         (semi_major_axis_m || eccentricity || perigee_altitude_m || apogee_altitude_m || arg_perigee_deg))
       throw InputError(f, "circular_altitude",
@@ -89,10 +133,48 @@ struct OrbitTarget {
                        "must exceed the perigee altitude; for equal values request a circular orbit");
     if (semi_major_axis_m && (perigee_altitude_m || apogee_altitude_m))
       throw InputError(f, "semi_major_axis", "give a with e, or perigee and/or apogee, not both");
+    if (eccentricity && (semi_major_axis_m || apogee_altitude_m)) {
+      const double rp = *implied_perigee_radius_m(earth);
+      if (!(rp - Re >= h_min))
+        throw InputError(f, semi_major_axis_m ? "semi_major_axis and eccentricity" : "apogee_altitude and eccentricity",
+                         "the perigee they imply (" +
+                             std::string(semi_major_axis_m ? "a (1 - e)" : "r_a (1 - e) / (1 + e)") + ") lies at " +
+                             km(rp - Re) + " altitude, below the lowest orbit (" + km(h_min) + ")");
+    }
     if (inclination_deg && !(*inclination_deg > 0.0 && *inclination_deg < 180.0))
       throw InputError(f, "inclination", "must lie in (0, 180) deg (the node is undefined at 0 and 180)");
+    if (raan_deg && !(std::fabs(*raan_deg) <= 360.0))
+      throw InputError(f, "raan", "must lie in [-360, 360] deg");
+    if (arg_perigee_deg && !(std::fabs(*arg_perigee_deg) <= 360.0))
+      throw InputError(f, "arg_perigee", "must lie in [-360, 360] deg");
     if (arg_perigee_deg && !(eccentricity || (perigee_altitude_m && apogee_altitude_m)))
       throw InputError(f, "arg_perigee", "needs an eccentric orbit: give e or perigee and apogee with it");
+  }
+
+  /// validate(earth), then the launch site: an ascent in the vertical plane (no
+  /// yaw) reaches inclinations in [|latitude|, 180 - |latitude|] only, so a lower
+  /// (or higher) one is refused unless yaw steering is allowed, in which case the
+  /// ascent has to turn the plane (a dog-leg), which costs propellant. Throws
+  /// InputError (file "orbit target", key "inclination").
+  void validate_for_site(const EarthModel& earth, double site_latitude_deg, bool allow_yaw) const {
+    validate(earth);
+    if (!inclination_deg || allow_yaw) return;
+    const double lat = std::fabs(site_latitude_deg);
+    if (*inclination_deg < lat || *inclination_deg > 180.0 - lat) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "%.4g deg is not reachable by a direct ascent from latitude %.4g deg (a launch in the "
+                    "vertical plane reaches [%.4g, %.4g] deg); it needs a dog-leg: allow yaw steering",
+                    *inclination_deg, site_latitude_deg, lat, 180.0 - lat);
+      throw InputError("orbit target", "inclination", buf);
+    }
+  }
+
+  /// True when the inclination lies outside what a direct ascent from the site
+  /// reaches (see validate_for_site): the ascent must yaw.
+  bool needs_dog_leg(double site_latitude_deg) const {
+    const double lat = std::fabs(site_latitude_deg);
+    return inclination_deg && (*inclination_deg < lat || *inclination_deg > 180.0 - lat);
   }
 };
 
