@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/fit/fit_key.hpp"
 
 namespace ascendo {
 
@@ -153,6 +154,7 @@ AtmosphereFitResult fit_atmosphere(const AtmosphereSampler& model, const std::st
 
   AtmosphereFitResult result;
   result.source = source;
+  result.content_hash = atmosphere_content_hash(model);
   result.options = options;
   result.model = SmoothAtmosphere(CubicBSpline(b_m, f_rho.spline.coefficients(), source),
                                   CubicBSpline(b_m, f_p.spline.coefficients(), source),

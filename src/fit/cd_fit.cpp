@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/fit/fit_key.hpp"
 
 namespace ascendo {
 
@@ -97,6 +98,7 @@ CdFitResult fit_cd(const CdTable& table, const CdFitOptions& options) {
   result.summary = fit.summary;
   result.options = options;
   result.source = table.source();
+  result.content_hash = cd_table_content_hash(table);
   result.model = SmoothCd(fit.spline, context);
 
   CdFitReport& rep = result.report;

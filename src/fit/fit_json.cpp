@@ -106,7 +106,7 @@ std::string cd_fit_json(const CdFitResult& f, const std::string& command) {
   json j{
       {"format", kFitFormat},
       {"kind", "cd_mach"},
-      {"source", {{"table", f.source}, {"rows", f.report.nodes.samples}}},
+      {"source", {{"table", f.source}, {"rows", f.report.nodes.samples}, {"content_hash", f.content_hash}}},
       {"model",
        {{"form", "clamped cubic B-spline in Mach with flat ends (Cd' = Cd'' = 0 at both "
                  "ends, constant outside the range): C2 everywhere"},
@@ -138,7 +138,7 @@ std::string atmosphere_fit_json(const AtmosphereFitResult& f, const std::string&
   json j{
       {"format", kFitFormat},
       {"kind", "atmosphere"},
-      {"source", {{"model", f.source}}},
+      {"source", {{"model", f.source}, {"content_hash", f.content_hash}}},
       {"model",
        {{"form", "clamped cubic B-splines in geometric altitude (m) with natural ends "
                  "(zero second derivative at bottom and top); tangent-line continuation "

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/fit/fit_key.hpp"
 #include "ascendo/fit/smooth_atmosphere.hpp"
 #include "ascendo/fit/smooth_cd.hpp"
 
@@ -77,6 +78,28 @@ CubicBSpline read_spline(const json& model, const std::string& name, const std::
 }
 
 }  // namespace
+
+FitSource read_fit_source(const std::string& path) {
+  const json j = read_json(path);
+  const json& f = member(j, "format", path, "");
+  if (!f.is_string() || f.get<std::string>() != kFormat)
+    throw InputError(path, "format", std::string("expected \"") + kFormat + "\"");
+  FitSource out;
+  const json& k = member(j, "kind", path, "");
+  if (!k.is_string()) throw InputError(path, "kind", "expected a string");
+  out.kind = k.get<std::string>();
+  const json& src = member(j, "source", path, "");
+  const char* name = out.kind == "atmosphere" ? "model" : "table";
+  const json& what = member(src, name, path, "source");
+  if (!what.is_string()) throw InputError(path, std::string("source.") + name, "expected a string");
+  out.source = what.get<std::string>();
+  if (src.contains("content_hash")) {
+    const json& h = src.at("content_hash");
+    if (!h.is_string()) throw InputError(path, "source.content_hash", "expected a string");
+    out.content_hash = h.get<std::string>();
+  }
+  return out;
+}
 
 SmoothCd SmoothCd::from_json(const std::string& path) {
   const json j = read_json(path);

@@ -289,6 +289,8 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
         m.vehicle.aero.cd_model = read_cd_table(v, "cd_table", base_dir, embedded);
       } else {
         const double cd = v.number("cd_constant");
+        if (!(std::isfinite(cd) && cd >= 0.0))
+          throw InputError(source, "vehicle.cd_constant", "must be finite and not negative, got " + num(cd));
         m.vehicle.aero.cd_model = CdTable({0.0, 1.0}, {cd, cd}, source + ": vehicle.cd_constant");
       }
     } catch (const InputError& e) {

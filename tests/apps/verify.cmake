@@ -74,3 +74,31 @@ if(TARGET ascendo_cli)
       -DRC=2 "-DREGEX=--target inclination_deg: 5 deg is not reachable by a direct ascent from latitude 12.06 deg"
       -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 endif()
+
+# The Cd fit is chosen by content: another table under the paper's file name is
+# refused (exit 2, naming the case file and vehicle.cd_table, and the command that
+# fits it); a zero-Cd table there flies without drag (no fit) and verifies.
+if(TARGET ascendo_cli)
+  set(_vout ${PROJECT_BINARY_DIR}/cli-test-out/verify)
+  file(READ ${PROJECT_SOURCE_DIR}/data/aero/cd_paper.csv _cd)
+  file(READ ${PROJECT_SOURCE_DIR}/data/cases/paper_guajira.toml _paper)
+  foreach(_kind heavy zero)
+    if(_kind STREQUAL "heavy")
+      string(REGEX REPLACE ",0\\." ",1." _table "${_cd}")  # Cd + 1 at every node below 1
+    else()
+      string(REGEX REPLACE ",[0-9.]+\n" ",0\n" _table "${_cd}")
+    endif()
+    file(WRITE ${_vout}/${_kind}/aero/cd_paper.csv "${_table}")
+    file(WRITE ${_vout}/${_kind}/cases/paper.toml "${_paper}")
+  endforeach()
+  add_test(NAME cli_verify_fit_by_content_refuses_another_table
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;${_vout}/heavy/cases/paper.toml;--fits;${PROJECT_SOURCE_DIR}/data/fits"
+      -DRC=2 "-DREGEX=heavy/cases/paper.toml: vehicle.cd_table: no fit in .* was made from the Cd table .*cd_paper.json was fitted to data/aero/cd_paper.csv .*run `ascendo fit --cd "
+      -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_verify_zero_cd_flies_without_drag
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;${_vout}/zero/cases/paper.toml;--json;--fits;${PROJECT_SOURCE_DIR}/data/fits"
+      -DRC=0 -DSTATUS=solved "-DCHECKS=r_km:passed:-0.1:0.1;inertial_speed_mps:passed:-0.1:0.1" -P ${_vj})
+  add_test(NAME cli_verify_zero_cd_model_named
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;${_vout}/zero/cases/paper.toml;--fits;${PROJECT_SOURCE_DIR}/data/fits"
+      -DRC=0 "-DREGEX=models: .*atmosphere_ardc1959.json, constant Cd 0.000000" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+endif()

@@ -5,3 +5,4 @@ ascendo_test(test_opt_orbit_target SOURCES opt/test_orbit_target.cpp LIBS ascend
 ascendo_test(test_opt_boosters SOURCES opt/test_boosters_orbit.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_verify SOURCES opt/test_verify.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_target_validation SOURCES opt/test_target_validation.cpp LIBS ascendo::opt ascendo::io)
+ascendo_test(test_opt_fit_key SOURCES opt/test_fit_key.cpp LIBS ascendo::opt ascendo::io)

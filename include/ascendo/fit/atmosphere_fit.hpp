@@ -70,6 +70,7 @@ struct AtmosphereFitResult {
   AtmosphereFitReport report;
   AtmosphereFitOptions options;
   std::string source;       ///< model name ("ardc1959", "us1976", ...)
+  std::string content_hash; ///< of the model's values (fit/fit_key.hpp)
   bool converged() const {
     return log_density_fit.converged && log_pressure_fit.converged &&
            temperature_fit.converged && speed_of_sound_fit.converged;

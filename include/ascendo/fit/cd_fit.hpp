@@ -48,6 +48,7 @@ struct CdFitResult {
   CdFitReport report;
   CdFitOptions options;
   std::string source;             ///< the table's source (file path)
+  std::string content_hash;       ///< of the table's nodes (fit/fit_key.hpp)
 };
 
 /// Fits `table`; throws InputError for bad options, SolveError if Ceres fails.

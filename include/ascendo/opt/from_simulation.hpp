@@ -67,11 +67,20 @@ struct OptimiserModels {
   std::string cd_file;
 };
 
-/// The fits of the mission's models in `fits_dir`: "atmosphere_<model name>.json"
-/// (e.g. atmosphere_ardc1959.json) and "<stem of the Cd table file>.json"
-/// (cd_paper.json for cd_paper.csv), as `ascendo fit` writes them; a mission
-/// whose Cd is already a SmoothCd keeps it. Throws InputError naming the missing or
-/// invalid file.
+/// The smooth models the optimiser flies for the mission's own models:
+///  - a smooth atmosphere or Cd in the case (models.atmosphere_fit, vehicle.cd_fit):
+///    that model itself;
+///  - a constant Cd (vehicle.cd_constant, or a table of one value): that constant
+///    exactly, no fit;
+///  - a Cd table or a named atmosphere: the fit in `fits_dir` whose recorded content
+///    hash (fit/fit_key.hpp) is that of the table's nodes or the model's values:
+///    "<stem of the Cd table file>.json" and "atmosphere_<model name>.json" (the
+///    names `ascendo fit` writes) first, then any other fit file of the directory.
+/// A fit is never chosen by its name alone: with no matching fit, throws InputError
+/// (the mission's file, key vehicle.cd_table or models.atmosphere) saying which fit
+/// was found and what it was fitted to, and the `ascendo fit` command to run
+/// (ascendo::opt does not link Ceres, so it does not refit). Throws InputError
+/// naming the file for an invalid fit file.
 OptimiserModels load_optimiser_models(const Mission& mission, const std::string& fits_dir);
 
 /// solve_ascent with the smooth models (the exact-Hessian AD code is instantiated
