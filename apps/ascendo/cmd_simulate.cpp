@@ -199,11 +199,18 @@ void add_calibrate_command(CLI::App& app) {
                                   {"radius_error_m", cal.radius_error_m},
                                   {"simulations", cal.simulations},
                                   {"converged", cal.converged},
+                                  {"failure", cal.failure},
                                   {"injection", injection_json(cal.injection)}}
                        .dump(2)
                 << "\n";
-      return;
+    } else if (!cal.converged) {
+      std::printf("calibration FAILED: %s (last kick tried %.9f deg: injection r = %.4f km, V = %.3f m/s, "
+                  "altitude %.3f km; %d simulations)\n",
+                  cal.failure.c_str(), cal.kick_angle_deg, cal.injection.r_m / 1e3, cal.injection.speed_mps,
+                  cal.injection.altitude_m / 1e3, cal.simulations);
     }
+    if (!cal.converged) throw SolveError("calibrate: no kick angle puts the flight in orbit at the radius: " + cal.failure);
+    if (a->json) return;
     std::printf("kick angle %.9f deg (rise %.3f s, kick %.3f s): injection r = %.4f km (error %.3g m),"
                 " V = %.3f m/s, inertial V = %.3f m/s, flight angle %.4f deg, inertial %.4f deg;"
                 " %d simulations\n",

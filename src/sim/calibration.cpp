@@ -61,6 +61,17 @@ KickCalibration calibrate_kick_angle(const Mission& mission, const SimOptions& o
     cal.injection = *r.injection;
     cal.radius_error_m = r.injection->r_m - target_radius_m;
   }
+  char buf[256];
+  if (!root.converged) {
+    std::snprintf(buf, sizeof buf, "the root find stopped after %d simulations without converging", cal.simulations);
+    cal.failure = buf;
+  } else if (!r.reached_orbit || !r.injection) {
+    cal.failure = "the calibrated flight does not reach orbit: " + r.termination;
+  } else if (!cal.converged) {
+    std::snprintf(buf, sizeof buf, "the calibrated flight misses the radius by %.3g m (more than 1 m)",
+                  cal.radius_error_m);
+    cal.failure = buf;
+  }
   return cal;
 }
 

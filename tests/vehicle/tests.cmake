@@ -2,3 +2,4 @@
 ascendo_test(test_vehicle_staging SOURCES vehicle/test_staging.cpp)
 # Aerodynamics (Cd tables, AeroModel): include/ascendo/vehicle/aero.hpp
 ascendo_test(test_vehicle_aero SOURCES vehicle/test_aero.cpp fit/allocation_counter.cpp LIBS Ceres::ceres)
+ascendo_test(test_vehicle_liftoff SOURCES vehicle/test_liftoff.cpp)

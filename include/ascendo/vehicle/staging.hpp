@@ -361,7 +361,9 @@ struct PropulsionSizing {
 };
 
 /// Sizes the motors of `vehicle` for the given T/W per stage (one value per stage).
-/// Throws ascendo::InputError (file "size_propulsion") for bad input.
+/// Throws ascendo::InputError (file "size_propulsion") for bad input: a T/W that is
+/// not positive and finite, a first-stage (lift-off) T/W not above 1, or derived
+/// thrust, mass flow or burn time that is not positive and finite.
 inline PropulsionSizing size_propulsion(const StagedVehicle& vehicle,
                                         const std::vector<double>& thrust_to_weight,
                                         double g0_mps2 = kG0_mps2) {
@@ -377,14 +379,26 @@ inline PropulsionSizing size_propulsion(const StagedVehicle& vehicle,
   out.g0_mps2 = g0_mps2;
   out.stages.resize(vehicle.stages.size());
   for (std::size_t k = 0; k < vehicle.stages.size(); ++k) {
-    staging_detail::require_positive(where, staging_detail::stage_key(k, "thrust_to_weight"),
-                                     thrust_to_weight[k], "dimensionless");
+    const std::string key = staging_detail::stage_key(k, "thrust_to_weight");
+    staging_detail::require_positive(where, key, thrust_to_weight[k], "dimensionless");
+    // The first stage lifts the whole vehicle off the pad: its thrust must exceed
+    // the lift-off weight (upper stages ignite in flight and may have T/W < 1).
+    if (k == 0 && !(thrust_to_weight[0] > 1.0))
+      throw InputError(where, key,
+                       "the lift-off thrust-to-weight ratio must exceed 1, got " + staging_detail::num(thrust_to_weight[0]) +
+                           ": the vehicle would not leave the pad");
     PropulsionSizing::Stage& o = out.stages[k];
     o.thrust_to_weight = thrust_to_weight[k];
     o.ignition_mass_kg = vehicle.ignition_mass_kg(k);
     o.thrust_n = o.thrust_to_weight * g0_mps2 * o.ignition_mass_kg;
     o.mdot_kgps = o.thrust_n / vehicle.stages[k].exhaust_velocity_mps;
     o.burn_time_s = vehicle.stages[k].propellant_kg / o.mdot_kgps;
+    if (!(staging_detail::positive_finite(o.thrust_n) && staging_detail::positive_finite(o.mdot_kgps) &&
+          staging_detail::positive_finite(o.burn_time_s)))
+      throw InputError(where, key,
+                       "gives a thrust of " + staging_detail::num(o.thrust_n) + " N, a mass flow of " +
+                           staging_detail::num(o.mdot_kgps) + " kg/s and a burn of " +
+                           staging_detail::num(o.burn_time_s) + " s: not all positive and finite");
   }
   return out;
 }
