@@ -499,11 +499,17 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--cutoff", a->cutoffs,
                   "STAGE=MIN_S, repeatable: let that stage (1-based) cut off early (liquid) after at least "
                   "MIN_S seconds of burn; its unburnt propellant separates with it");
-  cmd->add_option("--reflight-tol", a->reflight_tols,
-                  std::string("KEY=VALUE, repeatable: how far the CVODE re-flight may land from the target before "
-                              "the answer counts as wrong (status reflight_mismatch, exit 4); keys ") +
-                      opt::kReflightToleranceKeys +
-                      "; defaults 1 km, 1 m/s, 0.02 deg, 5 km, 0.001, 0.02 deg, 0.5 deg (docs/optimizer.md)");
+  {
+    const opt::ReflightTolerances d;
+    char defaults[160];
+    std::snprintf(defaults, sizeof defaults, "; defaults %g km, %g m/s, %g deg, %g km, %g, %g deg, %g deg",
+                  d.radius_m / 1e3, d.speed_mps, d.flight_angle_deg, d.altitude_m / 1e3, d.eccentricity,
+                  d.angle_deg, d.arg_perigee_deg);
+    cmd->add_option("--reflight-tol", a->reflight_tols,
+                    std::string("KEY=VALUE, repeatable: how far the CVODE re-flight may land from the target before "
+                                "the answer counts as wrong (status reflight_mismatch, exit 4); keys ") +
+                        opt::kReflightToleranceKeys + defaults + " (docs/optimizer.md)");
+  }
   cmd->callback([a] {
     if (a->segments < 2)
       throw InputError("command line", "--segments", "must be at least 2, got " + std::to_string(a->segments));

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit status:\n"
       "  0  success (for optimize: solved and verified by the CVODE re-flight)\n"
-      "  1  internal error\n"
+      "  1  unexpected error (a broken internal invariant aborts instead)\n"
       "  2  bad input: a case file, table, fit file or option (the message names the file and key)\n"
       "  3  solver failure: not converged, no orbit reached, no root found\n"
       "  4  verification failure: optimize's re-flight misses the target (status reflight_mismatch)");
