@@ -413,9 +413,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
                      " (" + r.ipopt_status + ")");
   }
   const opt::Resimulation& re = *run.resimulated;
-  const opt::ReflightCheck check = goal.target.empty()
-                                       ? opt::verify_reflight(run.setup.spec.target, re.injection, tol)
-                                       : opt::verify_reflight(goal.target, c.mission.earth, re.orbit, tol);
+  const opt::ReflightCheck check = opt::verify_reflight(goal, run, tol);
   j["status"] = opt::verified_status(r, check);
   j["verification"] = verification_json(check);
   const FlightPoint col = opt::collocation_injection(run.mission, r);

@@ -127,4 +127,12 @@ ReflightCheck verify_reflight(const OrbitTarget& target, const EarthModel& earth
   return out;
 }
 
+ReflightCheck verify_reflight(const OrbitGoal& goal, const OrbitAscentRun& run, const ReflightTolerances& tol) {
+  if (!run.resimulated)
+    throw InputError("orbit ascent run", "resimulated", "the run was not re-flown (it was not solved)");
+  const Resimulation& re = *run.resimulated;
+  if (goal.target.empty()) return verify_reflight(run.setup.spec.target, re.injection, tol);
+  return verify_reflight(goal.target, run.mission.earth, re.orbit, tol);
+}
+
 }  // namespace ascendo::opt

@@ -194,3 +194,26 @@ TEST(Verify, PaperSolveVerifiedOnlyOnAFineEnoughMesh) {
 }
 
 }  // namespace
+
+namespace {
+// An orbit-targeting run is judged on its target's elements, or on the paper's
+// injection state when it has none; a run without a re-flight is not judged.
+TEST(Verify, OrbitRunChoosesItsChecks) {
+  using namespace ascendo;
+  using namespace ascendo::opt;
+  OrbitAscentRun run;
+  OrbitGoal goal;
+  EXPECT_THROW(verify_reflight(goal, run), InputError);
+  run.resimulated = Resimulation{};
+  run.resimulated->injection.r_m = run.setup.spec.target.radius_m;
+  run.resimulated->orbit.a_m = run.mission.earth.radius_m + 300e3;
+  const ReflightCheck injection = verify_reflight(goal, run);
+  ASSERT_EQ(injection.checks.size(), 3u);
+  EXPECT_EQ(injection.checks[0].name, "r_km");
+  EXPECT_TRUE(injection.checks[0].passed);
+  goal.target.circular_altitude_m = 300e3;
+  const ReflightCheck orbit = verify_reflight(goal, run);
+  ASSERT_EQ(orbit.checks.size(), 2u);
+  EXPECT_TRUE(orbit.passed()) << orbit.failures();
+}
+}  // namespace

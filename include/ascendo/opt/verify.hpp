@@ -89,4 +89,11 @@ ReflightCheck verify_reflight(const AscentTarget& target, const FlightPoint& ref
 ReflightCheck verify_reflight(const OrbitTarget& target, const EarthModel& earth,
                               const OrbitalElements& reflown, const ReflightTolerances& tolerances = {});
 
+/// The check of an orbit-targeting run (solve_orbit_from_simulation): each element
+/// of `goal.target` against the re-flown orbit, or, without a target, the paper's
+/// injection state the run's spec imposes. Throws InputError for a run that was not
+/// re-flown (not solved).
+ReflightCheck verify_reflight(const OrbitGoal& goal, const OrbitAscentRun& run,
+                              const ReflightTolerances& tolerances = {});
+
 }  // namespace ascendo::opt
