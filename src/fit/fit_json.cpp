@@ -2,12 +2,12 @@
 #include "ascendo/fit/fit_json.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
 
 namespace ascendo {
 
@@ -179,11 +179,7 @@ std::string atmosphere_fit_json(const AtmosphereFitResult& f, const std::string&
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path, "", "cannot open the file for writing");
-  out << text;
-  out.close();
-  if (!out) throw InputError(path, "", "could not write the file");
+  write_user_file(path, text, "fit file");
 }
 
 }  // namespace ascendo

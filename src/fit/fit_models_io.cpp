@@ -1,7 +1,6 @@
 // Loading of fitted smooth models from their JSON files (data/fits/*.json).
 // Part of ascendo::fit_models, which has no Ceres dependency.
-#include <fstream>
-#include <sstream>
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -9,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
 #include "ascendo/fit/smooth_atmosphere.hpp"
 #include "ascendo/fit/smooth_cd.hpp"
 
@@ -20,15 +20,22 @@ using nlohmann::json;
 
 constexpr const char* kFormat = "ascendo-fit/1";
 
+// The message of a parse error names the line and column only: nlohmann's own
+// text quotes the bytes last read, and a fit path may come from someone else's
+// case file and point at any readable file.
 json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the fit file");
-  std::stringstream buf;
-  buf << in.rdbuf();
+  const std::string text = read_user_file(path, "fit file");
   try {
-    return json::parse(buf.str());
+    return json::parse(text);
   } catch (const json::parse_error& e) {
-    throw InputError(path, "", std::string("not valid JSON: ") + e.what());
+    const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < at; ++i) {
+      if (text[i] == '\n') ++line, column = 1;
+      else ++column;
+    }
+    throw InputError(path, "line " + std::to_string(line) + ", column " + std::to_string(column),
+                     "not valid JSON (expected an ascendo fit file written by `ascendo fit`)");
   }
 }
 

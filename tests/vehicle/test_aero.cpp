@@ -169,7 +169,10 @@ TEST(CdTable, CsvRejectionsNameFileAndLine) {
   expect_input_error([&] { CdTable::from_csv(nonmono); },
                      {nonmono, "row 3 (line 6)", "increase strictly"});
   const std::string nan_cd = write_temp("nan.csv", "mach,cd\n0,0.1\n1,nan\n");
-  expect_input_error([&] { CdTable::from_csv(nan_cd); }, {nan_cd, "row 2 (line 3)", "finite"});
+  // "nan", "inf" and hexadecimal are not decimal numbers (core/numbers.hpp).
+  expect_input_error([&] { CdTable::from_csv(nan_cd); }, {nan_cd, "line 3", "cannot read Cd"});
+  const std::string hex_mach = write_temp("hex.csv", "mach,cd\n0,0.1\n0x1,0.2\n");
+  expect_input_error([&] { CdTable::from_csv(hex_mach); }, {hex_mach, "line 3", "cannot read Mach"});
   const std::string neg = write_temp("neg.csv", "mach,cd\n0,0.1\n1,-0.01\n");
   expect_input_error([&] { CdTable::from_csv(neg); }, {neg, "row 2 (line 3)", "negative"});
   const std::string one = write_temp("one.csv", "mach,cd\n0,0.1\n");

@@ -26,7 +26,8 @@ std::string atmosphere_fit_json(const AtmosphereFitResult& fit, const std::strin
 std::string cd_fit_statistics_json(const CdFitResult& fit);
 std::string atmosphere_fit_statistics_json(const AtmosphereFitResult& fit);
 
-/// Writes `text` to `path`; throws InputError(path, "", ...) if it cannot.
+/// Writes `text` to `path` atomically (core/files.hpp: write_user_file); throws
+/// InputError(path, "", ...) if it cannot.
 void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace ascendo

@@ -12,11 +12,9 @@
 ///    optimiser (Ipopt needs continuous second derivatives).
 /// AeroModel holds either behind a std::variant.
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <istream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <variant>
@@ -24,6 +22,8 @@
 
 #include "ascendo/core/constants.hpp"
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
+#include "ascendo/core/numbers.hpp"
 #include "ascendo/core/scalar.hpp"
 #include "ascendo/fit/smooth_cd.hpp"
 
@@ -210,17 +210,13 @@ class CdTable {
 };
 
 namespace detail {
-// Parses a whole field as a double (surrounding blanks allowed).
+// Parses a whole field as a decimal number (surrounding blanks allowed; the
+// strict syntax of core/numbers.hpp: no hexadecimal, inf, nan or trailing text).
 inline bool parse_csv_number(const std::string& field, double& out) {
-  std::size_t b = field.find_first_not_of(" \t\r");
-  std::size_t e = field.find_last_not_of(" \t\r");
+  const std::size_t b = field.find_first_not_of(" \t\r");
   if (b == std::string::npos) return false;
-  const std::string s = field.substr(b, e - b + 1);
-  const char* begin = s.c_str();
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(begin, &end);
-  return end == begin + s.size() && errno != ERANGE;
+  const std::size_t e = field.find_last_not_of(" \t\r");
+  return parse_decimal(field.substr(b, e - b + 1), out);
 }
 
 inline std::string trim_blanks(const std::string& s) {
@@ -232,11 +228,12 @@ inline std::string trim_blanks(const std::string& s) {
 }  // namespace detail
 
 inline CdTable CdTable::from_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the Cd table file");
+  std::istringstream in(read_user_file(path, "Cd table"));
   return from_csv_stream(in, path);
 }
 
+// Messages name the file, the line and what was expected, never the line's text:
+// the path may come from someone else's case file and point at any readable file.
 inline CdTable CdTable::from_csv_stream(std::istream& in, const std::string& path) {
   std::vector<double> mach, cd;
   std::vector<int> lines;
@@ -253,27 +250,27 @@ inline CdTable CdTable::from_csv_stream(std::istream& in, const std::string& pat
       for (char c : t) if (c != ' ' && c != '\t') compact += c;
       if (compact != "mach,cd") {
         throw InputError(path, key,
-                         "expected the header 'mach,cd', found '" + t + "'");
+                         "expected the header line 'mach,cd' (not a Cd table in the expected format)");
       }
       header_seen = true;
       continue;
     }
     const std::size_t comma = t.find(',');
     if (comma == std::string::npos || t.find(',', comma + 1) != std::string::npos) {
-      throw InputError(path, key,
-                       "expected two comma-separated fields 'mach,cd', found '" + t + "'");
+      throw InputError(path, key, "expected two comma-separated fields MACH,CD");
     }
     double m = 0.0, c = 0.0;
     if (!detail::parse_csv_number(t.substr(0, comma), m)) {
-      throw InputError(path, key, "cannot read Mach from '" + t + "'");
+      throw InputError(path, key, "cannot read Mach: expected a decimal number in the first field");
     }
     if (!detail::parse_csv_number(t.substr(comma + 1), c)) {
-      throw InputError(path, key, "cannot read Cd from '" + t + "'");
+      throw InputError(path, key, "cannot read Cd: expected a decimal number in the second field");
     }
     mach.push_back(m);
     cd.push_back(c);
     lines.push_back(line_no);
   }
+  if (in.bad()) throw InputError(path, "", "read error");
   if (!header_seen) throw InputError(path, "header", "no 'mach,cd' header line");
   return CdTable(std::move(mach), std::move(cd), path, std::move(lines));
 }
