@@ -6,11 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
+#include "io/toml_limits.hpp"
 #include "io/embedded_data.hpp"
 
 namespace ascendo {
@@ -136,6 +137,31 @@ void need_positive(const Table& t, const char* k, double v) {
   if (!(v > 0.0)) throw InputError(t.file(), t.key(k), "must be positive, got " + num(v));
 }
 
+// The physical range of a key (docs/reliability.md lists them): wide enough for
+// any launcher, narrow enough that nothing derived from it overflows.
+void need_range(const Table& t, const char* k, double v, double lo, double hi, const char* unit) {
+  if (!(v >= lo && v <= hi)) {
+    throw InputError(t.file(), t.key(k), "must lie in [" + num(lo) + ", " + num(hi) + "] " + unit + ", got " + num(v));
+  }
+}
+
+// A duration that the simulator turns into a flight segment: 0, or at least
+// Vehicle::kMinGapS (1 ms; a subnormal segment stops the integrator).
+void need_duration(const Table& t, const char* k, double v, double hi) {
+  if (v == 0.0) return;
+  if (!(std::fabs(v) >= Vehicle::kMinGapS && std::fabs(v) <= hi)) {
+    throw InputError(t.file(), t.key(k), "must be 0 or lie between " + num(Vehicle::kMinGapS) + " and " + num(hi) +
+                                             " s in magnitude, got " + num(v));
+  }
+}
+
+// Upper limits of the vehicle keys (docs/reliability.md): a hundred times the
+// largest launchers flown, far from where thrust, mass flow or T/W overflow.
+constexpr double kMaxMassKg = 1e9;
+constexpr double kMinMassKg = 1e-2;  // a lighter spent stage stops the integrator (drag/mass)
+constexpr double kMaxExhaustVelocityMps = 1e5;
+constexpr double kMaxThrustN = Vehicle::kMaxThrustN;
+
 std::string join_path(const std::string& dir, const std::string& rel) {
   if (rel.empty() || rel[0] == '/' || dir.empty()) return rel;
   return dir + "/" + rel;
@@ -168,18 +194,41 @@ CdTable read_cd_table(const Table& t, const char* k, const std::string& base_dir
       return CdTable::from_csv_stream(in, "<embedded>/" + normalise(path));
     }
   }
-  std::ifstream in(path);
-  if (!in) throw InputError(t.file(), t.key(k), "cannot open the Cd table '" + path + "'");
+  std::istringstream in(read_user_file(path, "Cd table"));
   return CdTable::from_csv_stream(in, path);
 }
 
+// toml++'s descriptions quote what it saw ("expected '=', saw ':'"); a case or
+// vehicle file may be something else entirely (a password file), so the bytes it
+// saw are dropped and longer quoted text is replaced. Grammar tokens the parser
+// expected ("'='") are one or two characters and stay.
+std::string toml_problem(std::string_view description) {
+  std::string d(description);
+  const std::size_t saw = d.find(", saw ");
+  if (saw != std::string::npos) d.erase(saw);
+  std::string out;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (d[i] == '\'') {
+      const std::size_t close = d.find('\'', i + 1);
+      if (close != std::string::npos && close - i - 1 > 2) {
+        out += "(text omitted)";
+        i = close;
+        continue;
+      }
+    }
+    out += d[i];
+  }
+  return out;
+}
+
 toml::table parse_toml(const std::string& text, const std::string& source) {
+  detail::check_toml_limits(text, source);
   try {
     return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
     msg << "line " << e.source().begin.line << ", column " << e.source().begin.column;
-    throw InputError(source, msg.str(), std::string("TOML syntax error: ") + std::string(e.description()));
+    throw InputError(source, msg.str(), "TOML syntax error: " + toml_problem(e.description()));
   }
 }
 
@@ -204,8 +253,10 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     m.earth.mu_m3ps2 = t.number_or("mu_m3ps2", m.earth.mu_m3ps2);
     m.earth.j2 = t.number_or("j2", m.earth.j2);
     m.earth.omega_radps = t.number_or("omega_radps", m.earth.omega_radps);
-    need_positive(t, "radius_m", m.earth.radius_m);
-    need_positive(t, "mu_m3ps2", m.earth.mu_m3ps2);
+    need_range(t, "radius_m", m.earth.radius_m, 1e5, 1e8, "m");
+    need_range(t, "mu_m3ps2", m.earth.mu_m3ps2, 1e9, 1e20, "m^3/s^2");
+    need_range(t, "j2", m.earth.j2, 0.0, 0.01, "");
+    need_range(t, "omega_radps", m.earth.omega_radps, 0.0, 1e-3, "rad/s");
     if (!m.earth.is_valid()) throw InputError(source, "earth", "constants out of physical range");
   }
   {
@@ -216,11 +267,15 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     if (std::fabs(m.site.latitude_deg) >= 89.9) {
       throw InputError(source, "site.latitude_deg", "must lie strictly between -89.9 and 89.9, got " + num(m.site.latitude_deg));
     }
+    need_range(t, "longitude_deg", m.site.longitude_deg, -180.0, 360.0, "deg");
   }
   {
     const Table t = root.table("flight");
     t.allow({"azimuth_deg"});
     m.azimuth_deg = t.number("azimuth_deg");
+    if (!(m.azimuth_deg > -360.0 && m.azimuth_deg <= 360.0)) {
+      throw InputError(source, "flight.azimuth_deg", "must lie in (-360, 360] deg, got " + num(m.azimuth_deg));
+    }
   }
   if (root.has("pitch_program")) {
     const Table t = root.table("pitch_program");
@@ -231,12 +286,23 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     m.pitch.rise_duration_s = t.number_or("rise_duration_s", m.pitch.rise_duration_s);
     m.pitch.kick_angle_deg = t.number_or("kick_angle_deg", m.pitch.kick_angle_deg);
     m.pitch.kick_duration_s = t.number_or("kick_duration_s", m.pitch.kick_duration_s);
+    need_range(t, "rise_duration_s", m.pitch.rise_duration_s, 0.0, 1e4, "s");
+    need_range(t, "kick_duration_s", m.pitch.kick_duration_s, 0.0, 1e4, "s");
+    need_duration(t, "rise_duration_s", m.pitch.rise_duration_s, 1e4);
+    need_duration(t, "kick_duration_s", m.pitch.kick_duration_s, 1e4);
   }
   if (root.has("staging")) {
     const Table t = root.table("staging");
     t.allow({"separation_offset_s", "coast_before_s"});
     m.staging.separation_offset_s = t.number_or("separation_offset_s", 0.0);
+    need_range(t, "separation_offset_s", m.staging.separation_offset_s, -1e4, 1e4, "s");
+    need_duration(t, "separation_offset_s", m.staging.separation_offset_s, 1e4);
     if (t.has("coast_before_s")) m.staging.coast_before_s = t.numbers("coast_before_s");
+    for (std::size_t k = 0; k < m.staging.coast_before_s.size(); ++k) {
+      const std::string key = "coast_before_s[" + std::to_string(k) + "]";
+      need_range(t, key.c_str(), m.staging.coast_before_s[k], 0.0, 1e6, "s");
+      need_duration(t, key.c_str(), m.staging.coast_before_s[k], 1e6);
+    }
   }
   if (root.has("models")) {
     const Table t = root.table("models");
@@ -266,18 +332,22 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
              "stages", "boosters"});
     m.vehicle.payload_kg = v.number("payload_kg");
     if (m.vehicle.payload_kg < 0.0) throw InputError(source, "vehicle.payload_kg", "must be non-negative, got " + num(m.vehicle.payload_kg));
+    need_range(v, "payload_kg", m.vehicle.payload_kg, 0.0, kMaxMassKg, "kg");
     if (v.has("diameter_m") == v.has("reference_area_m2")) {
       throw InputError(source, "vehicle", "give exactly one of diameter_m and reference_area_m2");
     }
     if (v.has("diameter_m")) {
       const double d = v.number("diameter_m");
       need_positive(v, "diameter_m", d);
+      need_range(v, "diameter_m", d, 0.0, 1e3, "m");
       m.vehicle.aero.reference_area_m2 = reference_area_from_diameter(d);
     } else {
       m.vehicle.aero.reference_area_m2 = v.number("reference_area_m2");
       need_positive(v, "reference_area_m2", m.vehicle.aero.reference_area_m2);
+      need_range(v, "reference_area_m2", m.vehicle.aero.reference_area_m2, 0.0, 1e6, "m^2");
     }
     m.vehicle.aero.cl = v.number_or("cl", 0.0);
+    need_range(v, "cl", m.vehicle.aero.cl, -10.0, 10.0, "");
     if (int(v.has("cd_table")) + int(v.has("cd_constant")) + int(v.has("cd_fit")) != 1) {
       throw InputError(source, "vehicle",
                        "give exactly one of cd_table (a CSV file), cd_fit (a fit file) and cd_constant");
@@ -304,12 +374,26 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
       if (s.has("exhaust_velocity_mps") == s.has("isp_s")) {
         throw InputError(source, s.key("exhaust_velocity_mps"), "give exactly one of exhaust_velocity_mps and isp_s");
       }
-      ve = s.has("isp_s") ? s.number("isp_s") * kG0_mps2 : s.number("exhaust_velocity_mps");
+      const char* ve_key = s.has("isp_s") ? "isp_s" : "exhaust_velocity_mps";
+      const double ve_in = s.number(ve_key);
       burn = s.number("burn_time_s");
       need_positive(s, "propellant_kg", propellant);
       need_positive(s, "structure_kg", structure);
-      need_positive(s, s.has("isp_s") ? "isp_s" : "exhaust_velocity_mps", ve);
+      need_positive(s, ve_key, ve_in);
       need_positive(s, "burn_time_s", burn);
+      need_range(s, "propellant_kg", propellant, kMinMassKg, kMaxMassKg, "kg");
+      need_range(s, "structure_kg", structure, kMinMassKg, kMaxMassKg, "kg");
+      if (s.has("isp_s")) need_range(s, "isp_s", ve_in, 0.0, kMaxExhaustVelocityMps / kG0_mps2, "s");
+      else need_range(s, "exhaust_velocity_mps", ve_in, 0.0, kMaxExhaustVelocityMps, "m/s");
+      need_range(s, "burn_time_s", burn, 1e-3, 1e6, "s");
+      ve = s.has("isp_s") ? ve_in * kG0_mps2 : ve_in;
+      // Thrust = ve * propellant / burn time, derived here: name the key it came from.
+      const double thrust = ve * propellant / burn;
+      if (!(std::isfinite(thrust) && thrust <= kMaxThrustN)) {
+        throw InputError(source, s.key("burn_time_s"),
+                         "gives a thrust (" + std::string(ve_key) + " x propellant_kg / burn_time_s) of " + num(thrust) +
+                             " N, more than the limit of " + num(kMaxThrustN) + " N");
+      }
     };
     const toml::array* stages = v.array_of_tables("stages");
     if (stages->empty()) throw InputError(source, "vehicle.stages", "at least one stage is required");
@@ -339,6 +423,8 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
                                                       std::to_string(m.vehicle.stages.size()) + ", got " + std::to_string(stage));
         b.stage = static_cast<int>(stage);
         b.ignition_delay_s = s.number_or("ignition_delay_s", 0.0);
+        need_range(s, "ignition_delay_s", b.ignition_delay_s, 0.0, 1e6, "s");
+        need_duration(s, "ignition_delay_s", b.ignition_delay_s, 1e6);
         m.vehicle.boosters.push_back(b);
       }
     }
@@ -376,11 +462,7 @@ std::string dir_of(const std::string& path) {
 }
 
 std::string read_text(const std::string& path, const char* what) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", std::string("cannot open the ") + what);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_user_file(path, what);
 }
 
 const std::string& default_case_text() {

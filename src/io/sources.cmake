@@ -16,6 +16,7 @@ ascendo_library(ascendo_io io
   SOURCES
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
     ${PROJECT_SOURCE_DIR}/src/io/trajectory_csv.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
     ${PROJECT_BINARY_DIR}/generated/embedded_data.cpp
   PUBLIC ascendo::sim ascendo::fit_models
   PRIVATE tomlplusplus::tomlplusplus)

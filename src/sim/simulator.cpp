@@ -70,11 +70,21 @@ void SimOptions::validate(const std::string& file) const {
   pos(atol_position_m, "tolerances.atol_position_m");
   pos(atol_velocity_mps, "tolerances.atol_velocity_mps");
   pos(atol_mass_kg, "tolerances.atol_mass_kg");
-  if (!(std::isfinite(output_step_s) && output_step_s >= 0.0)) {
-    throw InputError(file, "output.step_s", "must be non-negative and finite, got " + num(output_step_s));
+  const auto atol = [&](double v, const char* key) {
+    if (!(v >= 1e-12 && v <= 1e6)) throw InputError(file, key, "must lie in [1e-12, 1e6], got " + num(v));
+  };
+  atol(atol_position_m, "tolerances.atol_position_m");
+  atol(atol_velocity_mps, "tolerances.atol_velocity_mps");
+  atol(atol_mass_kg, "tolerances.atol_mass_kg");
+  if (!(std::isfinite(output_step_s) && (output_step_s == 0.0 || (output_step_s >= kMinOutputStepS &&
+                                                                   output_step_s <= kMaxOutputStepS)))) {
+    throw InputError(file, "output.step_s", "must be 0 (events only) or lie in [" + num(kMinOutputStepS) + ", " +
+                                                num(kMaxOutputStepS) + "] s, got " + num(output_step_s));
   }
-  pos(max_coast_s, "simulation.max_coast_s");
+  if (!(max_coast_s >= 1.0 && max_coast_s <= kMaxCoastS))
+    throw InputError(file, "simulation.max_coast_s", "must lie in [1, " + num(kMaxCoastS) + "] s, got " + num(max_coast_s));
   if (max_steps < 10) throw InputError(file, "simulation.max_steps", "must be at least 10");
+  if (max_steps > kMaxSteps) throw InputError(file, "simulation.max_steps", "must not exceed " + num(double(kMaxSteps)));
 }
 
 const FlightEvent* SimulationResult::find(EventKind kind, int body, int stage, int booster) const {
@@ -297,6 +307,11 @@ class Runner {
       const AdvanceStatus st = integ_->step(t, x, found);
       if (dt > 0.0) {
         while (next < t && next < t_end) {
+          if (++samples_ > SimOptions::kMaxSamples) {
+            throw InputError(m_.source, "output.step_s",
+                             "the trajectories would hold more than " + num(double(SimOptions::kMaxSamples)) +
+                                 " samples at " + num(dt) + " s: raise output.step_s (or lower simulation.max_coast_s)");
+          }
           integ_->interpolate(next, xs);
           res_.bodies[body].samples.push_back(describe_state(m_, next, xs));
           next += dt;
@@ -444,6 +459,7 @@ class Runner {
   std::unique_ptr<OdeIntegrator> integ_;
   SimulationResult res_;
   std::vector<Pending> pending_;
+  long samples_ = 0;  // trajectory samples recorded on the output grid, all bodies
 };
 
 void validate_mission(const Mission& m) {
@@ -453,8 +469,10 @@ void validate_mission(const Mission& m) {
   if (!(std::isfinite(m.site.latitude_deg) && std::fabs(m.site.latitude_deg) < 89.9)) {
     throw InputError(f, "site.latitude_deg", "must lie strictly between -89.9 and 89.9 degrees, got " + num(m.site.latitude_deg));
   }
-  if (!std::isfinite(m.site.longitude_deg)) throw InputError(f, "site.longitude_deg", "must be finite");
-  if (!std::isfinite(m.azimuth_deg)) throw InputError(f, "flight.azimuth_deg", "must be finite");
+  if (!(m.site.longitude_deg >= -180.0 && m.site.longitude_deg <= 360.0))
+    throw InputError(f, "site.longitude_deg", "must lie in [-180, 360] deg, got " + num(m.site.longitude_deg));
+  if (!(m.azimuth_deg > -360.0 && m.azimuth_deg <= 360.0))
+    throw InputError(f, "flight.azimuth_deg", "must lie in (-360, 360] deg, got " + num(m.azimuth_deg));
   const PitchProgram& p = m.pitch;
   if (!(std::isfinite(p.rise_duration_s) && p.rise_duration_s >= 0.0)) {
     throw InputError(f, "pitch_program.rise_duration_s", "must be non-negative, got " + num(p.rise_duration_s));

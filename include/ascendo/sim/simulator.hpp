@@ -49,6 +49,16 @@ struct SimOptions {
 
   /// Throws InputError naming `file` and the option for any invalid value.
   void validate(const std::string& file = "") const;
+
+  /// Bounds checked by validate(): output_step_s is 0 or in [kMinOutputStepS,
+  /// kMaxOutputStepS]; max_coast_s in [1 s, kMaxCoastS]; max_steps at most kMaxSteps.
+  static constexpr double kMinOutputStepS = 1e-3;
+  static constexpr double kMaxOutputStepS = 1e5;
+  static constexpr double kMaxCoastS = 1e7;
+  static constexpr long kMaxSteps = 100000000;
+  /// The simulator stops with InputError (key output.step_s) rather than record
+  /// more trajectory samples than this over all bodies (about 350 MB).
+  static constexpr long kMaxSamples = 2000000;
 };
 
 enum class EventKind { kLiftoff, kEndOfRise, kEndOfKick, kBurnout, kSeparation, kIgnition,

@@ -190,6 +190,7 @@ struct Vehicle {
       positive(stages[k].structure_kg, p + "structure_kg");
       positive(stages[k].exhaust_velocity_mps, p + "exhaust_velocity_mps");
       positive(stages[k].burn_time_s, p + "burn_time_s");
+      derived_thrust(file, stages[k].thrust_N(), p);
     }
     for (std::size_t g = 0; g < boosters.size(); ++g) {
       const BoosterGroup& b = boosters[g];
@@ -199,6 +200,7 @@ struct Vehicle {
       positive(b.structure_kg, p + "structure_kg");
       positive(b.exhaust_velocity_mps, p + "exhaust_velocity_mps");
       positive(b.burn_time_s, p + "burn_time_s");
+      derived_thrust(file, b.thrust_N(), p);
       if (b.stage < 1 || b.stage > static_cast<int>(stages.size()))
         throw InputError(file, p + "stage", "must name a core stage, 1 to " + std::to_string(stages.size()) +
                                                 ", got " + std::to_string(b.stage));
@@ -220,11 +222,29 @@ struct Vehicle {
     for (const BoosterGroup& b : boosters)
       if (b.stage == 1 && b.ignition_delay_s <= kMergeS) thrust += b.thrust_N();
     const double tw = thrust / (liftoff_mass_kg() * kG0_mps2);
+    if (!std::isfinite(liftoff_mass_kg()) || !std::isfinite(tw)) {
+      throw InputError(file, "vehicle", "the lift-off mass (" + fmt(liftoff_mass_kg()) + " kg) or thrust-to-weight ratio (" +
+                                            fmt(tw) + ") is not finite");
+    }
     if (!(tw > 1.0)) {
       throw InputError(file, "vehicle.stages[0]",
                        "lift-off thrust-to-weight ratio is " + fmt(tw) +
                            " (thrust " + fmt(thrust) + " N, lift-off mass " +
                            fmt(liftoff_mass_kg()) + " kg): the rocket never leaves the pad");
+    }
+  }
+
+  /// Largest thrust of a stage or booster group accepted, N (a hundred times the
+  /// largest launcher's; far below where the dynamics overflow).
+  static constexpr double kMaxThrustN = 1e10;
+
+  /// Thrust is derived (ve * propellant / burn time): checked finite and at most
+  /// kMaxThrustN where it is derived, naming the keys it came from.
+  static void derived_thrust(const std::string& file, double thrust_n, const std::string& prefix) {
+    if (!(std::isfinite(thrust_n) && thrust_n <= kMaxThrustN)) {
+      throw InputError(file, prefix + "burn_time_s",
+                       "gives a thrust (exhaust_velocity_mps x propellant_kg / burn_time_s) of " + fmt(thrust_n) +
+                           " N, more than the limit of " + fmt(kMaxThrustN) + " N");
     }
   }
 

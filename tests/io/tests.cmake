@@ -1,0 +1,3 @@
+# Case files under hostile input (include/ascendo/io/case_file.hpp): nesting and
+# length limits before the TOML parser, file types, contents never quoted, ranges.
+ascendo_test(test_io_case_file_limits SOURCES io/test_case_file_limits.cpp LIBS ascendo::io)
