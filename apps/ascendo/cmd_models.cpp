@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -12,9 +11,11 @@
 
 #include "ascendo/core/constants.hpp"
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
 #include "ascendo/environment/atmosphere.hpp"
 #include "ascendo/fit/smooth_cd.hpp"
 #include "ascendo/io/case_file.hpp"
+#include "cli_input.hpp"
 #include "commands.hpp"
 #include "report.hpp"
 
@@ -80,20 +81,19 @@ std::string cd_table(const ModelsArgs& a) {
   const bool with_fit = !a.cd_fit_path.empty();
   if (with_fit) smooth = SmoothCd::from_json(a.cd_fit_path);
 
+  // The grid and the table's nodes are both increasing: one merge, linear in
+  // their lengths (a node within 1e-9 of a grid point takes its place).
   std::vector<std::pair<double, bool>> grid;
-  for (int k = 0; k <= n; ++k) grid.emplace_back(std::min(k * a.step_mach, a.max_mach), false);
-  for (double m : nodes) {
-    if (m > a.max_mach) continue;
-    bool merged = false;
-    for (auto& g : grid) {
-      if (std::abs(g.first - m) < 1e-9) {
-        g = {m, true};
-        merged = true;
-      }
-    }
-    if (!merged) grid.emplace_back(m, true);
+  grid.reserve(static_cast<std::size_t>(n) + 1 + nodes.size());
+  std::size_t j = 0;
+  const auto node_ok = [&] { return j < nodes.size() && nodes[j] <= a.max_mach; };
+  for (int k = 0; k <= n; ++k) {
+    const double g = std::min(k * a.step_mach, a.max_mach);
+    while (node_ok() && nodes[j] < g - 1e-9) grid.emplace_back(nodes[j++], true);
+    if (node_ok() && std::abs(nodes[j] - g) < 1e-9) grid.emplace_back(nodes[j++], true);
+    else grid.emplace_back(g, false);
   }
-  std::sort(grid.begin(), grid.end());
+  while (node_ok()) grid.emplace_back(nodes[j++], true);
 
   std::string out = "# ascendo models --table cd: case " +
                     (a.case_path.empty() ? std::string(default_case_name()) : a.case_path) +
@@ -136,10 +136,14 @@ void add_models_command(CLI::App& app) {
   cmd->add_option("--cd-fit", a->cd_fit_path,
                   "Smooth Cd fit (JSON written by `ascendo fit`, e.g. data/fits/cd_paper.json) to "
                   "tabulate beside the case's Cd");
-  cmd->add_option("--max-altitude-km", a->max_altitude_km, "Top of the altitude grid, km (default 700)");
-  cmd->add_option("--step-km", a->step_km, "Altitude step, km (default 1)");
-  cmd->add_option("--max-mach", a->max_mach, "Top of the Mach grid (default 10)");
-  cmd->add_option("--step-mach", a->step_mach, "Mach step (default 0.01)");
+  cmd->add_option("--max-altitude-km", a->max_altitude_km, "Top of the altitude grid, km (default 700)")
+      ->check(decimal_number());
+  cmd->add_option("--step-km", a->step_km, "Altitude step, km (default 1)")
+      ->check(decimal_number());
+  cmd->add_option("--max-mach", a->max_mach, "Top of the Mach grid (default 10)")
+      ->check(decimal_number());
+  cmd->add_option("--step-mach", a->step_mach, "Mach step (default 0.01)")
+      ->check(decimal_number());
   cmd->callback([a] {
     if (a->table.empty()) {
       if (!a->csv_path.empty()) throw InputError("command line", "--csv", "needs --table");
@@ -151,10 +155,7 @@ void add_models_command(CLI::App& app) {
       std::cout << text;
       return;
     }
-    std::ofstream out(a->csv_path, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw InputError(a->csv_path, "--csv", "cannot write the table file");
+    write_user_file(a->csv_path, text, "table file (--csv)");
   });
 }
 

@@ -1,12 +1,10 @@
 // `ascendo optimize`: the paper's minimum-steering ascent by direct collocation,
 // started from the simulated gravity turn and re-flown with the CVODE simulator.
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -15,14 +13,21 @@
 
 #include "ascendo/core/angles.hpp"
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
+#include "ascendo/core/numbers.hpp"
 #include "ascendo/io/trajectory_csv.hpp"
 #include "ascendo/opt/from_simulation.hpp"
 #include "ascendo/opt/orbit_target.hpp"
+#include "cli_input.hpp"
 #include "commands.hpp"
 #include "report.hpp"
 
 namespace ascendo::cli {
 namespace {
+
+// Collocation segments per burn accepted: the NLP and its Hessian grow with them,
+// and 20 already reproduce the paper's injection (docs/reproduction.md).
+constexpr int kMaxSegments = 400;
 
 struct OptimizeArgs {
   std::string case_path;
@@ -52,18 +57,8 @@ std::vector<double> parse_cutoffs(const std::vector<std::string>& items, const V
     const std::string ks = eq == std::string::npos ? "" : item.substr(0, eq);
     const std::string vs = eq == std::string::npos ? "" : item.substr(eq + 1);
     const bool digits = !ks.empty() && ks.find_first_not_of("0123456789") == std::string::npos;
-    const bool decimal = !vs.empty() && vs.find_first_not_of("0123456789.eE+-") == std::string::npos &&
-                         (std::isdigit(static_cast<unsigned char>(vs[0])) || vs[0] == '.');
-    std::size_t used = 0;
     double value = 0.0;
-    if (decimal) {
-      try {
-        value = std::stod(vs, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-    }
-    if (!digits || !decimal || used != vs.size())
+    if (!digits || !parse_decimal(vs, value))
       throw InputError("command line", "--cutoff", "expected STAGE=MIN_S (numbers), got '" + item + "'");
     const unsigned long stage = ks.size() > 3 ? 0 : std::stoul(ks);
     if (stage < 1 || stage > stages)
@@ -84,20 +79,16 @@ std::vector<double> parse_cutoffs(const std::vector<std::string>& items, const V
 // Orbit elements from --target KEY=VALUE options (altitudes in km, angles in deg).
 opt::OrbitTarget parse_targets(const std::vector<std::string>& items) {
   opt::OrbitTarget t;
+  std::vector<std::string> seen;
   for (const std::string& item : items) {
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw InputError("command line", "--target", "expected KEY=VALUE, got '" + item + "'");
     const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
-    double value = 0.0;
-    std::size_t used = 0;
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size())
-      throw InputError("command line", "--target " + key, "not a number: '" + text + "'");
+    const double value = number_value(text, "--target " + key);
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw InputError("command line", "--target " + key, "given twice");
+    seen.push_back(key);
     if (key == "circular_km") t.circular_altitude_m = value * 1e3;
     else if (key == "a_km") t.semi_major_axis_m = value * 1e3;
     else if (key == "e") t.eccentricity = value;
@@ -242,9 +233,9 @@ void write_problem_json(const std::string& path, const opt::AscentSetup& setup,
     phases.push_back({{"time_s", pg.time_s}, {"state", st}, {"control", u}});
   }
   j["guess"] = phases;
-  std::ofstream out(path);
-  if (!out) throw InputError("command line", "--export-guess", "cannot write '" + path + "'");
-  out << j.dump(1) << "\n";  // nlohmann_json writes doubles round-trip exact
+  // nlohmann_json writes doubles round-trip exact; every write is checked.
+  write_user_file(path, j.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n",
+                  "problem file (--export-guess)");
 }
 
 // The keys every optimize JSON starts with: the case, its models and how the solve ended.
@@ -325,7 +316,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   }
   j["achieved"] = orbit_json(c.mission.earth, run.solution.achieved);
   if (!r.solved()) {
-    if (a.json) std::cout << j.dump(2) << "\n";
+    if (a.json) std::cout << json_text(j) << "\n";
     else std::printf("ascendo optimize: %s\n  status: %s\n", c.mission.name.c_str(), r.brief_report().c_str());
     throw SolveError("the orbit-targeting problem was not solved: " + std::string(opt::to_string(r.status)) +
                      " (" + r.ipopt_status + ")");
@@ -342,7 +333,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
     j["injection"] = injection_json(col);
     j["resimulated"] = {{"injection", injection_json(re.injection)},
                         {"orbit", orbit_json(c.mission.earth, re.orbit)}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
     return;
   }
   const auto& el = run.solution.achieved;
@@ -382,14 +373,17 @@ void add_optimize_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "optimize", "Minimum-steering ascent to the paper's injection state (direct collocation)");
   cmd->add_option("case", a->case_path, "Case file (TOML); default: the embedded paper case");
-  cmd->add_option("--segments", a->segments, "Collocation segments per burn (default 20, at least 2)");
+  cmd->add_option("--segments", a->segments,
+                  "Collocation segments per burn (default 20, at least 2, at most " + std::to_string(kMaxSegments) + ")")
+      ->check(integer_in(-1000000000, 1000000000));
   cmd->add_option("--hessian", a->hessian, "exact | lbfgs (default exact)");
   cmd->add_flag("--json", a->json, "Print one JSON document on stdout");
   cmd->add_option("--csv", a->csv_dir,
                   "Write the pitch program, the state history and the re-flown trajectory here");
   cmd->add_option("--fits", a->fits_dir,
                   "Directory of the smooth model fits (default data/fits, as `ascendo fit` writes)");
-  cmd->add_option("--max-iterations", a->max_iterations, "Ipopt iteration limit (default 500)");
+  cmd->add_option("--max-iterations", a->max_iterations, "Ipopt iteration limit (default 500, at most 100000)")
+      ->check(integer_in(0, 100000));
   cmd->add_option("--export-guess", a->export_guess,
                   "Write the problem definition and the initial guess as JSON to this file and"
                   " stop (no solve)");
@@ -400,18 +394,26 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--maximize", a->maximize, "payload | final-mass (default: minimum steering)");
   cmd->add_flag("--allow-yaw", a->allow_yaw, "Let the thrust leave the vertical plane (for plane targets)");
   cmd->add_option("--coast-max", a->coast_max_s,
-                  "Allow a coast of free duration up to this many seconds before the last stage ignites");
-  cmd->add_option("--max-q-kpa", a->max_q_kpa, "Dynamic pressure limit in every burn [kPa]");
-  cmd->add_option("--max-q-alpha", a->max_q_alpha_kpa_deg, "q-alpha limit in every burn [kPa deg]");
-  cmd->add_option("--max-aoa-deg", a->max_aoa_deg, "Angle-of-attack bound in every burn of stage 1, boosters included [deg]");
+                  "Allow a coast of free duration up to this many seconds before the last stage ignites")
+      ->check(decimal_number());
+  cmd->add_option("--max-q-kpa", a->max_q_kpa, "Dynamic pressure limit in every burn [kPa]")
+      ->check(decimal_number());
+  cmd->add_option("--max-q-alpha", a->max_q_alpha_kpa_deg, "q-alpha limit in every burn [kPa deg]")
+      ->check(decimal_number());
+  cmd->add_option("--max-aoa-deg", a->max_aoa_deg, "Angle-of-attack bound in every burn of stage 1, boosters included [deg]")
+      ->check(decimal_number());
   cmd->add_option("--cutoff-min", a->cutoff_min_s,
-                  "Let the last stage cut off early (liquid), after at least this many seconds of burn");
+                  "Let the last stage cut off early (liquid), after at least this many seconds of burn")
+      ->check(decimal_number());
   cmd->add_option("--cutoff", a->cutoffs,
                   "STAGE=MIN_S, repeatable: let that stage (1-based) cut off early (liquid) after at least "
                   "MIN_S seconds of burn; its unburnt propellant separates with it");
   cmd->callback([a] {
     if (a->segments < 2)
       throw InputError("command line", "--segments", "must be at least 2, got " + std::to_string(a->segments));
+    if (a->segments > kMaxSegments)
+      throw InputError("command line", "--segments", "must be at most " + std::to_string(kMaxSegments) + " (the NLP grows"
+                       " with the segments; 20 reproduce the paper), got " + std::to_string(a->segments));
     opt::SolverOptions so;
     so.hessian = hessian_from_string(a->hessian);
     if (a->max_iterations < 0)
@@ -453,7 +455,7 @@ void add_optimize_command(CLI::App& app) {
                    {"inertial_flight_angle_deg", tg.flight_angle_deg}};
     if (!r.solved()) {
       if (a->json) {
-        std::cout << j.dump(2) << "\n";
+        std::cout << json_text(j) << "\n";
       } else {
         std::printf("ascendo optimize: %s\n  status: %s\n", c.mission.name.c_str(), r.brief_report().c_str());
       }
@@ -470,7 +472,7 @@ void add_optimize_command(CLI::App& app) {
       j["orbit"] = orbit_json(c.mission.earth, opt::final_elements(c.mission.earth, r));
       j["resimulated"] = {{"injection", injection_json(re.injection)},
                           {"orbit", orbit_json(c.mission.earth, re.orbit)}};
-      std::cout << j.dump(2) << "\n";
+      std::cout << json_text(j) << "\n";
       return;
     }
     std::printf("ascendo optimize: %s\n", c.mission.name.c_str());

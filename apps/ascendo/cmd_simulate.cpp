@@ -7,6 +7,7 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/io/trajectory_csv.hpp"
 #include "ascendo/sim/calibration.hpp"
+#include "cli_input.hpp"
 #include "commands.hpp"
 #include "report.hpp"
 
@@ -31,7 +32,7 @@ void add_common(CLI::App* cmd, SimArgs& a) {
   cmd->add_flag("--json", a.json, "Print one JSON document on stdout");
   cmd->add_option("--csv", a.csv_dir, "Write trajectory and event CSV files into this directory");
   cmd->add_option("--integrator", a.integrator, "adams | bdf | ida (overrides the case)");
-  a.rtol_opt = cmd->add_option("--rtol", a.rtol, "Relative tolerance (overrides the case)");
+  a.rtol_opt = cmd->add_option("--rtol", a.rtol, "Relative tolerance (overrides the case)")->check(decimal_number());
   cmd->add_option("--vehicle", a.vehicle_path,
                   "TOML file whose [vehicle] table replaces the case's, key by key (e.g. from `ascendo size --toml`)");
 }
@@ -45,37 +46,48 @@ CaseFile prepare(const SimArgs& a) {
   return c;
 }
 
+// The most azimuths one sweep flies, and their range (degrees from north).
+constexpr std::size_t kMaxAzimuths = 1000;
+
+std::string short_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+void check_azimuth(double a, const char* option) {
+  if (!(a > -360.0 && a <= 360.0)) {
+    throw InputError("command line", option, "an azimuth must lie in (-360, 360] deg, got " + short_number(a));
+  }
+}
+
 std::vector<double> parse_range(const std::string& s) {
   // START:STOP:STEP or a comma-separated list.
   std::vector<double> out;
   auto bad = [&] { return InputError("command line", "--azimuths", "expected START:STOP:STEP or a list A,B,C; got '" + s + "'"); };
-  // A whole token as a finite number (std::stod alone accepts "nan" and "15abc").
-  auto number = [&](const std::string& tok) {
-    std::size_t used = 0;
-    const double v = std::stod(tok, &used);
-    if (used != tok.size() || !std::isfinite(v)) throw bad();
-    return v;
-  };
-  try {
-    if (s.find(':') != std::string::npos) {
-      const std::size_t p1 = s.find(':'), p2 = s.find(':', p1 + 1);
-      if (p2 == std::string::npos) throw bad();
-      const double a = number(s.substr(0, p1));
-      const double b = number(s.substr(p1 + 1, p2 - p1 - 1));
-      const double st = number(s.substr(p2 + 1));
-      if (!(st > 0.0) || b < a || (b - a) / st > 3600) throw bad();
-      for (int k = 0; a + k * st <= b + 1e-9; ++k) out.push_back(a + k * st);
-    } else {
-      std::size_t pos = 0;
-      while (pos <= s.size()) {
-        const std::size_t c = s.find(',', pos);
-        out.push_back(number(s.substr(pos, c - pos)));
-        if (c == std::string::npos) break;
-        pos = c + 1;
-      }
+  if (s.find(':') != std::string::npos) {
+    const std::size_t p1 = s.find(':'), p2 = s.find(':', p1 + 1);
+    if (p2 == std::string::npos || s.find(':', p2 + 1) != std::string::npos) throw bad();
+    const double a = number_value(s.substr(0, p1), "--azimuths");
+    const double b = number_value(s.substr(p1 + 1, p2 - p1 - 1), "--azimuths");
+    const double st = number_value(s.substr(p2 + 1), "--azimuths");
+    if (!(st > 0.0) || b < a) throw bad();
+    check_azimuth(a, "--azimuths");
+    check_azimuth(b, "--azimuths");
+    // The count first, then a + k*st: the loop ends even where a + st == a.
+    const double count = std::floor((b - a) / st + 1e-9) + 1.0;
+    if (!(count <= static_cast<double>(kMaxAzimuths))) {
+      throw InputError("command line", "--azimuths", "gives " + short_number(count) + " azimuths, more than " +
+                                                         std::to_string(kMaxAzimuths));
     }
-  } catch (const std::logic_error&) {
-    throw bad();
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) out.push_back(a + static_cast<double>(k) * st);
+  } else {
+    out = number_list(s, "--azimuths");
+    if (out.size() > kMaxAzimuths) {
+      throw InputError("command line", "--azimuths", "lists " + std::to_string(out.size()) + " azimuths, more than " +
+                                                         std::to_string(kMaxAzimuths));
+    }
+    for (double a : out) check_azimuth(a, "--azimuths");
   }
   if (out.empty()) throw bad();
   return out;
@@ -88,20 +100,22 @@ void add_simulate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "Simulate one ascent and the fall of the spent stages");
   add_common(cmd, *args);
   args->azimuth_opt =
-      cmd->add_option("--azimuth", args->azimuth_deg, "Launch azimuth, degrees from north (overrides the case)");
+      cmd->add_option("--azimuth", args->azimuth_deg, "Launch azimuth, degrees from north, in (-360, 360] (overrides the case)")
+          ->check(decimal_number());
   cmd->callback([args] {
     CaseFile c = prepare(*args);
     if (args->azimuth_opt->count() > 0) {
       if (!std::isfinite(args->azimuth_deg)) {
         throw InputError("command line", "--azimuth", "must be a finite number of degrees");
       }
+      check_azimuth(args->azimuth_deg, "--azimuth");
       c.mission.azimuth_deg = args->azimuth_deg;
     }
     const SimulationResult r = simulate(c.mission, c.sim);
     require_orbit(c.mission, r);
     if (!args->csv_dir.empty()) write_files_atomically(args->csv_dir, simulation_csv_files(r));
     if (args->json) {
-      std::cout << simulation_json(c.mission, r).dump(2) << "\n";
+      std::cout << json_text(simulation_json(c.mission, r)) << "\n";
     } else {
       print_summary(stdout, c.mission, r);
       if (!args->csv_dir.empty()) std::printf("\n  trajectories written to %s/\n", args->csv_dir.c_str());
@@ -144,7 +158,7 @@ void add_sweep_command(CLI::App& app) {
     if (!args->csv_dir.empty()) write_files_atomically(args->csv_dir, files);
     if (args->json) {
       for (const auto& [m, r] : runs) all.push_back(simulation_json(m, r));
-      std::cout << all.dump(2) << "\n";
+      std::cout << json_text(all) << "\n";
       return;
     }
     std::printf("ascendo sweep: %s\n\n", c.mission.name.c_str());
@@ -186,7 +200,8 @@ void add_calibrate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "calibrate", "Find the pitch-kick angle that puts the injection at a given radius");
   cmd->add_option("case", a->case_path, "Case file (TOML); default: the embedded paper case");
-  cmd->add_option("--radius-km", a->radius_km, "Target injection radius, km (default: paper Table 3, 6649.7)");
+  cmd->add_option("--radius-km", a->radius_km, "Target injection radius, km (default: paper Table 3, 6649.7)")
+      ->check(decimal_number());
   cmd->add_flag("--json", a->json, "Print one JSON document on stdout");
   cmd->callback([a] {
     const CaseFile c = load_case_or_default(a->case_path);
@@ -195,12 +210,11 @@ void add_calibrate_command(CLI::App& app) {
     }
     const KickCalibration cal = calibrate_kick_angle(c.mission, c.sim, a->radius_km * 1e3);
     if (a->json) {
-      std::cout << nlohmann::json{{"kick_angle_deg", cal.kick_angle_deg},
+      std::cout << json_text(nlohmann::json{{"kick_angle_deg", cal.kick_angle_deg},
                                   {"radius_error_m", cal.radius_error_m},
                                   {"simulations", cal.simulations},
                                   {"converged", cal.converged},
-                                  {"injection", injection_json(cal.injection)}}
-                       .dump(2)
+                                  {"injection", injection_json(cal.injection)}})
                 << "\n";
       return;
     }

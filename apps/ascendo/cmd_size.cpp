@@ -15,6 +15,7 @@
 #include "ascendo/core/constants.hpp"
 #include "ascendo/core/error.hpp"
 #include "ascendo/vehicle/staging.hpp"
+#include "cli_input.hpp"
 #include "commands.hpp"
 
 namespace ascendo::cli {
@@ -22,6 +23,8 @@ namespace ascendo::cli {
 namespace {
 
 constexpr const char* kWhere = "ascendo size";
+// Stages accepted by --stages and by the lists (the paper's rocket has three).
+constexpr int kMaxStages = 20;
 
 struct SizeOptions {
   double delta_v_mps = 9700.0;                  // paper, Section 4
@@ -33,6 +36,8 @@ struct SizeOptions {
   double g0_mps2 = kG0_mps2;
   double diameter_m = 2.0;
   std::size_t stage_count = 0;                  // 0: from the lists
+  // The lists as typed (comma-separated), read by number_list.
+  std::string sigma_text = "0.1", ve_text = "2160.0", isp_text, tw_text = "1.3,0.9,1.1";
   bool json = false;
   bool toml = false;
   // Which options the user gave (CLI11 counts).
@@ -82,6 +87,8 @@ std::size_t stage_count(const SizeOptions& o) {
     n_from = e.name;
   }
   const std::size_t count = n.value_or(3);  // the paper's three stages
+  if (count > static_cast<std::size_t>(kMaxStages))
+    throw InputError(kWhere, n_from, "gives " + std::to_string(count) + " stages, more than " + std::to_string(kMaxStages));
   for (const Entry& e : lists) {
     if (e.given || e.v->size() <= 1 || e.v->size() == count) continue;
     throw InputError(kWhere, e.name,
@@ -159,7 +166,7 @@ void print_json(const SizeOptions& o, const StagingResult& r, const PropulsionSi
                       {"burn_time_s", q.burn_time_s}});
   }
   j["stages"] = std::move(stages);
-  std::printf("%s\n", j.dump(2).c_str());
+  std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
 }
 
 void print_toml(const SizeOptions& o, const StagingResult& r, const PropulsionSizing& p) {
@@ -227,33 +234,36 @@ void add_size_command(CLI::App& app) {
       "size", "Optimal stage masses for an ideal Delta-V, then thrust, mdot and burn time "
               "from T/W (defaults: the paper's Section 4)");
   cmd->add_option("--dv", opts->delta_v_mps, "Ideal Delta-V of the stack, m/s")
-      ->capture_default_str();
-  cmd->add_option("--payload", opts->payload_kg, "Payload mass, kg")->capture_default_str();
-  auto* sigma = cmd->add_option("--sigma", opts->sigma,
+      ->capture_default_str()
+      ->check(decimal_number());
+  cmd->add_option("--payload", opts->payload_kg, "Payload mass, kg")->capture_default_str()->check(decimal_number());
+  // Lists are taken as text and split by number_list, which refuses an empty
+  // item (CLI11's own delimiter drops it silently).
+  auto* sigma = cmd->add_option("--sigma", opts->sigma_text,
                                 "Structural ratio(s) m_s/(m_s+m_p), comma-separated; "
                                 "one value applies to every stage")
-                    ->delimiter(',')
                     ->capture_default_str();
-  auto* ve = cmd->add_option("--ve", opts->ve_mps,
+  auto* ve = cmd->add_option("--ve", opts->ve_text,
                              "Exhaust velocity(ies), m/s, comma-separated; one value "
                              "applies to every stage")
-                 ->delimiter(',')
                  ->capture_default_str();
-  auto* isp = cmd->add_option("--isp", opts->isp_s,
-                              "Specific impulse(s), s (ve = Isp g0), instead of --ve")
-                  ->delimiter(',');
+  auto* isp = cmd->add_option("--isp", opts->isp_text,
+                              "Specific impulse(s), s (ve = Isp g0), instead of --ve");
   isp->excludes(ve);
-  auto* tw = cmd->add_option("--tw", opts->thrust_to_weight,
+  auto* tw = cmd->add_option("--tw", opts->tw_text,
                              "Thrust-to-weight ratio(s) at ignition, comma-separated")
-                 ->delimiter(',')
                  ->capture_default_str();
   cmd->add_option("--g0", opts->g0_mps2,
                   "Gravity for weights (T/W) and for Isp -> ve, m/s^2")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(decimal_number());
   auto* stages = cmd->add_option("--stages", opts->stage_count,
-                                 "Number of stages (default: from the lists, else 3)");
+                                 "Number of stages, 1 to " + std::to_string(kMaxStages) +
+                                     " (default: from the lists, else 3)")
+                     ->check(integer_in(0, kMaxStages));
   cmd->add_option("--diameter", opts->diameter_m, "Vehicle diameter for --toml, m")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(decimal_number());
   auto* json = cmd->add_flag("--json", opts->json, "Print one JSON document");
   auto* toml = cmd->add_flag("--toml", opts->toml, "Print the [vehicle] section of a case file");
   json->excludes(toml);
@@ -263,6 +273,10 @@ void add_size_command(CLI::App& app) {
     opts->isp_given = isp->count() > 0;
     opts->tw_given = tw->count() > 0;
     opts->stages_given = stages->count() > 0;
+    opts->sigma = number_list(opts->sigma_text, "--sigma");
+    opts->ve_mps = number_list(opts->ve_text, "--ve");
+    if (opts->isp_given) opts->isp_s = number_list(opts->isp_text, "--isp");
+    opts->thrust_to_weight = number_list(opts->tw_text, "--tw");
     run_size(*opts);
   });
 }

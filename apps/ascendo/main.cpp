@@ -1,13 +1,19 @@
 // ascendo: launch-vehicle ascent design from the command line.
+#include <csignal>
 #include <cstdio>
 #include <exception>
+#include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "ascendo/core/error.hpp"
+#include "cli_input.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, which the writers
+  // report and clean up after, instead of the process being killed mid-output.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"ascendo: launch-vehicle ascent design (sizing, simulation, optimisation)"};
   app.require_subcommand(1);
   ascendo::cli::add_simulate_command(app);
@@ -17,6 +23,7 @@ int main(int argc, char** argv) {
   ascendo::cli::add_size_command(app);
   ascendo::cli::add_fit_command(app);
   ascendo::cli::add_optimize_command(app);
+  ascendo::cli::refuse_empty_values(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,6 +37,12 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ascendo: error: %s\n", e.what());
     return 1;
+  }
+  // Output that could not be written (a full disk, a closed pipe) is a failure.
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    std::fprintf(stderr, "ascendo: error: cannot write the standard output\n");
+    return 2;
   }
   return 0;
 }

@@ -152,6 +152,14 @@ void print_summary(std::FILE* out, const Mission& m, const SimulationResult& r) 
   std::fprintf(out, "  %s\n", r.termination.c_str());
 }
 
+std::string json_text(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, json::error_handler_t::replace);
+}
+
+std::string json_text(const nlohmann::ordered_json& j) {
+  return j.dump(2, ' ', false, json::error_handler_t::replace);
+}
+
 CaseFile load_case_or_default(const std::string& path) {
   return path.empty() ? load_default_case() : load_case_file(path);
 }

@@ -17,6 +17,12 @@ nlohmann::json simulation_json(const Mission& m, const SimulationResult& r);
 /// A readable summary of one simulation.
 void print_summary(std::FILE* out, const Mission& m, const SimulationResult& r);
 
+/// `j` as indented JSON text. A string that is not valid UTF-8 (a path given in
+/// another encoding) is written with U+FFFD in place of the bad bytes instead of
+/// failing after the work is done.
+std::string json_text(const nlohmann::json& j);
+std::string json_text(const nlohmann::ordered_json& j);
+
 /// Loads CASE, or the embedded default when `path` is empty.
 CaseFile load_case_or_default(const std::string& path);
 

@@ -1,12 +1,18 @@
 #include "ascendo/io/trajectory_csv.hpp"
 
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <random>
 #include <system_error>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
 
 namespace ascendo {
 namespace {
@@ -80,34 +86,95 @@ std::vector<CsvFile> simulation_csv_files(const SimulationResult& r, const std::
   return files;
 }
 
-void write_files_atomically(const std::string& dir, const std::vector<CsvFile>& files) {
-  namespace fs = std::filesystem;
+namespace {
+
+namespace fs = std::filesystem;
+
+// True when `dir` holds only regular files named *.csv: what a previous
+// write_files_atomically left there, and so safe to replace.
+bool holds_only_csv(const fs::path& dir) {
   std::error_code ec;
-  const fs::path target(dir);
-  fs::create_directories(target, ec);
-  if (ec || !fs::is_directory(target)) {
-    throw InputError(dir, "", "cannot create the output directory: " + ec.message());
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::file_status st = it->symlink_status(ec);
+    if (ec || !fs::is_regular_file(st) || it->path().extension() != ".csv") return false;
   }
-  std::random_device rd;
-  const fs::path scratch = target / (".ascendo-tmp-" + std::to_string(rd()));
-  fs::create_directory(scratch, ec);
-  if (ec) throw InputError(dir, "", "cannot write into the output directory: " + ec.message());
+  return !ec;
+}
+
+// Exchanges two paths atomically (Linux renameat2); false when the file system
+// cannot, errno set.
+bool exchange(const fs::path& a, const fs::path& b) {
+#ifdef RENAME_EXCHANGE
+  return ::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0;
+#else
+  (void)a, (void)b;
+  errno = ENOSYS;
+  return false;
+#endif
+}
+
+}  // namespace
+
+void write_files_atomically(const std::string& dir, const std::vector<CsvFile>& files) {
+  std::error_code ec;
+  const fs::path target = fs::path(dir).lexically_normal();
+  fs::path name = target.filename();
+  if (name.empty()) name = target.parent_path().filename();  // "out/"
+  const fs::path where = fs::path(dir).has_filename() ? target : target.parent_path();
+  const fs::path parent = where.has_parent_path() ? where.parent_path() : fs::path(".");
+  if (name.empty() || name == "." || name == "..") {
+    throw InputError(dir, "", "cannot create the output directory: give a directory name");
+  }
+  // What is there already: nothing, or an earlier output (CSV files only) that is
+  // replaced as a whole. Anything else is left alone.
+  const fs::file_status st = fs::symlink_status(where, ec);
+  const bool exists = !ec && fs::exists(st);
+  if (exists && !fs::is_directory(st)) {
+    throw InputError(dir, "", std::string("cannot create the output directory: the path exists and is ") +
+                                  (fs::is_symlink(st) ? "a symbolic link" : "not a directory"));
+  }
+  if (exists && !holds_only_csv(where)) {
+    throw InputError(dir, "", "the output directory exists and holds files other than CSV files: "
+                              "not replaced (remove it or choose another)");
+  }
+  fs::create_directories(parent, ec);
+  if (ec) throw InputError(dir, "", "cannot create the output directory: " + ec.message());
+  // A sibling scratch directory: the files are written there, then it is renamed
+  // into place in one step.
+  std::string scratch_name = (parent / ("." + name.string() + ".ascendo-tmp-XXXXXX")).string();
+  if (!::mkdtemp(scratch_name.data())) {
+    throw InputError(dir, "", "cannot create the output directory: " + std::string(std::strerror(errno)));
+  }
+  const fs::path scratch(scratch_name);
   try {
     for (const CsvFile& f : files) {
-      std::ofstream out(scratch / f.name, std::ios::binary);
-      out << f.text;
-      out.close();
-      if (!out) throw InputError(dir, f.name, "write failed");
+      ASCENDO_CHECK(f.name.find('/') == std::string::npos && !f.name.empty(), "CSV file names are plain names");
+      write_user_file((scratch / f.name).string(), f.text, "CSV file " + f.name);
     }
-    for (const CsvFile& f : files) {
-      fs::rename(scratch / f.name, target / f.name, ec);
-      if (ec) throw InputError(dir, f.name, "cannot move into place: " + ec.message());
+    ::chmod(scratch.c_str(), 0755);  // mkdtemp makes it private
+    if (!exists) {
+      if (::rename(scratch.c_str(), where.c_str()) != 0)
+        throw InputError(dir, "", "cannot move the output directory into place: " + std::string(std::strerror(errno)));
+    } else if (exchange(scratch, where)) {
+      fs::remove_all(scratch, ec);  // now the old output
+    } else {
+      // No atomic exchange here: move the old output aside, the new one in, and
+      // the old one back if that fails.
+      const fs::path old = parent / ("." + name.string() + ".ascendo-old-" + scratch.filename().string().substr(
+                                                                                 scratch.filename().string().size() - 6));
+      if (::rename(where.c_str(), old.c_str()) != 0)
+        throw InputError(dir, "", "cannot replace the output directory: " + std::string(std::strerror(errno)));
+      if (::rename(scratch.c_str(), where.c_str()) != 0) {
+        const int e = errno;
+        ::rename(old.c_str(), where.c_str());
+        throw InputError(dir, "", "cannot move the output directory into place: " + std::string(std::strerror(e)));
+      }
+      fs::remove_all(old, ec);
     }
   } catch (...) {
     fs::remove_all(scratch, ec);
     throw;
   }
-  fs::remove_all(scratch, ec);
 }
 
 }  // namespace ascendo

@@ -87,7 +87,7 @@ endif()
 if(TARGET ascendo_cli)
   add_test(NAME cli_simulate_nan_azimuth
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;--azimuth;nan" -DRC=2
-      "-DREGEX=--azimuth: must be a finite number" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+      "-DREGEX=--azimuth: expected a finite decimal number" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   add_test(NAME cli_simulate_csv_into_a_file
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;--csv;${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake"
       -DRC=2 "-DREGEX=cannot create the output directory" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
@@ -101,3 +101,4 @@ if(TARGET ascendo_cli)
         "-DREGEX=command line: --azimuths" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   endforeach()
 endif()
+include(${CMAKE_CURRENT_LIST_DIR}/hostile_input.cmake)

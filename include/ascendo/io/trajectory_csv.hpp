@@ -26,8 +26,15 @@ std::string events_csv(const SimulationResult& result);
 /// "<prefix>events.csv".
 std::vector<CsvFile> simulation_csv_files(const SimulationResult& result, const std::string& prefix = "");
 
-/// Writes `files` into directory `dir` (created if absent) atomically as a set.
-/// Throws InputError(dir, "", ...) when the directory cannot be written.
+/// Writes `files` as the directory `dir`, atomically as a whole: they are written
+/// (every write checked, each file flushed) into a temporary sibling directory,
+/// which is then renamed to `dir`. A `dir` that already exists is replaced in
+/// one step (renameat2 RENAME_EXCHANGE; where the file system lacks it, the old
+/// one is moved aside first and back on failure), but only when it is a
+/// directory holding nothing but regular *.csv files, an earlier output;
+/// otherwise it is refused and left untouched. Missing parent directories are
+/// created. On any failure the temporary directory is removed: no partial
+/// output is left. Throws InputError(dir, "", ...).
 void write_files_atomically(const std::string& dir, const std::vector<CsvFile>& files);
 
 }  // namespace ascendo

@@ -1,0 +1,33 @@
+#pragma once
+// Strict reading of command-line values, shared by every subcommand: numbers in
+// the decimal syntax of ascendo/core/numbers.hpp (no hexadecimal, inf, nan, empty
+// string or trailing text), lists without empty items, KEY=VALUE values with the
+// same rules, and no empty string for any option or positional argument.
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace ascendo::cli {
+
+/// A CLI11 check for a decimal number (use on every option bound to a double).
+CLI::Validator decimal_number();
+/// A CLI11 check for an integer in [lo, hi] (use on every option bound to an integer).
+CLI::Validator integer_in(long long lo, long long hi);
+
+/// `text` as a decimal number; InputError("command line", option, ...) otherwise.
+double number_value(const std::string& text, const std::string& option);
+/// A comma-separated list of decimal numbers; an empty item is refused.
+std::vector<double> number_list(const std::string& text, const std::string& option);
+
+/// True when `s` is well-formed UTF-8 (no overlong forms, surrogates or code
+/// points above U+10FFFF).
+bool is_valid_utf8(const std::string& s);
+
+/// Adds a check refusing the empty string and text that is not valid UTF-8 to
+/// every option and positional argument that takes a value, in `app` and all its
+/// subcommands (an empty case path would otherwise silently select the embedded
+/// case; a non-UTF-8 path would make the JSON output fail after the work).
+void refuse_empty_values(CLI::App& app);
+
+}  // namespace ascendo::cli
