@@ -7,7 +7,12 @@
 ///
 /// Every key is checked: an unknown key, a missing required key, a value of the
 /// wrong type or out of range throws InputError naming the file and the dotted key
-/// (e.g. "vehicle.stages[1].burn_time_s").
+/// (e.g. "vehicle.stages[1].burn_time_s"). Every numeric key has a physical range
+/// (docs/reliability.md, "Limits and ranges"). Files are read with
+/// read_user_file (regular files of at most 16 MiB), and the TOML text is checked
+/// for nesting (32 levels), key (256 bytes) and line (16 384 bytes) limits before
+/// it is parsed. A message about a file in the wrong format (a Cd table, a fit)
+/// names the file, the line and what was expected, never the file's content.
 
 #include <string>
 
