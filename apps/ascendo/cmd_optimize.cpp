@@ -270,8 +270,8 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   goal.stage_burn_min_s = parse_cutoffs(a.cutoffs, c.mission.vehicle);
   if (goal.last_burn_min_s > 0.0 && !goal.stage_burn_min_s.empty() && goal.stage_burn_min_s.back() > 0.0)
     throw InputError("command line", "--cutoff", "the last stage's cut-off is given twice (--cutoff-min too)");
-  if (!(a.coast_max_s >= 0.0 && std::isfinite(a.coast_max_s)))
-    throw InputError("command line", "--coast-max", "must be finite and not negative");
+  if (!(a.coast_max_s >= 0.0 && a.coast_max_s <= 1e6))
+    throw InputError("command line", "--coast-max", "must lie in [0, 1e6] s");
   if (a.coast_max_s > 0.0) {
     if (c.mission.vehicle.stages.size() < 2)
       throw InputError("command line", "--coast-max", "needs at least two stages");

@@ -208,6 +208,9 @@ void add_calibrate_command(CLI::App& app) {
     if (!(a->radius_km > c.mission.earth.radius_m / 1e3)) {
       throw InputError("command line", "--radius-km", "must exceed the Earth radius");
     }
+    if (!(a->radius_km <= 1e5)) {  // far beyond any injection a pitch kick can reach
+      throw InputError("command line", "--radius-km", "must not exceed 100000 km, got " + short_number(a->radius_km));
+    }
     const KickCalibration cal = calibrate_kick_angle(c.mission, c.sim, a->radius_km * 1e3);
     if (a->json) {
       std::cout << json_text(nlohmann::json{{"kick_angle_deg", cal.kick_angle_deg},

@@ -141,7 +141,8 @@ void need_positive(const Table& t, const char* k, double v) {
 // any launcher, narrow enough that nothing derived from it overflows.
 void need_range(const Table& t, const char* k, double v, double lo, double hi, const char* unit) {
   if (!(v >= lo && v <= hi)) {
-    throw InputError(t.file(), t.key(k), "must lie in [" + num(lo) + ", " + num(hi) + "] " + unit + ", got " + num(v));
+    throw InputError(t.file(), t.key(k), "must lie in [" + num(lo) + ", " + num(hi) + "]" + (*unit ? " " : "") + unit +
+                                             ", got " + num(v));
   }
 }
 
@@ -359,6 +360,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
         m.vehicle.aero.cd_model = read_cd_table(v, "cd_table", base_dir, embedded);
       } else {
         const double cd = v.number("cd_constant");
+        need_range(v, "cd_constant", cd, 0.0, 100.0, "");
         m.vehicle.aero.cd_model = CdTable({0.0, 1.0}, {cd, cd}, source + ": vehicle.cd_constant");
       }
     } catch (const InputError& e) {

@@ -121,7 +121,9 @@ elseif(MODE STREQUAL "case_ranges")
     "step_s = |step_s = 1e-300|output.step_s"
     "azimuth_deg = |azimuth_deg = 400|flight.azimuth_deg"
     "longitude_deg = |longitude_deg = 1e300|site.longitude_deg"
-    "latitude_deg = |latitude_deg = 95|site.latitude_deg")
+    "latitude_deg = |latitude_deg = 95|site.latitude_deg"
+    "cd_table = |cd_constant = 1e300|vehicle.cd_constant"
+    "cd_table = |cd_constant = -0.5|vehicle.cd_constant")
   set(n 0)
   foreach(c IN LISTS cases)
     string(REPLACE "|" ";" parts "${c}")
@@ -166,6 +168,8 @@ elseif(MODE STREQUAL "flags")
   expect_sh(2 "--fits: the value is empty" "optimize --fits ''")
   expect(2 "--step-mach: gives more than 10.6 rows" ARGS models --table cd --step-mach 1e-300)
   expect(2 "--step-mach: ${num}" ARGS models --table cd --step-mach nan)
+  expect(2 "--radius-km: must not exceed 100000 km, got 1e.300" ARGS calibrate --radius-km 1e300)
+  expect(2 "--coast-max: must lie in .0, 1e6. s" ARGS optimize --coast-max 1e300 --fits ${_fits})
 elseif(MODE STREQUAL "outputs")
   # --csv DIR as a whole: a first run creates it, a second replaces it; a
   # directory holding anything but CSV files is refused and left as it was.
