@@ -3,7 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <system_error>
 #include <utility>
 #include <variant>
 
@@ -143,7 +143,8 @@ AscentSetup ascent_setup_from_simulation(const Mission& mission, const SimOption
 OptimiserModels load_optimiser_models(const Mission& mission, const std::string& fits_dir) {
   namespace fs = std::filesystem;
   const auto require_file = [](const std::string& f) {
-    if (!std::ifstream(f))
+    std::error_code ec;  // a stat, not an open: a FIFO there must not block (from_json refuses it)
+    if (!fs::exists(f, ec))
       throw InputError(f, "", "fit file not found (write it with `ascendo fit`, or pass --fits DIR)");
   };
   OptimiserModels m;
