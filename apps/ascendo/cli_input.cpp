@@ -13,7 +13,7 @@ CLI::Validator decimal_number() {
         return "expected a finite decimal number (digits, optional '.', optional exponent; no hexadecimal, "
                "inf, nan, blanks or trailing text), got '" + s + "'";
       },
-      "NUMBER");
+      "");  // the option's own type name (FLOAT) says enough in --help
 }
 
 CLI::Validator integer_in(long long lo, long long hi) {
@@ -23,7 +23,7 @@ CLI::Validator integer_in(long long lo, long long hi) {
         if (parse_integer(s, lo, hi, v)) return {};
         return "expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + s + "'";
       },
-      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      "");
 }
 
 double number_value(const std::string& text, const std::string& option) {

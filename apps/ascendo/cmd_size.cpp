@@ -242,16 +242,20 @@ void add_size_command(CLI::App& app) {
   auto* sigma = cmd->add_option("--sigma", opts->sigma_text,
                                 "Structural ratio(s) m_s/(m_s+m_p), comma-separated; "
                                 "one value applies to every stage")
+                    ->type_name("LIST")
                     ->capture_default_str();
   auto* ve = cmd->add_option("--ve", opts->ve_text,
                              "Exhaust velocity(ies), m/s, comma-separated; one value "
                              "applies to every stage")
+                 ->type_name("LIST")
                  ->capture_default_str();
   auto* isp = cmd->add_option("--isp", opts->isp_text,
-                              "Specific impulse(s), s (ve = Isp g0), instead of --ve");
+                              "Specific impulse(s), s (ve = Isp g0), instead of --ve")
+                  ->type_name("LIST");
   isp->excludes(ve);
   auto* tw = cmd->add_option("--tw", opts->tw_text,
                              "Thrust-to-weight ratio(s) at ignition, comma-separated")
+                 ->type_name("LIST")
                  ->capture_default_str();
   cmd->add_option("--g0", opts->g0_mps2,
                   "Gravity for weights (T/W) and for Isp -> ve, m/s^2")
