@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 #include <utility>
 #include <variant>
 
@@ -184,6 +185,11 @@ std::string find_fit(const std::filesystem::path& dir, const std::string& prefer
 
 OptimiserModels load_optimiser_models(const Mission& mission, const std::string& fits_dir) {
   namespace fs = std::filesystem;
+  const auto require_file = [](const std::string& f) {
+    std::error_code ec;  // a stat, not an open: a FIFO there must not block (from_json refuses it)
+    if (!fs::exists(f, ec))
+      throw InputError(f, "", "fit file not found (write it with `ascendo fit`, or pass --fits DIR)");
+  };
   OptimiserModels m;
   const fs::path dir(fits_dir);
   const auto refit = [&](const std::string& key, const std::string& what, const std::string& hash,
