@@ -414,6 +414,7 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
     j["resimulated"] = {{"injection", injection_json(re.injection)},
                         {"orbit", orbit_json(c.mission.earth, re.orbit)}};
     std::cout << json_text(j) << "\n";
+    require_verified(check);
     return;
   }
   const auto& el = run.solution.achieved;
@@ -570,6 +571,7 @@ void add_optimize_command(CLI::App& app) {
       j["resimulated"] = {{"injection", injection_json(re.injection)},
                           {"orbit", orbit_json(c.mission.earth, re.orbit)}};
       std::cout << json_text(j) << "\n";
+      require_verified(check);
       return;
     }
     std::printf("ascendo optimize: %s\n", c.mission.name.c_str());

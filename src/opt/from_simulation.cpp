@@ -159,7 +159,9 @@ std::string find_fit(const std::filesystem::path& dir, const std::string& prefer
                      const std::string& hash, std::string& seen) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::is_regular_file(preferred, ec)) {
+  // A preferred file that exists is read whatever it is: the reader refuses a FIFO,
+  // a directory or a device by name, without blocking.
+  if (fs::exists(preferred, ec)) {
     const FitSource src = read_fit_source(preferred);
     if (src.kind == kind && src.content_hash == hash) return preferred;
     seen = preferred + " was fitted to " + src.source + " (" +
@@ -185,11 +187,7 @@ std::string find_fit(const std::filesystem::path& dir, const std::string& prefer
 
 OptimiserModels load_optimiser_models(const Mission& mission, const std::string& fits_dir) {
   namespace fs = std::filesystem;
-  const auto require_file = [](const std::string& f) {
-    std::error_code ec;  // a stat, not an open: a FIFO there must not block (from_json refuses it)
-    if (!fs::exists(f, ec))
-      throw InputError(f, "", "fit file not found (write it with `ascendo fit`, or pass --fits DIR)");
-  };
+
   OptimiserModels m;
   const fs::path dir(fits_dir);
   const auto refit = [&](const std::string& key, const std::string& what, const std::string& hash,

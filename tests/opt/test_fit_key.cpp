@@ -158,7 +158,7 @@ TEST(FitKey, NegativeConstantCdNamesFileAndKeyOnce) {
     parse_case_text(text, "mine.toml", "");
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "mine.toml: vehicle.cd_constant: must be finite and not negative, got -0.5");
+    EXPECT_STREQ(e.what(), "mine.toml: vehicle.cd_constant: must lie in [0, 100], got -0.5");
   }
 }
 
