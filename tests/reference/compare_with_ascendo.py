@@ -69,6 +69,8 @@ def run_ascendo(exe, case, workdir, tight):
     dt = time.perf_counter() - t0
     if p.returncode != 0:
         raise RuntimeError(f"ascendo failed on {path}: {p.stderr}")
+    with open(csvdir + ".json", "w") as f:
+        f.write(p.stdout)
     return json.loads(p.stdout), csvdir, dt
 
 
@@ -204,7 +206,11 @@ def compare(result, csvdir, reference):
         rows = [r for r in read_csv(os.path.join(csvdir, fname)) if not r["event"]]
         for r in rows:
             t = float(r["t_s"])
-            x = body.state(t)
+            try:
+                x = body.state(t)
+            except ValueError:
+                d.add("samples", f"{body_name} t={t}: outside the reference's flight", 1.0, 0.0, 1.0)
+                continue
             rn = math.sqrt(x[0] ** 2 + x[1] ** 2 + x[2] ** 2)
             vn = math.sqrt(x[3] ** 2 + x[4] ** 2 + x[5] ** 2)
             for i, k in enumerate(("x_eci_m", "y_eci_m", "z_eci_m", "vx_eci_mps", "vy_eci_mps", "vz_eci_mps",
