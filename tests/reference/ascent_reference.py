@@ -31,8 +31,11 @@ It shares no code with the simulator: the force model, the atmosphere, the Cd
 interpolation (SciPy's PCHIP coefficients, evaluated here), the timeline and the
 events are written anew, and the integration is SciPy's DOP853 (an explicit
 Runge-Kutta of order 8 with dense output of order 7) at rtol ~1e-13, restarted at
-every discontinuity of thrust, mass or steering. Events are located by SciPy's root
-finder on the dense output.
+every discontinuity of thrust, mass or steering and at every kink of the force model
+(the atmosphere's layer bases, where d rho/dz jumps, and the Mach numbers of the Cd
+knots). Events are located by SciPy's root finder on the dense output; a maximum of
+q that sits on a layer base (the paper's does, at the tropopause) is found from the
+one-sided values of dq/dt there.
 
 Points the documents left open, and how they were settled
 ---------------------------------------------------------
