@@ -33,7 +33,9 @@ events are written anew, and the integration is SciPy's DOP853 (an explicit
 Runge-Kutta of order 8 with dense output of order 7) at rtol ~1e-13, restarted at
 every discontinuity of thrust, mass or steering and at every kink of the force model
 (the atmosphere's layer bases, where d rho/dz jumps, and the Mach numbers of the Cd
-knots). Events are located by SciPy's root finder on the dense output; a maximum of
+knots); the state at a kink is flown to with the integrator's own steps, not taken
+from the dense output, whose larger error the restart would carry on. Events are
+located by SciPy's root finder on the dense output; a maximum of
 q that sits on a layer base (the paper's does, at the tropopause) is found from the
 one-sided values of dq/dt there.
 
@@ -566,13 +568,29 @@ class Reference:
             self.nfev += sol.nfev
             self.nsteps += len(sol.t) - 1
             t_start, t, s = t, float(sol.t[-1]), [float(v) for v in sol.y[:, -1]]
-            self.bodies[body].pieces.append((t_start, t, sol.sol))
+            kink_hit = sol.status == 1 and len(sol.t_events[1]) == 0
+            if kink_hit and len(sol.t) > 2:
+                # The state at a kink comes from the dense output, whose error is larger
+                # than a step's; it would be carried on by the restart. Fly the last
+                # step again, landing on the kink with steps of the integrator.
+                t_prev, y_prev = float(sol.t[-2]), sol.y[:, -2]
+                self.bodies[body].pieces.append((t_start, t_prev, sol.sol))
+                last = solve_ivp(forces, (t_prev, t), y_prev, method="DOP853", rtol=self.rtol,
+                                 atol=self.atol, dense_output=True)
+                self.nfev += last.nfev
+                self.nsteps += len(last.t) - 1
+                s = [float(v) for v in last.y[:, -1]]
+                self.bodies[body].pieces.append((t_prev, t, last.sol))
+            else:
+                self.bodies[body].pieces.append((t_start, t, sol.sol))
             found = []
             for (name, _), ts, ys in zip(named, sol.t_events, sol.y_events):
                 for te, y in zip(ts, ys):
                     if name == "impact" or te > t_start:  # roots exactly at a restart are not new
                         found.append((float(te), name, y))
             for te, name, y in sorted(found, key=lambda e: e[0]):
+                if name == "max_q" and self.near_max_q(body, te):
+                    continue  # the same jump of dq/dt on a layer base, seen from its other side
                 self.event(body, name, te, y, stage=stage)
             if sol.status == 0:
                 return t, s, False
@@ -591,6 +609,10 @@ class Reference:
                     self.events = [e for e in self.events if not (
                         e["kind"] == "max_q" and e["body"] == body and abs(e["at"]["t_s"] - t) < 1e-6)]
                     self.event(body, "max_q", t, s, stage=stage)
+
+    def near_max_q(self, body, t):
+        return any(e["kind"] == "max_q" and e["body"] == body and abs(e["at"]["t_s"] - t) < 1e-6
+                   for e in self.events)
 
     def liftoff_state(self):
         c = self.c
