@@ -2,3 +2,5 @@
 ascendo_test(test_vehicle_staging SOURCES vehicle/test_staging.cpp)
 # Aerodynamics (Cd tables, AeroModel): include/ascendo/vehicle/aero.hpp
 ascendo_test(test_vehicle_aero SOURCES vehicle/test_aero.cpp fit/allocation_counter.cpp LIBS Ceres::ceres)
+# PCHIP node slopes on unequal intervals, worked by hand: include/ascendo/vehicle/aero.hpp
+ascendo_test(test_vehicle_pchip SOURCES vehicle/test_pchip_slopes.cpp)
