@@ -86,6 +86,20 @@ def check_snippets(m):
     return text, out
 
 
+def stop(p):
+    """Stops the process group of p: SIGTERM first, so that ninja stops its compilers
+    (each runs in a process group of its own) and removes their partial outputs; SIGKILL
+    after 30 s."""
+    try:
+        os.killpg(p.pid, signal.SIGTERM)
+        p.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.wait()
+    except ProcessLookupError:
+        p.wait()
+
+
 def run(cmd, timeout, log):
     """Runs cmd; returns (exit status or 'timeout', seconds)."""
     t0 = time.monotonic()
@@ -96,12 +110,10 @@ def run(cmd, timeout, log):
         try:
             rc = p.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
-            os.killpg(p.pid, signal.SIGKILL)
-            p.wait()
+            stop(p)
             rc = "timeout"
         except BaseException:
-            os.killpg(p.pid, signal.SIGKILL)
-            p.wait()
+            stop(p)
             raise
     return rc, time.monotonic() - t0
 
