@@ -61,6 +61,20 @@ endif()
 # Warnings for ascendo's own translation units only.
 set(ASCENDO_WARNING_FLAGS -Wall -Wextra -Wpedantic)
 
+# Sanitizers for every target of this build (libraries, tools, tests, fuzzers), e.g.
+# -DASCENDO_SANITIZE=address,undefined. Undefined behaviour stops the program instead of
+# being reported and passed over, so a test fails on the first report.
+set(ASCENDO_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for all targets (empty: none)")
+if(ASCENDO_SANITIZE)
+  set(ASCENDO_SANITIZE_FLAGS -fsanitize=${ASCENDO_SANITIZE} -fno-omit-frame-pointer)
+  if(ASCENDO_SANITIZE MATCHES "undefined")
+    list(APPEND ASCENDO_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
+  endif()
+  add_compile_options(${ASCENDO_SANITIZE_FLAGS})
+  add_link_options(${ASCENDO_SANITIZE_FLAGS})
+  message(STATUS "ascendo: sanitizers ${ASCENDO_SANITIZE}")
+endif()
+
 # ---- ascendo::core: header-only models and dynamics (Eigen only) ------------
 add_library(ascendo_core INTERFACE)
 add_library(ascendo::core ALIAS ascendo_core)

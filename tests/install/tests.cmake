@@ -10,6 +10,8 @@ add_test(NAME install_consumer
     -DBUILD=${PROJECT_BINARY_DIR}/install-consumer
     -DPREFIX=${ASCENDO_TEST_PREFIX}
     -DGENERATOR=${CMAKE_GENERATOR}
+    -DCOMPILER=${CMAKE_CXX_COMPILER}
+    "-DSANITIZE=${ASCENDO_SANITIZE}"
     -P ${CMAKE_CURRENT_LIST_DIR}/run_consumer.cmake)
 set_tests_properties(install_consumer PROPERTIES FIXTURES_REQUIRED ascendo_installed
   PASS_REGULAR_EXPRESSION "consumer ok")
