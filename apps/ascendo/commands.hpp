@@ -15,4 +15,8 @@ void add_size_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
 
+/// The `ascendo` program: registers every command, parses argv, runs the chosen one and
+/// returns the exit status (0 success, 2 bad input, 3 solver failure, 1 anything else).
+int run(int argc, char** argv);
+
 }  // namespace ascendo::cli

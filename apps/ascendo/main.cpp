@@ -7,7 +7,9 @@
 #include "ascendo/core/error.hpp"
 #include "commands.hpp"
 
-int main(int argc, char** argv) {
+// The whole command line as a function (entry.cpp's main calls it; the CLI fuzzer calls it
+// in-process): parses argv, runs the chosen command and returns the exit status.
+int ascendo::cli::run(int argc, char** argv) {
   CLI::App app{"ascendo: launch-vehicle ascent design (sizing, simulation, optimisation)"};
   app.require_subcommand(1);
   ascendo::cli::add_simulate_command(app);
