@@ -1,11 +1,28 @@
 #!/usr/bin/env bash
 # Builds ascendo with its tests (installing missing Debian and Python packages) and runs the
-# ctest validation suite.
+# ctest validation suite twice: the Release build in build-tests/, then a build with
+# AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ (RelWithDebInfo, without
+# the benchmarks and without the tests labelled `slow`). ASCENDO_SANITIZE=0 in the
+# environment skips the second. ccache is used when it is installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/install-python-deps.sh
+launcher=()
+if command -v ccache >/dev/null 2>&1; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S . -B build-tests -G Ninja -DCMAKE_BUILD_TYPE=Release -DASCENDO_BUILD_TESTS=ON \
-  -DASCENDO_BUILD_BENCHMARKS=ON
+  -DASCENDO_BUILD_BENCHMARKS=ON "${launcher[@]}"
 cmake --build build-tests
 ctest --test-dir build-tests --output-on-failure --timeout 600 -j2
+
+if [ "${ASCENDO_SANITIZE:-1}" != 0 ]; then
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DASCENDO_BUILD_TESTS=ON \
+    -DASCENDO_BUILD_BENCHMARKS=OFF -DASCENDO_SANITIZE=address,undefined "${launcher[@]}"
+  cmake --build build-asan
+  # The first report stops the test with a stack trace; leaks are reported at exit.
+  export ASAN_OPTIONS=halt_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1
+  export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+  ctest --test-dir build-asan --output-on-failure --timeout 900 -j2 -LE slow
+fi
