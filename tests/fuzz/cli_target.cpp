@@ -21,6 +21,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -163,13 +164,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     // "ascendo: error: FILE: KEY: PROBLEM" -> "KEY: PROBLEM" cut after a few words: the
     // file name (often a mutated argument) would make every input look new.
+    // CLI11's own parse errors have no file part.
     std::string msg = last;
     for (const char* prefix : {"ascendo: error: ", "ascendo: solve failed: "}) {
-      if (msg.rfind(prefix, 0) == 0) msg.erase(0, std::string(prefix).size());
+      if (msg.rfind(prefix, 0) != 0) continue;
+      msg.erase(0, std::string(prefix).size());
+      if (const std::size_t colon = msg.find(": "); colon != std::string::npos) msg.erase(0, colon + 2);
     }
-    if (const std::size_t colon = msg.find(": "); colon != std::string::npos) msg.erase(0, colon + 2);
-    std::size_t cut = 0;
-    for (int words = 0; words < 5 && cut != std::string::npos; ++words) cut = msg.find(' ', cut + 1);
+    // Values follow a quote, '=' or ':' in the messages; the words before say what failed.
+    std::size_t cut = msg.find_first_of("'\"=:");
+    for (std::size_t i = 0, sp = 0; i < 5 && sp != std::string::npos; ++i) {
+      sp = msg.find(' ', sp + 1);
+      if (i == 4) cut = std::min(cut, sp);
+    }
     ascendo_fuzz::set_outcome((status == 2 ? "bad input: " : "solve failure: ") + msg.substr(0, cut));
   }
   return 0;

@@ -3,7 +3,7 @@
 // and dictionary give the same sequence of inputs.
 //
 //   fuzz_case [--runs N] [--seconds S] [--seed N] [--timeout S] [--max-len BYTES]
-//             [--dict FILE] [--findings DIR] [--replay] PATH...
+//             [--dict FILE] [--findings DIR] [--outcomes FILE] [--replay] PATH...
 //
 // PATHs are files or directories of seed inputs (read in name order). Every seed runs once
 // as it is; then, until N inputs or S seconds, an input is drawn from the pool (the seeds
@@ -350,7 +350,7 @@ struct Options {
   std::uint64_t seed = 1;
   unsigned timeout = 20;
   std::size_t max_len = 1 << 16;
-  std::string dict, findings = "fuzz-findings";
+  std::string dict, findings = "fuzz-findings", outcomes;
   bool replay = false;
   std::vector<std::string> paths;
 };
@@ -373,12 +373,13 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--max-len") o.max_len = std::stoul(value());
     else if (a == "--dict") o.dict = value();
     else if (a == "--findings") o.findings = value();
+    else if (a == "--outcomes") o.outcomes = value();
     else if (a == "--replay") o.replay = true;
     else o.paths.push_back(a);
   }
   if (o.paths.empty()) {
     std::fprintf(stderr, "usage: %s [--runs N] [--seconds S] [--seed N] [--timeout S] "
-                         "[--max-len BYTES] [--dict FILE] [--findings DIR] [--replay] PATH...\n",
+                         "[--max-len BYTES] [--dict FILE] [--findings DIR] [--outcomes FILE] [--replay] PATH...\n",
                  argv[0]);
     std::exit(2);
   }
@@ -472,6 +473,10 @@ int main(int argc, char** argv) {
     std::fprintf(report, "  %8ld  %s\n", sorted[i].first, sorted[i].second.c_str());
   }
   if (findings > 0) std::fprintf(report, "findings saved in %s\n", opt.findings.c_str());
+  if (!opt.outcomes.empty()) {  // every outcome label with its count
+    std::ofstream out(opt.outcomes);
+    for (const auto& [n, label] : sorted) out << n << '\t' << label << '\n';
+  }
   std::fflush(report);
   return findings > 0 ? 1 : 0;
 }

@@ -6,8 +6,10 @@
 #   bash tools/fuzz/run-fuzz.sh [SECONDS] [case|cli ...]
 #
 # Each target starts from the committed seeds (tests/fuzz/corpus/<target>/) and keeps what
-# it learns in build-fuzz/corpus/<target>/ (reused by the next run); findings go to
-# build-fuzz/findings/ and the log to build-fuzz/fuzz-<target>.log. Replay a finding with
+# it learns in build-fuzz/corpus/<target>/ (reused by the next run). libFuzzer runs in a
+# child process (-fork=1) and goes on after a crash, time-out or memory exhaustion, so a
+# long run is not stopped by the first finding; findings go to build-fuzz/findings/ and the
+# log to build-fuzz/fuzz-<target>.log. Replay a finding with
 #   build-fuzz/bin/fuzz_<target> FILE
 # The bounded ctest runs (fuzz_*_mutation, any compiler) use tests/fuzz/mutation_driver.cpp.
 set -euo pipefail
@@ -18,9 +20,10 @@ seconds=${1:-600}
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(case cli)
 
-# clang and libFuzzer's runtime (Debian's compiler-rt package).
+# clang, libFuzzer's runtime (Debian's compiler-rt package) and clang's OpenMP (SUNDIALS's
+# CMake package asks for OpenMP).
 missing=()
-for p in clang libclang-rt-14-dev; do
+for p in clang libclang-rt-14-dev libomp-14-dev; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
@@ -48,9 +51,10 @@ for t in "${targets[@]}"; do
   mkdir -p "build-fuzz/corpus/$t"
   (cd build-fuzz/work &&
    nice -n 10 "$root/build-fuzz/bin/fuzz_$t" -max_total_time="$per" -timeout=10 -rss_limit_mb=3072 \
+     -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
      -dict="$root/tests/fuzz/$t.dict" -artifact_prefix="$root/build-fuzz/findings/$t-" \
-     -print_final_stats=1 "$root/build-fuzz/corpus/$t" "$root/tests/fuzz/corpus/$t") \
-    2>&1 | tee "build-fuzz/fuzz-$t.log" | grep -E "^#[0-9]+ +(INITED|DONE|REDUCE|NEW)|^stat::|ERROR|SUMMARY" \
-    | tail -n 40 || true
+     "$root/build-fuzz/corpus/$t" "$root/tests/fuzz/corpus/$t") \
+    > "build-fuzz/fuzz-$t.log" 2>&1 || true
+  grep -E "^#[0-9]+: |INFO: (fuzzed|exiting)|ERROR|SUMMARY|crash|timeout|oom" "build-fuzz/fuzz-$t.log" | tail -n 30
 done
 ls -l build-fuzz/findings
