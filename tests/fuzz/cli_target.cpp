@@ -2,8 +2,8 @@
 //
 // The input is one argument per line (after the program name). Allowed exit statuses are
 // those the program documents for handled outcomes (0 success, 2 bad input, 3 solver
-// failure); status 1 (an exception none of the commands turned into a message of its own),
-// a crash or a hang is a finding.
+// failure, 4 an answer that failed its verification); status 1 (an exception none of the
+// commands turned into a message of its own), a crash or a hang is a finding.
 //
 // Bounds, so that every input is cheap and nothing outside the scratch directory is
 // written:
@@ -156,7 +156,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     throw;
   }
   const std::string last = sandbox.leave();
-  if (status != 0 && status != 2 && status != 3) {
+  if (status != 0 && status != 2 && status != 3 && status != 4) {
     throw ascendo_fuzz::Finding("exit status " + std::to_string(status) + ": " + last);
   }
   if (status == 0) {
@@ -177,7 +177,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       sp = msg.find(' ', sp + 1);
       if (i == 4) cut = std::min(cut, sp);
     }
-    ascendo_fuzz::set_outcome((status == 2 ? "bad input: " : "solve failure: ") + msg.substr(0, cut));
+    const char* kind = status == 2 ? "bad input: " : status == 3 ? "solve failure: " : "not verified: ";
+    ascendo_fuzz::set_outcome(kind + msg.substr(0, cut));
   }
   return 0;
 }
