@@ -1,5 +1,4 @@
 // ascendo: launch-vehicle ascent design from the command line.
-#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -10,10 +9,9 @@
 #include "cli_input.hpp"
 #include "commands.hpp"
 
-int main(int argc, char** argv) {
-  // Past a file-size limit (ulimit -f) a write fails with EFBIG, which the writers
-  // report and clean up after, instead of the process being killed mid-output.
-  std::signal(SIGXFSZ, SIG_IGN);
+// The whole command line as a function (entry.cpp's main calls it; the CLI fuzzer calls it
+// in-process): parses argv, runs the chosen command and returns the exit status.
+int ascendo::cli::run(int argc, char** argv) {
   CLI::App app{"ascendo: launch-vehicle ascent design (sizing, simulation, optimisation)"};
   app.require_subcommand(1);
   app.footer(
