@@ -407,7 +407,8 @@ void run_orbit_targeting(const OptimizeArgs& a, const CaseFile& c, const opt::Op
   burns.phases.erase(std::remove_if(burns.phases.begin(), burns.phases.end(),
                                     [](const opt::PhaseTrajectory& ph) { return ph.is_coast(); }),
                      burns.phases.end());
-  if (!a.csv_dir.empty()) write_files_atomically(a.csv_dir, optimize_csv_files(run.mission, burns, re));
+  // Files only for a verified answer: a failed re-flight must not replace an earlier output.
+  if (!a.csv_dir.empty() && check.passed()) write_files_atomically(a.csv_dir, optimize_csv_files(run.mission, burns, re));
   if (a.json) {
     j["max_steering_angle_deg"] = max_steering_angle_deg(c.mission.earth, burns);
     j["injection"] = injection_json(col);
@@ -563,7 +564,8 @@ void add_optimize_command(CLI::App& app) {
     j["status"] = opt::verified_status(r, check);
     j["verification"] = verification_json(check);
     const double max_eps = max_steering_angle_deg(c.mission.earth, r);
-    if (!a->csv_dir.empty()) write_files_atomically(a->csv_dir, optimize_csv_files(c.mission, r, re));
+    // Files only for a verified answer: a failed re-flight must not replace an earlier output.
+    if (!a->csv_dir.empty() && check.passed()) write_files_atomically(a->csv_dir, optimize_csv_files(c.mission, r, re));
     if (a->json) {
       j["max_steering_angle_deg"] = max_eps;
       j["injection"] = injection_json(col);

@@ -90,15 +90,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// True when `dir` holds only regular files named *.csv: what a previous
-// write_files_atomically left there, and so safe to replace.
-bool holds_only_csv(const fs::path& dir) {
+// The file that marks a directory as ascendo's own output: write_files_atomically
+// writes it beside the CSV files, and replaces only a directory that has it.
+constexpr const char* kOutputMarker = ".ascendo-output";
+
+// True when `dir` is empty, or holds the marker and otherwise only regular *.csv files:
+// an earlier output of write_files_atomically, and so safe to replace as a whole. A
+// directory of the user's own CSV files has no marker and is never replaced.
+bool is_earlier_output(const fs::path& dir) {
   std::error_code ec;
+  bool marked = false, empty = true;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    empty = false;
     const fs::file_status st = it->symlink_status(ec);
-    if (ec || !fs::is_regular_file(st) || it->path().extension() != ".csv") return false;
+    if (ec || !fs::is_regular_file(st)) return false;
+    if (it->path().filename() == kOutputMarker) marked = true;
+    else if (it->path().extension() != ".csv") return false;
   }
-  return !ec;
+  return !ec && (marked || empty);
 }
 
 // Exchanges two paths atomically (Linux renameat2); false when the file system
@@ -133,8 +142,9 @@ void write_files_atomically(const std::string& dir, const std::vector<CsvFile>& 
     throw InputError(dir, "", std::string("cannot create the output directory: the path exists and is ") +
                                   (fs::is_symlink(st) ? "a symbolic link" : "not a directory"));
   }
-  if (exists && !holds_only_csv(where)) {
-    throw InputError(dir, "", "the output directory exists and holds files other than CSV files: "
+  if (exists && !is_earlier_output(where)) {
+    throw InputError(dir, "", std::string("the output directory exists and is not an earlier ascendo output "
+                                          "(no ") + kOutputMarker + " file, or other files beside the CSV files): "
                               "not replaced (remove it or choose another)");
   }
   fs::create_directories(parent, ec);
@@ -151,6 +161,9 @@ void write_files_atomically(const std::string& dir, const std::vector<CsvFile>& 
       ASCENDO_CHECK(f.name.find('/') == std::string::npos && !f.name.empty(), "CSV file names are plain names");
       write_user_file((scratch / f.name).string(), f.text, "CSV file " + f.name);
     }
+    write_user_file((scratch / kOutputMarker).string(),
+                    "ascendo output: the next write to this directory replaces it as a whole\n",
+                    "output marker");
     ::chmod(scratch.c_str(), 0755);  // mkdtemp makes it private
     if (!exists) {
       if (::rename(scratch.c_str(), where.c_str()) != 0)

@@ -162,15 +162,21 @@ std::string find_fit(const std::filesystem::path& dir, const std::string& prefer
   // A preferred file that exists is read whatever it is: the reader refuses a FIFO,
   // a directory or a device by name, without blocking.
   if (fs::exists(preferred, ec)) {
-    const FitSource src = read_fit_source(preferred);
-    if (src.kind == kind && src.content_hash == hash) return preferred;
-    seen = preferred + " was fitted to " + src.source + " (" +
-           (src.content_hash.empty() ? std::string("no content hash recorded") : src.content_hash) + ")";
+    try {
+      const FitSource src = read_fit_source(preferred);
+      if (src.kind == kind && src.content_hash == hash) return preferred;
+      seen = preferred + " was fitted to " + src.source + " (" +
+             (src.content_hash.empty() ? std::string("no content hash recorded") : src.content_hash) + ")";
+    } catch (const InputError& e) {
+      seen = e.what();  // not a usable fit file: say why, and look at the others
+    }
   }
   std::vector<std::string> others;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    if (it->path().extension() == ".json" && it->path().string() != preferred && it->is_regular_file(ec))
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code file_ec;  // a file that cannot be stat'ed is skipped, the scan goes on
+    if (it->path().extension() == ".json" && it->path().string() != preferred && it->is_regular_file(file_ec))
       others.push_back(it->path().string());
+  }
   std::sort(others.begin(), others.end());
   for (const std::string& f : others) {
     try {
@@ -284,8 +290,8 @@ Resimulation resimulate(const Mission& mission, const SimOptions& sim, const Sol
   Resimulation out;
   out.simulation = simulate(mission, sim, law);
   if (!out.simulation.injection || !out.simulation.orbit)
-    throw InputError(mission.source, "vehicle",
-                     "the re-flown solution has no injection: " + out.simulation.termination);
+    throw VerificationError("the CVODE re-flight of the solution has no injection (status reflight_mismatch): " +
+                            out.simulation.termination);
   out.injection = *out.simulation.injection;
   out.orbit = *out.simulation.orbit;
   return out;

@@ -110,6 +110,20 @@ ReflightCheck verify_reflight(const OrbitTarget& target, const EarthModel& earth
   const double alt_km = tol.altitude_m / 1e3;
   ReflightCheck out;
   auto& c = out.checks;
+  // Whatever the elements asked for, the re-flown orbit must be one: bound (e < 1) with
+  // its perigee above the same floor the targets are validated against. A target that
+  // leaves the perigee free (a alone, an apogee alone, plane elements) is otherwise met
+  // by a trajectory that falls back into the atmosphere.
+  {
+    ReflightCheckItem floor;
+    floor.name = "perigee_floor_alt_km";
+    floor.target = OrbitTarget::kMinimumPerigeeAltitude_m / 1e3;
+    floor.reflown = hp_km;
+    floor.difference = hp_km - floor.target;
+    floor.tolerance = 0.0;
+    floor.passed = std::isfinite(hp_km) && el.e < 1.0 && floor.difference >= 0.0;
+    c.push_back(floor);
+  }
   if (target.circular_altitude_m) {
     c.push_back(item("perigee_alt_km", *target.circular_altitude_m / 1e3, hp_km, alt_km));
     c.push_back(item("apogee_alt_km", *target.circular_altitude_m / 1e3, ha_km, alt_km));

@@ -176,7 +176,7 @@ elseif(MODE STREQUAL "flags")
   expect(2 "--coast-max: must lie in .0, 1e6. s" ARGS optimize --coast-max 1e300 --fits ${_fits})
 elseif(MODE STREQUAL "outputs")
   # --csv DIR as a whole: a first run creates it, a second replaces it; a
-  # directory holding anything but CSV files is refused and left as it was.
+  # directory that is not an earlier output is refused and left as it was.
   expect(0 "trajectories written to" ARGS simulate --csv ${WORK}/out)
   file(GLOB first ${WORK}/out/*.csv)
   list(LENGTH first n_first)
@@ -191,9 +191,17 @@ elseif(MODE STREQUAL "outputs")
   endif()
   require_absent(${WORK}/nothing_here)
   file(WRITE ${WORK}/out/notes.txt "mine\n")
-  expect(2 "out: the output directory exists and holds files other than CSV files: not replaced" ARGS simulate --csv ${WORK}/out)
+  expect(2 "out: the output directory exists and is not an earlier ascendo output" ARGS simulate --csv ${WORK}/out)
   if(NOT EXISTS ${WORK}/out/notes.txt)
     message(FATAL_ERROR "a refused output directory was changed")
+  endif()
+  # A directory of the user's own CSV files (no .ascendo-output marker) is not an
+  # earlier output: refused, and its files kept.
+  file(MAKE_DIRECTORY ${WORK}/mydata)
+  file(WRITE ${WORK}/mydata/measurements.csv "t,x\n0,1\n")
+  expect(2 "mydata: the output directory exists and is not an earlier ascendo output" ARGS simulate --csv ${WORK}/mydata)
+  if(NOT EXISTS ${WORK}/mydata/measurements.csv)
+    message(FATAL_ERROR "a directory of the user's CSV files was replaced")
   endif()
   # A write that fails half-way (a 64 kB file-size limit): exit 2, and neither the
   # directory nor a temporary is left.

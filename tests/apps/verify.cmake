@@ -102,3 +102,18 @@ if(TARGET ascendo_cli)
     "--tw: stage 1 thrust_to_weight: the lift-off thrust-to-weight ratio must exceed 1, got 0.5"
     size --tw 0.5,0.9,1.1 --toml)
 endif()
+
+# A target that leaves the perigee free (a alone) is met by a re-flight that falls
+# back: every orbit re-flight must also keep its perigee above the 80 km floor the
+# targets are validated against (measured: a = 6799.96 km, perigee -728 km).
+if(TARGET ascendo_cli)
+  add_test(NAME cli_verify_perigee_floor
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--json;--fits;${PROJECT_SOURCE_DIR}/data/fits;--target;a_km=6800"
+      -DRC=4 -DSTATUS=reflight_mismatch "-DCHECKS=perigee_floor_alt_km:failed:-900:-700;a_km:passed"
+      -P ${CMAKE_CURRENT_LIST_DIR}/verify_json.cmake)
+  # No files from an answer that failed verification.
+  add_test(NAME cli_verify_no_csv_on_mismatch
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--segments;2;--fits;${PROJECT_SOURCE_DIR}/data/fits;--csv;${PROJECT_BINARY_DIR}/cli-test-out/verify-no-csv"
+      -DRC=4 "-DREGEX=reflight_mismatch" -DABSENT=${PROJECT_BINARY_DIR}/cli-test-out/verify-no-csv
+      -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+endif()

@@ -105,13 +105,42 @@ TEST(Verify, CircularTargetChecksBothApsides) {
   t.circular_altitude_m = 300e3;
   const double r = earth.radius_m + 300e3;
   const ReflightCheck ok = verify_reflight(t, earth, orbit_at_perigee(earth, r, r, 0.5));
-  ASSERT_EQ(ok.checks.size(), 2u);
+  ASSERT_EQ(ok.checks.size(), 3u);  // the perigee floor, the perigee and the apogee
   EXPECT_TRUE(ok.passed()) << ok.failures();
   // The coarse mesh: perigee 165.6 km, apogee 298.7 km.
   const ReflightCheck bad =
       verify_reflight(t, earth, orbit_at_perigee(earth, earth.radius_m + 165.6e3, earth.radius_m + 298.7e3, 0.5));
   EXPECT_FALSE(bad.passed());
   EXPECT_NEAR(find(bad, "perigee_alt_km")->difference, -134.4, 1e-6);
+}
+
+// A target that leaves the perigee free is not met by an orbit that falls back: every
+// orbit check also needs a bound orbit with its perigee above the validation floor.
+TEST(Verify, EveryOrbitCheckKeepsThePerigeeAboveTheFloor) {
+  const EarthModel earth = EarthModel::paper();
+  OrbitTarget t;
+  t.semi_major_axis_m = 6800e3;
+  const double Re = earth.radius_m;
+  // a = 6800 km with the perigee 728 km below the surface (the re-flight).
+  const double rp_low = Re - 728e3, ra_low = 2.0 * 6800e3 - rp_low;
+  const ReflightCheck low = verify_reflight(t, earth, orbit_at_perigee(earth, rp_low, ra_low, 0.5));
+  EXPECT_FALSE(low.passed());
+  ASSERT_NE(find(low, "perigee_floor_alt_km"), nullptr);
+  EXPECT_FALSE(find(low, "perigee_floor_alt_km")->passed);
+  EXPECT_NEAR(find(low, "perigee_floor_alt_km")->reflown, -728.0, 1e-6);
+  EXPECT_TRUE(find(low, "a_km")->passed);
+  // The same a with the perigee 1 km above the 80 km floor passes; 1 km below fails.
+  const double rp_ok = Re + 81e3;
+  EXPECT_TRUE(verify_reflight(t, earth, orbit_at_perigee(earth, rp_ok, 2.0 * 6800e3 - rp_ok, 0.5)).passed());
+  const double rp_bad = Re + 79e3;
+  EXPECT_FALSE(verify_reflight(t, earth, orbit_at_perigee(earth, rp_bad, 2.0 * 6800e3 - rp_bad, 0.5)).passed());
+  // An escape re-flight (e > 1) has a perigee above the floor but is no orbit.
+  OrbitalElements hyperbola;
+  hyperbola.a_m = -20000e3;
+  hyperbola.e = 1.5;  // perigee radius a(1 - e) = 10 000 km
+  OrbitTarget inc;
+  inc.inclination_deg = 0.0;
+  EXPECT_FALSE(verify_reflight(inc, earth, hyperbola).passed());
 }
 
 TEST(Verify, NodeDifferenceTakesTheShortWayRound) {
@@ -213,7 +242,7 @@ TEST(Verify, OrbitRunChoosesItsChecks) {
   EXPECT_TRUE(injection.checks[0].passed);
   goal.target.circular_altitude_m = 300e3;
   const ReflightCheck orbit = verify_reflight(goal, run);
-  ASSERT_EQ(orbit.checks.size(), 2u);
+  ASSERT_EQ(orbit.checks.size(), 3u);
   EXPECT_TRUE(orbit.passed()) << orbit.failures();
 }
 }  // namespace
