@@ -50,25 +50,35 @@ struct OptimizeArgs {
   std::vector<std::string> reflight_tols;  // --reflight-tol KEY=VALUE
 };
 
+// The KEY=VALUE items of a repeatable option (`option`, e.g. "--target"), in order:
+// each split at its first '=', no key given twice, each value a strict decimal number
+// (InputError naming "OPTION KEY").
+std::vector<std::pair<std::string, double>> key_values(const std::vector<std::string>& items,
+                                                       const std::string& option) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw InputError("command line", option, "expected KEY=VALUE, got '" + item + "'");
+    const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
+    const std::string named = option + " " + key;
+    const double value = number_value(text, named);
+    for (const auto& kv : out)
+      if (kv.first == key) throw InputError("command line", named, "given twice");
+    out.emplace_back(key, value);
+  }
+  return out;
+}
+
 // --reflight-tol KEY=VALUE options over the default tolerances; a key given twice is
 // refused.
 opt::ReflightTolerances parse_reflight_tolerances(const std::vector<std::string>& items) {
   opt::ReflightTolerances tol;
-  std::vector<std::string> seen;
-  for (const std::string& item : items) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos)
-      throw InputError("command line", "--reflight-tol", "expected KEY=VALUE, got '" + item + "'");
-    const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
-    const std::string option = "--reflight-tol " + key;
-    if (std::find(seen.begin(), seen.end(), key) != seen.end())
-      throw InputError("command line", option, "given twice");
-    seen.push_back(key);
-    const double value = number_value(text, option);
+  for (const auto& [key, value] : key_values(items, "--reflight-tol")) {
     try {
       tol.set(key, value);
     } catch (const InputError& e) {
-      throw InputError("command line", option, e.problem());
+      throw InputError("command line", "--reflight-tol " + key, e.problem());
     }
   }
   return tol;
@@ -131,16 +141,7 @@ std::vector<double> parse_cutoffs(const std::vector<std::string>& items, const V
 // Orbit elements from --target KEY=VALUE options (altitudes in km, angles in deg).
 opt::OrbitTarget parse_targets(const std::vector<std::string>& items) {
   opt::OrbitTarget t;
-  std::vector<std::string> seen;
-  for (const std::string& item : items) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos)
-      throw InputError("command line", "--target", "expected KEY=VALUE, got '" + item + "'");
-    const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
-    const double value = number_value(text, "--target " + key);
-    if (std::find(seen.begin(), seen.end(), key) != seen.end())
-      throw InputError("command line", "--target " + key, "given twice");
-    seen.push_back(key);
+  for (const auto& [key, value] : key_values(items, "--target")) {
     if (key == "circular_km") t.circular_altitude_m = value * 1e3;
     else if (key == "a_km") t.semi_major_axis_m = value * 1e3;
     else if (key == "e") t.eccentricity = value;
