@@ -4,24 +4,18 @@
 #include <toml++/toml.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/numbers.hpp"
 #include "ascendo/core/files.hpp"
 #include "io/toml_limits.hpp"
 #include "io/embedded_data.hpp"
 
 namespace ascendo {
 namespace {
-
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 // A view of one TOML table that remembers its dotted path and which keys were read.
 class Table {
@@ -134,15 +128,15 @@ class Table {
 };
 
 void need_positive(const Table& t, const char* k, double v) {
-  if (!(v > 0.0)) throw InputError(t.file(), t.key(k), "must be positive, got " + num(v));
+  if (!(v > 0.0)) throw InputError(t.file(), t.key(k), "must be positive, got " + number_text(v));
 }
 
 // The physical range of a key (docs/reliability.md lists them): wide enough for
 // any launcher, narrow enough that nothing derived from it overflows.
 void need_range(const Table& t, const char* k, double v, double lo, double hi, const char* unit) {
   if (!(v >= lo && v <= hi)) {
-    throw InputError(t.file(), t.key(k), "must lie in [" + num(lo) + ", " + num(hi) + "]" + (*unit ? " " : "") + unit +
-                                             ", got " + num(v));
+    throw InputError(t.file(), t.key(k), "must lie in [" + number_text(lo) + ", " + number_text(hi) + "]" + (*unit ? " " : "") + unit +
+                                             ", got " + number_text(v));
   }
 }
 
@@ -151,8 +145,8 @@ void need_range(const Table& t, const char* k, double v, double lo, double hi, c
 void need_duration(const Table& t, const char* k, double v, double hi) {
   if (v == 0.0) return;
   if (!(std::fabs(v) >= Vehicle::kMinGapS && std::fabs(v) <= hi)) {
-    throw InputError(t.file(), t.key(k), "must be 0 or lie between " + num(Vehicle::kMinGapS) + " and " + num(hi) +
-                                             " s in magnitude, got " + num(v));
+    throw InputError(t.file(), t.key(k), "must be 0 or lie between " + number_text(Vehicle::kMinGapS) + " and " + number_text(hi) +
+                                             " s in magnitude, got " + number_text(v));
   }
 }
 
@@ -266,7 +260,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     m.site.latitude_deg = t.number("latitude_deg");
     m.site.longitude_deg = t.number("longitude_deg");
     if (std::fabs(m.site.latitude_deg) >= 89.9) {
-      throw InputError(source, "site.latitude_deg", "must lie strictly between -89.9 and 89.9, got " + num(m.site.latitude_deg));
+      throw InputError(source, "site.latitude_deg", "must lie strictly between -89.9 and 89.9, got " + number_text(m.site.latitude_deg));
     }
     need_range(t, "longitude_deg", m.site.longitude_deg, -180.0, 360.0, "deg");
   }
@@ -275,7 +269,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     t.allow({"azimuth_deg"});
     m.azimuth_deg = t.number("azimuth_deg");
     if (!(m.azimuth_deg > -360.0 && m.azimuth_deg <= 360.0)) {
-      throw InputError(source, "flight.azimuth_deg", "must lie in (-360, 360] deg, got " + num(m.azimuth_deg));
+      throw InputError(source, "flight.azimuth_deg", "must lie in (-360, 360] deg, got " + number_text(m.azimuth_deg));
     }
   }
   if (root.has("pitch_program")) {
@@ -332,7 +326,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     v.allow({"payload_kg", "diameter_m", "reference_area_m2", "cl", "cd_table", "cd_constant", "cd_fit",
              "stages", "boosters"});
     m.vehicle.payload_kg = v.number("payload_kg");
-    if (m.vehicle.payload_kg < 0.0) throw InputError(source, "vehicle.payload_kg", "must be non-negative, got " + num(m.vehicle.payload_kg));
+    if (m.vehicle.payload_kg < 0.0) throw InputError(source, "vehicle.payload_kg", "must be non-negative, got " + number_text(m.vehicle.payload_kg));
     need_range(v, "payload_kg", m.vehicle.payload_kg, 0.0, kMaxMassKg, "kg");
     if (v.has("diameter_m") == v.has("reference_area_m2")) {
       throw InputError(source, "vehicle", "give exactly one of diameter_m and reference_area_m2");
@@ -393,8 +387,8 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
       const double thrust = ve * propellant / burn;
       if (!(std::isfinite(thrust) && thrust <= kMaxThrustN)) {
         throw InputError(source, s.key("burn_time_s"),
-                         "gives a thrust (" + std::string(ve_key) + " x propellant_kg / burn_time_s) of " + num(thrust) +
-                             " N, more than the limit of " + num(kMaxThrustN) + " N");
+                         "gives a thrust (" + std::string(ve_key) + " x propellant_kg / burn_time_s) of " + number_text(thrust) +
+                             " N, more than the limit of " + number_text(kMaxThrustN) + " N");
       }
     };
     const toml::array* stages = v.array_of_tables("stages");

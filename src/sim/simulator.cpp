@@ -6,13 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <deque>
 #include <limits>
 #include <optional>
 
 #include "ascendo/core/angles.hpp"
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/numbers.hpp"
 #include "ascendo/core/frames.hpp"
 #include "ascendo/dynamics/ascent.hpp"
 #include "sim/ode_integrator.hpp"
@@ -53,38 +53,30 @@ const char* to_string(EventKind k) {
   return "?";
 }
 
-namespace {
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-}  // namespace
-
 void SimOptions::validate(const std::string& file) const {
   auto pos = [&](double v, const char* key) {
-    if (!(std::isfinite(v) && v > 0.0)) throw InputError(file, key, "must be positive and finite, got " + num(v));
+    if (!(std::isfinite(v) && v > 0.0)) throw InputError(file, key, "must be positive and finite, got " + number_text(v));
   };
   pos(rtol, "tolerances.rtol");
-  if (rtol < 1e-14 || rtol > 1e-2) throw InputError(file, "tolerances.rtol", "must lie in [1e-14, 1e-2], got " + num(rtol));
+  if (rtol < 1e-14 || rtol > 1e-2) throw InputError(file, "tolerances.rtol", "must lie in [1e-14, 1e-2], got " + number_text(rtol));
   pos(atol_position_m, "tolerances.atol_position_m");
   pos(atol_velocity_mps, "tolerances.atol_velocity_mps");
   pos(atol_mass_kg, "tolerances.atol_mass_kg");
   const auto atol = [&](double v, const char* key) {
-    if (!(v >= 1e-12 && v <= 1e6)) throw InputError(file, key, "must lie in [1e-12, 1e6], got " + num(v));
+    if (!(v >= 1e-12 && v <= 1e6)) throw InputError(file, key, "must lie in [1e-12, 1e6], got " + number_text(v));
   };
   atol(atol_position_m, "tolerances.atol_position_m");
   atol(atol_velocity_mps, "tolerances.atol_velocity_mps");
   atol(atol_mass_kg, "tolerances.atol_mass_kg");
   if (!(std::isfinite(output_step_s) && (output_step_s == 0.0 || (output_step_s >= kMinOutputStepS &&
                                                                    output_step_s <= kMaxOutputStepS)))) {
-    throw InputError(file, "output.step_s", "must be 0 (events only) or lie in [" + num(kMinOutputStepS) + ", " +
-                                                num(kMaxOutputStepS) + "] s, got " + num(output_step_s));
+    throw InputError(file, "output.step_s", "must be 0 (events only) or lie in [" + number_text(kMinOutputStepS) + ", " +
+                                                number_text(kMaxOutputStepS) + "] s, got " + number_text(output_step_s));
   }
   if (!(max_coast_s >= 1.0 && max_coast_s <= kMaxCoastS))
-    throw InputError(file, "simulation.max_coast_s", "must lie in [1, " + num(kMaxCoastS) + "] s, got " + num(max_coast_s));
+    throw InputError(file, "simulation.max_coast_s", "must lie in [1, " + number_text(kMaxCoastS) + "] s, got " + number_text(max_coast_s));
   if (max_steps < 10) throw InputError(file, "simulation.max_steps", "must be at least 10");
-  if (max_steps > kMaxSteps) throw InputError(file, "simulation.max_steps", "must not exceed " + num(double(kMaxSteps)));
+  if (max_steps > kMaxSteps) throw InputError(file, "simulation.max_steps", "must not exceed " + number_text(double(kMaxSteps)));
 }
 
 const FlightEvent* SimulationResult::find(EventKind kind, int body, int stage, int booster) const {
@@ -301,7 +293,7 @@ class Runner {
     while (true) {
       if (++steps > o_.max_steps) {
         throw SolveError(res_.bodies[body].name + ": more than " + std::to_string(o_.max_steps) +
-                         " integrator steps in one segment (stopped at t = " + num(t) +
+                         " integrator steps in one segment (stopped at t = " + number_text(t) +
                          " s); raise simulation.max_steps or loosen the tolerances");
       }
       const AdvanceStatus st = integ_->step(t, x, found);
@@ -309,8 +301,8 @@ class Runner {
         while (next < t && next < t_end) {
           if (++samples_ > SimOptions::kMaxSamples) {
             throw InputError(m_.source, "output.step_s",
-                             "the trajectories would hold more than " + num(double(SimOptions::kMaxSamples)) +
-                                 " samples at " + num(dt) + " s: raise output.step_s (or lower simulation.max_coast_s)");
+                             "the trajectories would hold more than " + number_text(double(SimOptions::kMaxSamples)) +
+                                 " samples at " + number_text(dt) + " s: raise output.step_s (or lower simulation.max_coast_s)");
           }
           integ_->interpolate(next, xs);
           res_.bodies[body].samples.push_back(describe_state(m_, next, xs));
@@ -335,7 +327,7 @@ class Runner {
 
   // Ends the flight of the vehicle on the ground.
   void crashed(double t, const std::string& when) {
-    res_.termination = "the vehicle hit the ground at t = " + num(t) + " s " + when;
+    res_.termination = "the vehicle hit the ground at t = " + number_text(t) + " s " + when;
   }
 
   void fly_vehicle() {
@@ -430,10 +422,10 @@ class Runner {
     res_.reached_orbit = el.e < 1.0 && el.perigee_radius_m() > m_.earth.radius_m;
     res_.termination = res_.reached_orbit ? "injection at the burnout of the last stage"
                        : el.e >= 1.0
-                           ? "the last stage burnt out on an escape (hyperbolic) trajectory, e = " + num(el.e) +
+                           ? "the last stage burnt out on an escape (hyperbolic) trajectory, e = " + number_text(el.e) +
                                  ": not a closed orbit"
                            : "the last stage burnt out on a trajectory whose perigee (" +
-                                 num((el.perigee_radius_m() - m_.earth.radius_m) / 1e3) +
+                                 number_text((el.perigee_radius_m() - m_.earth.radius_m) / 1e3) +
                                  " km altitude) is below the surface";
   }
 
@@ -469,35 +461,35 @@ void validate_mission(const Mission& m) {
   if (!m.earth.is_valid()) throw InputError(f, "earth", "invalid Earth model constants");
   m.vehicle.validate(f);
   if (!(std::isfinite(m.site.latitude_deg) && std::fabs(m.site.latitude_deg) < 89.9)) {
-    throw InputError(f, "site.latitude_deg", "must lie strictly between -89.9 and 89.9 degrees, got " + num(m.site.latitude_deg));
+    throw InputError(f, "site.latitude_deg", "must lie strictly between -89.9 and 89.9 degrees, got " + number_text(m.site.latitude_deg));
   }
   if (!(m.site.longitude_deg >= -180.0 && m.site.longitude_deg <= 360.0))
-    throw InputError(f, "site.longitude_deg", "must lie in [-180, 360] deg, got " + num(m.site.longitude_deg));
+    throw InputError(f, "site.longitude_deg", "must lie in [-180, 360] deg, got " + number_text(m.site.longitude_deg));
   if (!(m.azimuth_deg > -360.0 && m.azimuth_deg <= 360.0))
-    throw InputError(f, "flight.azimuth_deg", "must lie in (-360, 360] deg, got " + num(m.azimuth_deg));
+    throw InputError(f, "flight.azimuth_deg", "must lie in (-360, 360] deg, got " + number_text(m.azimuth_deg));
   const PitchProgram& p = m.pitch;
   if (!(std::isfinite(p.rise_duration_s) && p.rise_duration_s >= 0.0)) {
-    throw InputError(f, "pitch_program.rise_duration_s", "must be non-negative, got " + num(p.rise_duration_s));
+    throw InputError(f, "pitch_program.rise_duration_s", "must be non-negative, got " + number_text(p.rise_duration_s));
   }
   if (!(std::isfinite(p.kick_duration_s) && p.kick_duration_s >= 0.0)) {
-    throw InputError(f, "pitch_program.kick_duration_s", "must be non-negative, got " + num(p.kick_duration_s));
+    throw InputError(f, "pitch_program.kick_duration_s", "must be non-negative, got " + number_text(p.kick_duration_s));
   }
   if (!(std::isfinite(p.kick_angle_deg) && p.kick_angle_deg >= 0.0 && p.kick_angle_deg < 90.0)) {
-    throw InputError(f, "pitch_program.kick_angle_deg", "must lie in [0, 90), got " + num(p.kick_angle_deg));
+    throw InputError(f, "pitch_program.kick_angle_deg", "must lie in [0, 90), got " + number_text(p.kick_angle_deg));
   }
   if (!(std::isfinite(p.initial_speed_mps) && p.initial_speed_mps >= 0.0 && p.initial_speed_mps < 1000.0)) {
-    throw InputError(f, "pitch_program.initial_speed_mps", "must lie in [0, 1000) m/s, got " + num(p.initial_speed_mps));
+    throw InputError(f, "pitch_program.initial_speed_mps", "must lie in [0, 1000) m/s, got " + number_text(p.initial_speed_mps));
   }
   if (!(std::isfinite(p.initial_flight_angle_deg) && p.initial_flight_angle_deg >= 0.0 &&
         p.initial_flight_angle_deg < 90.0)) {
-    throw InputError(f, "pitch_program.initial_flight_angle_deg", "must lie in [0, 90) degrees, got " + num(p.initial_flight_angle_deg));
+    throw InputError(f, "pitch_program.initial_flight_angle_deg", "must lie in [0, 90) degrees, got " + number_text(p.initial_flight_angle_deg));
   }
   const double off = m.staging.separation_offset_s;
   double shortest = m.vehicle.stages[0].burn_time_s;
   for (const Stage& s : m.vehicle.stages) shortest = std::min(shortest, s.burn_time_s);
   if (!(std::isfinite(off) && off > -shortest)) {
     throw InputError(f, "staging.separation_offset_s",
-                     "must be finite and greater than minus the shortest burn time (" + num(shortest) + " s), got " + num(off));
+                     "must be finite and greater than minus the shortest burn time (" + number_text(shortest) + " s), got " + number_text(off));
   }
   // The booster timeline against the thrust ends this offset gives (validate()
   // checked it with offset 0).
@@ -511,8 +503,8 @@ void validate_mission(const Mission& m) {
                        k == 0 ? "must be 0 (stage 1 ignites at lift-off)" : "must be finite and not negative");
   const double stage1_end = m.vehicle.stages[0].burn_time_s + std::min(0.0, off);
   if (p.rise_duration_s + p.kick_duration_s >= stage1_end) {
-    throw InputError(f, "pitch_program", "the vertical rise and kick (" + num(p.rise_duration_s + p.kick_duration_s) +
-                                             " s) must end before stage 1 stops thrusting (" + num(stage1_end) + " s)");
+    throw InputError(f, "pitch_program", "the vertical rise and kick (" + number_text(p.rise_duration_s + p.kick_duration_s) +
+                                             " s) must end before stage 1 stops thrusting (" + number_text(stage1_end) + " s)");
   }
   if (p.kick_angle_deg == 0.0 && p.kick_duration_s > 0.0) {
     // A zero kick leaves the vehicle vertical: the gravity turn never starts.

@@ -1,6 +1,8 @@
 #pragma once
 /// \file
-/// Strict reading of numbers typed by a user (command-line values, CSV fields).
+/// Strict reading of numbers typed by a user (command-line values, CSV fields), and
+/// the two ways ascendo writes a number as text: briefly in a message
+/// (number_text) and exactly in a file that is read back (round_trip_text).
 ///
 /// A decimal number is: an optional sign, digits with at most one decimal point
 /// (at least one digit), and an optional exponent `e`/`E` with an optional sign
@@ -10,7 +12,9 @@
 /// optional sign and digits only, within the range asked for.
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -63,6 +67,25 @@ inline bool parse_integer(const std::string& text, long long lo, long long hi, l
   if (v < lo || v > hi) return false;
   out = v;
   return true;
+}
+
+/// `v` for a message: printf's `%g` with `significant_digits` significant digits
+/// (6 by default), so 400 is "400", 1e300 is "1e+300", 0.1 + 0.2 is "0.3".
+inline std::string number_text(double v, int significant_digits = 6) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", significant_digits, v);
+  return buf;
+}
+
+/// The shortest decimal that reads back as exactly `v` (std::to_chars), with ".0"
+/// appended when it would otherwise look like an integer, so that TOML reads a
+/// float: 2 is "2.0", 0.1 is "0.1", 1e22 is "1e+22"; inf and nan stay "inf", "nan".
+inline std::string round_trip_text(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, r.ptr);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
 }
 
 }  // namespace ascendo

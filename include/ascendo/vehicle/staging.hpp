@@ -38,23 +38,20 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "ascendo/core/constants.hpp"
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/numbers.hpp"
 
 namespace ascendo {
 
 namespace staging_detail {
 
-inline std::string num(double x) {
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
-}
+// Significant digits of the numbers in sizing messages: enough to show where a
+// Delta-V "within rounding" of its limit differs from it.
+constexpr int kMessageDigits = 10;
 
 /// Key of a per-stage field, stages counted from 1 (the first to burn).
 inline std::string stage_key(std::size_t index0, const char* field) {
@@ -68,7 +65,7 @@ inline void require_positive(const char* where, const std::string& key, double x
   if (!positive_finite(x)) {
     throw InputError(where, key,
                      "must be a positive finite number (" + std::string(unit) +
-                         "), got " + num(x));
+                         "), got " + number_text(x, kMessageDigits));
   }
 }
 
@@ -115,7 +112,7 @@ struct StagingRequest {
 
   /// Throws ascendo::InputError (file "StagingRequest") naming the first bad field.
   void validate() const {
-    using staging_detail::num;
+    using staging_detail::kMessageDigits;
     using staging_detail::stage_key;
     const char* where = "StagingRequest";
     if (stages.empty())
@@ -126,7 +123,7 @@ struct StagingRequest {
       const double sigma = stages[k].structural_ratio;
       if (!(std::isfinite(sigma) && sigma > 0.0 && sigma < 1.0)) {
         throw InputError(where, stage_key(k, "structural_ratio"),
-                         "must lie strictly between 0 and 1, got " + num(sigma));
+                         "must lie strictly between 0 and 1, got " + number_text(sigma, kMessageDigits));
       }
     }
     staging_detail::require_positive(where, "payload_kg", payload_kg, "kg");
@@ -134,8 +131,8 @@ struct StagingRequest {
     const double limit = delta_v_limit_mps();
     if (!(delta_v_mps < limit)) {
       throw InputError(where, "delta_v_mps",
-                       num(delta_v_mps) + " m/s is not below " + num(limit) +
-                           " m/s = sum_k ve_k ln(1/sigma_k), the most these stages can "
+                       number_text(delta_v_mps, kMessageDigits) + " m/s is not below " +
+                           number_text(limit, kMessageDigits) + " m/s = sum_k ve_k ln(1/sigma_k), the most these stages can "
                            "give with any lift-off mass");
     }
     const double floor = delta_v_floor_mps();
@@ -145,8 +142,8 @@ struct StagingRequest {
       for (std::size_t k = 0; k < stages.size(); ++k)
         if ((1.0 - stages[k].structural_ratio) * stages[k].exhaust_velocity_mps == s0) weak = k;
       throw InputError(where, "delta_v_mps",
-                       num(delta_v_mps) + " m/s is not above " + num(floor) +
-                           " m/s, below which the optimum leaves stage " +
+                       number_text(delta_v_mps, kMessageDigits) + " m/s is not above " +
+                           number_text(floor, kMessageDigits) + " m/s, below which the optimum leaves stage " +
                            std::to_string(weak + 1) +
                            " without propellant: size the vehicle with fewer stages");
     }
@@ -314,8 +311,8 @@ inline StagingResult size_stages(const StagingRequest& request) {
     const double stage_kg = above * ((1.0 - sigma) * ve - s) / (sigma * s);
     if (!(stage_kg > 0.0)) {  // only within rounding of the floor
       throw InputError("StagingRequest", "delta_v_mps",
-                       staging_detail::num(dv) + " m/s is within rounding of " +
-                           staging_detail::num(request.delta_v_floor_mps()) +
+                       number_text(dv, staging_detail::kMessageDigits) + " m/s is within rounding of " +
+                           number_text(request.delta_v_floor_mps(), staging_detail::kMessageDigits) +
                            " m/s, below which the optimum leaves stage " +
                            std::to_string(k + 1) +
                            " without propellant: size the vehicle with fewer stages");
@@ -332,8 +329,8 @@ inline StagingResult size_stages(const StagingRequest& request) {
   out.liftoff_mass_kg = above;
   if (!std::isfinite(out.liftoff_mass_kg)) {
     throw InputError("StagingRequest", "delta_v_mps",
-                     staging_detail::num(dv) + " m/s is so close to the limit " +
-                         staging_detail::num(request.delta_v_limit_mps()) +
+                     number_text(dv, staging_detail::kMessageDigits) + " m/s is so close to the limit " +
+                         number_text(request.delta_v_limit_mps(), staging_detail::kMessageDigits) +
                          " m/s that the lift-off mass overflows");
   }
   const StackDeltaV check = delta_v_of(out.vehicle());
@@ -385,8 +382,8 @@ inline PropulsionSizing size_propulsion(const StagedVehicle& vehicle,
     // the lift-off weight (upper stages ignite in flight and may have T/W < 1).
     if (k == 0 && !(thrust_to_weight[0] > 1.0))
       throw InputError(where, key,
-                       "the lift-off thrust-to-weight ratio must exceed 1, got " + staging_detail::num(thrust_to_weight[0]) +
-                           ": the vehicle would not leave the pad");
+                       "the lift-off thrust-to-weight ratio must exceed 1, got " +
+                           number_text(thrust_to_weight[0], staging_detail::kMessageDigits) + ": the vehicle would not leave the pad");
     PropulsionSizing::Stage& o = out.stages[k];
     o.thrust_to_weight = thrust_to_weight[k];
     o.ignition_mass_kg = vehicle.ignition_mass_kg(k);
@@ -396,9 +393,9 @@ inline PropulsionSizing size_propulsion(const StagedVehicle& vehicle,
     if (!(staging_detail::positive_finite(o.thrust_n) && staging_detail::positive_finite(o.mdot_kgps) &&
           staging_detail::positive_finite(o.burn_time_s)))
       throw InputError(where, key,
-                       "gives a thrust of " + staging_detail::num(o.thrust_n) + " N, a mass flow of " +
-                           staging_detail::num(o.mdot_kgps) + " kg/s and a burn of " +
-                           staging_detail::num(o.burn_time_s) + " s: not all positive and finite");
+                       "gives a thrust of " + number_text(o.thrust_n, staging_detail::kMessageDigits) + " N, a mass flow of " +
+                           number_text(o.mdot_kgps, staging_detail::kMessageDigits) + " kg/s and a burn of " +
+                           number_text(o.burn_time_s, staging_detail::kMessageDigits) + " s: not all positive and finite");
   }
   return out;
 }

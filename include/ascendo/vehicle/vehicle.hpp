@@ -15,13 +15,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "ascendo/core/constants.hpp"
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/numbers.hpp"
 #include "ascendo/vehicle/aero.hpp"
 
 namespace ascendo {
@@ -181,7 +181,7 @@ struct Vehicle {
     if (stages.empty()) throw InputError(file, "vehicle.stages", "at least one stage is required");
     auto positive = [&](double v, const std::string& key) {
       if (!(std::isfinite(v) && v > 0.0)) {
-        throw InputError(file, key, "must be positive and finite, got " + fmt(v));
+        throw InputError(file, key, "must be positive and finite, got " + number_text(v));
       }
     };
     for (std::size_t k = 0; k < stages.size(); ++k) {
@@ -205,16 +205,16 @@ struct Vehicle {
         throw InputError(file, p + "stage", "must name a core stage, 1 to " + std::to_string(stages.size()) +
                                                 ", got " + std::to_string(b.stage));
       if (!(std::isfinite(b.ignition_delay_s) && b.ignition_delay_s >= 0.0))
-        throw InputError(file, p + "ignition_delay_s", "must be finite and not negative, got " + fmt(b.ignition_delay_s));
+        throw InputError(file, p + "ignition_delay_s", "must be finite and not negative, got " + number_text(b.ignition_delay_s));
       const double bt = stages[static_cast<std::size_t>(b.stage - 1)].burn_time_s;
       if (b.stage == static_cast<int>(stages.size()) && b.burnout_s() > bt - kMinGapS)
         throw InputError(file, p + "burn_time_s",
-                         "a group on the last stage must burn out before it does (at " + fmt(b.burnout_s()) +
-                             " s against " + fmt(bt) + " s): it would be dropped after injection");
+                         "a group on the last stage must burn out before it does (at " + number_text(b.burnout_s()) +
+                             " s against " + number_text(bt) + " s): it would be dropped after injection");
     }
     validate_timeline(file, 0.0);
     if (!(std::isfinite(payload_kg) && payload_kg >= 0.0)) {
-      throw InputError(file, "vehicle.payload_kg", "must be non-negative and finite, got " + fmt(payload_kg));
+      throw InputError(file, "vehicle.payload_kg", "must be non-negative and finite, got " + number_text(payload_kg));
     }
     aero.validate(file);
     // Thrust at lift-off: stage 1 and every booster lit with it.
@@ -223,14 +223,14 @@ struct Vehicle {
       if (b.stage == 1 && b.ignition_delay_s <= kMergeS) thrust += b.thrust_N();
     const double tw = thrust / (liftoff_mass_kg() * kG0_mps2);
     if (!std::isfinite(liftoff_mass_kg()) || !std::isfinite(tw)) {
-      throw InputError(file, "vehicle", "the lift-off mass (" + fmt(liftoff_mass_kg()) + " kg) or thrust-to-weight ratio (" +
-                                            fmt(tw) + ") is not finite");
+      throw InputError(file, "vehicle", "the lift-off mass (" + number_text(liftoff_mass_kg()) + " kg) or thrust-to-weight ratio (" +
+                                            number_text(tw) + ") is not finite");
     }
     if (!(tw > 1.0)) {
       throw InputError(file, "vehicle.stages[0]",
-                       "lift-off thrust-to-weight ratio is " + fmt(tw) +
-                           " (thrust " + fmt(thrust) + " N, lift-off mass " +
-                           fmt(liftoff_mass_kg()) + " kg): the rocket never leaves the pad");
+                       "lift-off thrust-to-weight ratio is " + number_text(tw) +
+                           " (thrust " + number_text(thrust) + " N, lift-off mass " +
+                           number_text(liftoff_mass_kg()) + " kg): the rocket never leaves the pad");
     }
   }
 
@@ -243,8 +243,8 @@ struct Vehicle {
   static void derived_thrust(const std::string& file, double thrust_n, const std::string& prefix) {
     if (!(std::isfinite(thrust_n) && thrust_n <= kMaxThrustN)) {
       throw InputError(file, prefix + "burn_time_s",
-                       "gives a thrust (exhaust_velocity_mps x propellant_kg / burn_time_s) of " + fmt(thrust_n) +
-                           " N, more than the limit of " + fmt(kMaxThrustN) + " N");
+                       "gives a thrust (exhaust_velocity_mps x propellant_kg / burn_time_s) of " + number_text(thrust_n) +
+                           " N, more than the limit of " + number_text(kMaxThrustN) + " N");
     }
   }
 
@@ -265,8 +265,8 @@ struct Vehicle {
       const double end = thrust_end_s(static_cast<std::size_t>(b.stage - 1), separation_offset_s);
       if (b.burnout_s() > end + kMergeS)
         throw InputError(file, "vehicle.boosters[" + std::to_string(g) + "].burn_time_s",
-                         "the group burns out at " + fmt(b.burnout_s()) + " s after stage " +
-                             std::to_string(b.stage) + " ignites, after that stage stops thrusting (" + fmt(end) +
+                         "the group burns out at " + number_text(b.burnout_s()) + " s after stage " +
+                             std::to_string(b.stage) + " ignites, after that stage stops thrusting (" + number_text(end) +
                              " s): boosters are dropped before or with their core stage");
     }
     for (std::size_t k = 0; k < stages.size(); ++k) {
@@ -283,17 +283,10 @@ struct Vehicle {
           const double d = std::fabs(ev[i].first - ev[j].first);
           if (d > kMergeS && d <= kMinGapS)
             throw InputError(file, "vehicle.boosters",
-                             ev[i].second + " and " + ev[j].second + " are " + fmt(d) +
+                             ev[i].second + " and " + ev[j].second + " are " + number_text(d) +
                                  " s apart: make them the same instant or more than 1 ms apart");
         }
     }
-  }
-
- private:
-  static std::string fmt(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
   }
 };
 
