@@ -1,12 +1,16 @@
-// `ascendo simulate` and `ascendo sweep`.
+// `ascendo simulate` and `ascendo sweep` (`ascendo calibrate` is in cmd_calibrate.cpp).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/numbers.hpp"
+#include "ascendo/io/simulation_json.hpp"
 #include "ascendo/io/trajectory_csv.hpp"
-#include "ascendo/sim/calibration.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
 #include "report.hpp"
@@ -49,15 +53,9 @@ CaseFile prepare(const SimArgs& a) {
 // The most azimuths one sweep flies, and their range (degrees from north).
 constexpr std::size_t kMaxAzimuths = 1000;
 
-std::string short_number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-
 void check_azimuth(double a, const char* option) {
   if (!(a > -360.0 && a <= 360.0)) {
-    throw InputError("command line", option, "an azimuth must lie in (-360, 360] deg, got " + short_number(a));
+    throw InputError("command line", option, "an azimuth must lie in (-360, 360] deg, got " + number_text(a));
   }
 }
 
@@ -77,7 +75,7 @@ std::vector<double> parse_range(const std::string& s) {
     // The count first, then a + k*st: the loop ends even where a + st == a.
     const double count = std::floor((b - a) / st + 1e-9) + 1.0;
     if (!(count <= static_cast<double>(kMaxAzimuths))) {
-      throw InputError("command line", "--azimuths", "gives " + short_number(count) + " azimuths, more than " +
+      throw InputError("command line", "--azimuths", "gives " + number_text(count) + " azimuths, more than " +
                                                          std::to_string(kMaxAzimuths));
     }
     for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) out.push_back(a + static_cast<double>(k) * st);
@@ -146,7 +144,7 @@ void add_sweep_command(CLI::App& app) {
         std::snprintf(p2, sizeof p2, "az%05.1f_", prev.azimuth_deg);
         if (std::string(p2) == prefix) {
           throw InputError("command line", "--azimuths",
-                           "azimuths " + std::to_string(prev.azimuth_deg) + " and " + std::to_string(a) +
+                           "azimuths " + number_text(prev.azimuth_deg) + " and " + number_text(a) +
                                " share the file prefix " + prefix + ": use azimuths at least 0.1 deg apart");
         }
       }
@@ -183,58 +181,6 @@ void add_sweep_command(CLI::App& app) {
                   j["orbit"]["inclination_deg"].get<double>(), get(0, "impact", "latitude_deg", 9, 3).c_str(),
                   get(0, "impact", "longitude_deg", 9, 3).c_str(), get(1, "impact", "longitude_deg", 9, 3).c_str());
     }
-  });
-}
-
-}  // namespace ascendo::cli
-
-namespace ascendo::cli {
-
-void add_calibrate_command(CLI::App& app) {
-  struct Args {
-    std::string case_path;
-    double radius_km = 6649.7;
-    bool json = false;
-  };
-  auto a = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand(
-      "calibrate", "Find the pitch-kick angle that puts the injection at a given radius");
-  cmd->add_option("case", a->case_path, "Case file (TOML); default: the embedded paper case");
-  cmd->add_option("--radius-km", a->radius_km, "Target injection radius, km (default: paper Table 3, 6649.7)")
-      ->check(decimal_number());
-  cmd->add_flag("--json", a->json, "Print one JSON document on stdout");
-  cmd->callback([a] {
-    const CaseFile c = load_case_or_default(a->case_path);
-    if (!(a->radius_km > c.mission.earth.radius_m / 1e3)) {
-      throw InputError("command line", "--radius-km", "must exceed the Earth radius");
-    }
-    if (!(a->radius_km <= 1e5)) {  // far beyond any injection a pitch kick can reach
-      throw InputError("command line", "--radius-km", "must not exceed 100000 km, got " + short_number(a->radius_km));
-    }
-    const KickCalibration cal = calibrate_kick_angle(c.mission, c.sim, a->radius_km * 1e3);
-    if (a->json) {
-      std::cout << json_text(nlohmann::json{{"kick_angle_deg", cal.kick_angle_deg},
-                                  {"radius_error_m", cal.radius_error_m},
-                                  {"simulations", cal.simulations},
-                                  {"converged", cal.converged},
-                                  {"failure", cal.failure},
-                                  {"injection", injection_json(cal.injection)}})
-                << "\n";
-    } else if (!cal.converged) {
-      std::printf("calibration FAILED: %s (last kick tried %.9f deg: injection r = %.4f km, V = %.3f m/s, "
-                  "altitude %.3f km; %d simulations)\n",
-                  cal.failure.c_str(), cal.kick_angle_deg, cal.injection.r_m / 1e3, cal.injection.speed_mps,
-                  cal.injection.altitude_m / 1e3, cal.simulations);
-    }
-    if (!cal.converged) throw SolveError("calibrate: no kick angle puts the flight in orbit at the radius: " + cal.failure);
-    if (a->json) return;
-    std::printf("kick angle %.9f deg (rise %.3f s, kick %.3f s): injection r = %.4f km (error %.3g m),"
-                " V = %.3f m/s, inertial V = %.3f m/s, flight angle %.4f deg, inertial %.4f deg;"
-                " %d simulations\n",
-                cal.kick_angle_deg, c.mission.pitch.rise_duration_s, c.mission.pitch.kick_duration_s,
-                cal.injection.r_m / 1e3, cal.radius_error_m, cal.injection.speed_mps,
-                cal.injection.inertial_speed_mps, cal.injection.flight_angle_deg,
-                cal.injection.inertial_flight_angle_deg, cal.simulations);
   });
 }
 

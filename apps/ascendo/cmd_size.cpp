@@ -1,7 +1,6 @@
 // `ascendo size`: optimal stage masses for an ideal Delta-V (the paper's Section 4),
 // then thrust, mass flow and burn time from T/W. Prints a table, JSON, or the
 // [vehicle] section of a case file.
-#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -10,13 +9,15 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "ascendo/core/constants.hpp"
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/numbers.hpp"
+#include "ascendo/io/sizing_json.hpp"
+#include "ascendo/io/vehicle_toml.hpp"
 #include "ascendo/vehicle/staging.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
+#include "report.hpp"
 
 namespace ascendo::cli {
 
@@ -38,26 +39,14 @@ struct SizeOptions {
   std::size_t stage_count = 0;                  // 0: from the lists
   // The lists as typed (comma-separated), read by number_list.
   std::string sigma_text = "0.1", ve_text = "2160.0", isp_text, tw_text = "1.3,0.9,1.1";
-  bool json = false;
-  bool toml = false;
+  bool json = false, toml = false;
   // Which options the user gave (CLI11 counts).
-  bool sigma_given = false, ve_given = false, isp_given = false, tw_given = false,
-       stages_given = false;
+  bool sigma_given = false, ve_given = false, isp_given = false, tw_given = false, stages_given = false;
 };
-
-// Shortest decimal that reads back to the same double, always with a '.' or an
-// exponent so that TOML reads it as a float.
-std::string float_text(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  std::string s(buf, r.ptr);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
 
 std::string list_text(const std::vector<double>& v) {
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + float_text(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + round_trip_text(v[i]);
   return s;
 }
 
@@ -66,35 +55,32 @@ std::size_t stage_count(const SizeOptions& o) {
   std::optional<std::size_t> n;
   const char* n_from = "";
   if (o.stages_given) {
-    if (o.stage_count == 0)
-      throw InputError(kWhere, "--stages", "must be at least 1, got 0");
+    if (o.stage_count == 0) throw InputError(kWhere, "--stages", "must be at least 1, got 0");
     n = o.stage_count;
     n_from = "--stages";
   }
   struct Entry { const char* name; const std::vector<double>* v; bool given; };
   const Entry lists[] = {{"--sigma", &o.sigma, o.sigma_given},
-                         {o.isp_given ? "--isp" : "--ve", o.isp_given ? &o.isp_s : &o.ve_mps,
-                          o.isp_given || o.ve_given},
+                         {o.isp_given ? "--isp" : "--ve", o.isp_given ? &o.isp_s : &o.ve_mps, o.isp_given || o.ve_given},
                          {"--tw", &o.thrust_to_weight, o.tw_given}};
   for (const Entry& e : lists) {
     if (!e.given || e.v->size() <= 1) continue;
     if (n && *n != e.v->size()) {
-      throw InputError(kWhere, e.name,
-                       "has " + std::to_string(e.v->size()) + " values but " + n_from +
-                           " implies " + std::to_string(*n) + " stages");
+      throw InputError(kWhere, e.name, "has " + std::to_string(e.v->size()) + " values but " + n_from + " implies " +
+                                           std::to_string(*n) + " stages");
     }
     n = e.v->size();
     n_from = e.name;
   }
   const std::size_t count = n.value_or(3);  // the paper's three stages
   if (count > static_cast<std::size_t>(kMaxStages))
-    throw InputError(kWhere, n_from, "gives " + std::to_string(count) + " stages, more than " + std::to_string(kMaxStages));
+    throw InputError(kWhere, n_from,
+                     "gives " + std::to_string(count) + " stages, more than " + std::to_string(kMaxStages));
   for (const Entry& e : lists) {
     if (e.given || e.v->size() <= 1 || e.v->size() == count) continue;
-    throw InputError(kWhere, e.name,
-                     "the default (" + list_text(*e.v) + ") is for " +
-                         std::to_string(e.v->size()) + " stages but the vehicle has " +
-                         std::to_string(count) + ": give " + e.name + " explicitly");
+    throw InputError(kWhere, e.name, "the default (" + list_text(*e.v) + ") is for " + std::to_string(e.v->size()) +
+                                         " stages but the vehicle has " + std::to_string(count) + ": give " + e.name +
+                                         " explicitly");
   }
   return count;
 }
@@ -120,79 +106,19 @@ void print_table(const StagingResult& r, const PropulsionSizing& p) {
   std::printf("Optimal staging (Lagrange multiplier), ideal Delta-V %.3f m/s, payload %.3f kg\n",
               r.requested_delta_v_mps, r.payload_kg);
   std::printf("T/W at ignition with g0 = %.5f m/s^2\n\n", p.g0_mps2);
-  std::printf("%-5s %8s %6s %14s %13s %14s %10s %5s %12s %10s %9s\n", "stage", "ve m/s",
-              "sigma", "propellant kg", "structure kg", "total kg", "dV m/s", "T/W",
-              "thrust N", "mdot kg/s", "burn s");
+  std::printf("%-5s %8s %6s %14s %13s %14s %10s %5s %12s %10s %9s\n", "stage", "ve m/s", "sigma", "propellant kg",
+              "structure kg", "total kg", "dV m/s", "T/W", "thrust N", "mdot kg/s", "burn s");
   for (std::size_t k = 0; k < r.stages.size(); ++k) {
     const auto& s = r.stages[k];
     const auto& q = p.stages[k];
-    std::printf("%-5zu %8.2f %6.4f %14.2f %13.2f %14.2f %10.2f %5.2f %12.1f %10.3f %9.2f\n",
-                k + 1, s.exhaust_velocity_mps, s.structural_ratio, s.propellant_kg,
-                s.structure_kg, s.total_kg, s.delta_v_mps, q.thrust_to_weight, q.thrust_n,
-                q.mdot_kgps, q.burn_time_s);
+    std::printf("%-5zu %8.2f %6.4f %14.2f %13.2f %14.2f %10.2f %5.2f %12.1f %10.3f %9.2f\n", k + 1,
+                s.exhaust_velocity_mps, s.structural_ratio, s.propellant_kg, s.structure_kg, s.total_kg, s.delta_v_mps,
+                q.thrust_to_weight, q.thrust_n, q.mdot_kgps, q.burn_time_s);
   }
-  std::printf("%-5s %8s %6s %14.2f %13.2f %14.2f\n", "pay", "", "", 0.0, r.payload_kg,
-              r.payload_kg);
+  std::printf("%-5s %8s %6s %14.2f %13.2f %14.2f\n", "pay", "", "", 0.0, r.payload_kg, r.payload_kg);
   std::printf("\nlift-off mass            %.3f kg\n", r.liftoff_mass_kg);
   std::printf("Delta-V of these masses  %.6f m/s\n", r.delta_v_mps);
-  std::printf("Lagrange multiplier mu   %.9e s/m (d ln m0 / d dV)\n",
-              r.lagrange_multiplier_spm);
-}
-
-void print_json(const SizeOptions& o, const StagingResult& r, const PropulsionSizing& p) {
-  nlohmann::json j;
-  j["requested_delta_v_mps"] = r.requested_delta_v_mps;
-  j["delta_v_mps"] = r.delta_v_mps;
-  j["payload_kg"] = r.payload_kg;
-  j["liftoff_mass_kg"] = r.liftoff_mass_kg;
-  j["lagrange_multiplier_spm"] = r.lagrange_multiplier_spm;
-  j["g0_mps2"] = p.g0_mps2;
-  j["diameter_m"] = o.diameter_m;
-  nlohmann::json stages = nlohmann::json::array();
-  for (std::size_t k = 0; k < r.stages.size(); ++k) {
-    const auto& s = r.stages[k];
-    const auto& q = p.stages[k];
-    stages.push_back({{"name", std::to_string(k + 1)},
-                      {"exhaust_velocity_mps", s.exhaust_velocity_mps},
-                      {"structural_ratio", s.structural_ratio},
-                      {"propellant_kg", s.propellant_kg},
-                      {"structure_kg", s.structure_kg},
-                      {"total_kg", s.total_kg},
-                      {"payload_ratio", s.payload_ratio},
-                      {"delta_v_mps", s.delta_v_mps},
-                      {"thrust_to_weight", q.thrust_to_weight},
-                      {"thrust_n", q.thrust_n},
-                      {"mdot_kgps", q.mdot_kgps},
-                      {"burn_time_s", q.burn_time_s}});
-  }
-  j["stages"] = std::move(stages);
-  std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
-}
-
-void print_toml(const SizeOptions& o, const StagingResult& r, const PropulsionSizing& p) {
-  std::printf("# Sized by `ascendo size`: ideal Delta-V %s m/s, lift-off mass %.3f kg,\n",
-              float_text(r.requested_delta_v_mps).c_str(), r.liftoff_mass_kg);
-  std::printf("# thrust from T/W at ignition with g0 = %s m/s^2.\n",
-              float_text(p.g0_mps2).c_str());
-  std::printf("[vehicle]\n");
-  std::printf("payload_kg = %s\n", float_text(r.payload_kg).c_str());
-  std::printf("diameter_m = %s\n", float_text(o.diameter_m).c_str());
-  std::printf("# aerodynamics are not sized here: add cd_table (or cd_constant) and cl\n");
-  for (std::size_t k = 0; k < r.stages.size(); ++k) {
-    const auto& s = r.stages[k];
-    const auto& q = p.stages[k];
-    std::printf("\n[[vehicle.stages]]\n");
-    std::printf("name = \"%zu\"\n", k + 1);
-    std::printf("propellant_kg = %s\n", float_text(s.propellant_kg).c_str());
-    std::printf("structure_kg = %s\n", float_text(s.structure_kg).c_str());
-    std::printf("exhaust_velocity_mps = %s\n", float_text(s.exhaust_velocity_mps).c_str());
-    std::printf("burn_time_s = %s  # thrust = ve * propellant / burn_time\n",
-                float_text(q.burn_time_s).c_str());
-    std::printf("# thrust_n = %.1f, mdot_kgps = %.3f (T/W %s at ignition mass %.2f kg), "
-                "ideal dV %.1f m/s\n",
-                q.thrust_n, q.mdot_kgps, float_text(q.thrust_to_weight).c_str(),
-                q.ignition_mass_kg, s.delta_v_mps);
-  }
+  std::printf("Lagrange multiplier mu   %.9e s/m (d ln m0 / d dV)\n", r.lagrange_multiplier_spm);
 }
 
 void run_size(const SizeOptions& o) {
@@ -201,15 +127,13 @@ void run_size(const SizeOptions& o) {
   req.delta_v_mps = o.delta_v_mps;
   req.payload_kg = o.payload_kg;
   if (!(o.g0_mps2 > 0.0) || !std::isfinite(o.g0_mps2))
-    throw InputError(kWhere, "--g0", "must be a positive finite number (m/s^2), got " +
-                                         float_text(o.g0_mps2));
+    throw InputError(kWhere, "--g0", "must be a positive finite number (m/s^2), got " + round_trip_text(o.g0_mps2));
   if (!(o.diameter_m > 0.0) || !std::isfinite(o.diameter_m))
-    throw InputError(kWhere, "--diameter", "must be a positive finite number (m), got " +
-                                               float_text(o.diameter_m));
+    throw InputError(kWhere, "--diameter",
+                     "must be a positive finite number (m), got " + round_trip_text(o.diameter_m));
   std::vector<double> tw;
   for (std::size_t k = 0; k < n; ++k) {
-    const double ve = o.isp_given ? pick(o.isp_s, k, "--isp") * o.g0_mps2
-                                  : pick(o.ve_mps, k, "--ve");
+    const double ve = o.isp_given ? pick(o.isp_s, k, "--isp") * o.g0_mps2 : pick(o.ve_mps, k, "--ve");
     req.stages.push_back({ve, pick(o.sigma, k, "--sigma")});
     tw.push_back(pick(o.thrust_to_weight, k, "--tw"));
   }
@@ -221,8 +145,8 @@ void run_size(const SizeOptions& o) {
   } catch (const InputError& e) {
     throw InputError(kWhere, option_for(e.key(), o), e.key() + ": " + e.problem());
   }
-  if (o.json) print_json(o, r, p);
-  else if (o.toml) print_toml(o, r, p);
+  if (o.json) std::printf("%s\n", json_text(sizing_json(r, p, o.diameter_m)).c_str());
+  else if (o.toml) std::fputs(vehicle_toml(r, p, o.diameter_m).c_str(), stdout);
   else print_table(r, p);
 }
 
@@ -230,44 +154,31 @@ void run_size(const SizeOptions& o) {
 
 void add_size_command(CLI::App& app) {
   auto opts = std::make_shared<SizeOptions>();
-  auto* cmd = app.add_subcommand(
-      "size", "Optimal stage masses for an ideal Delta-V, then thrust, mdot and burn time "
-              "from T/W (defaults: the paper's Section 4)");
+  auto* cmd = app.add_subcommand("size", "Optimal stage masses for an ideal Delta-V, then thrust, mdot and burn time "
+                                         "from T/W (defaults: the paper's Section 4)");
   cmd->add_option("--dv", opts->delta_v_mps, "Ideal Delta-V of the stack, m/s")
-      ->capture_default_str()
-      ->check(decimal_number());
+      ->capture_default_str()->check(decimal_number());
   cmd->add_option("--payload", opts->payload_kg, "Payload mass, kg")->capture_default_str()->check(decimal_number());
   // Lists are taken as text and split by number_list, which refuses an empty
   // item (CLI11's own delimiter drops it silently).
-  auto* sigma = cmd->add_option("--sigma", opts->sigma_text,
-                                "Structural ratio(s) m_s/(m_s+m_p), comma-separated; "
-                                "one value applies to every stage")
-                    ->type_name("LIST")
-                    ->capture_default_str();
-  auto* ve = cmd->add_option("--ve", opts->ve_text,
-                             "Exhaust velocity(ies), m/s, comma-separated; one value "
-                             "applies to every stage")
-                 ->type_name("LIST")
-                 ->capture_default_str();
-  auto* isp = cmd->add_option("--isp", opts->isp_text,
-                              "Specific impulse(s), s (ve = Isp g0), instead of --ve")
+  auto* sigma = cmd->add_option("--sigma", opts->sigma_text, "Structural ratio(s) m_s/(m_s+m_p), comma-separated; "
+                                                             "one value applies to every stage")
+                    ->type_name("LIST")->capture_default_str();
+  auto* ve = cmd->add_option("--ve", opts->ve_text, "Exhaust velocity(ies), m/s, comma-separated; one value "
+                                                    "applies to every stage")
+                 ->type_name("LIST")->capture_default_str();
+  auto* isp = cmd->add_option("--isp", opts->isp_text, "Specific impulse(s), s (ve = Isp g0), instead of --ve")
                   ->type_name("LIST");
   isp->excludes(ve);
-  auto* tw = cmd->add_option("--tw", opts->tw_text,
-                             "Thrust-to-weight ratio(s) at ignition, comma-separated")
-                 ->type_name("LIST")
-                 ->capture_default_str();
-  cmd->add_option("--g0", opts->g0_mps2,
-                  "Gravity for weights (T/W) and for Isp -> ve, m/s^2")
-      ->capture_default_str()
-      ->check(decimal_number());
-  auto* stages = cmd->add_option("--stages", opts->stage_count,
-                                 "Number of stages, 1 to " + std::to_string(kMaxStages) +
-                                     " (default: from the lists, else 3)")
+  auto* tw = cmd->add_option("--tw", opts->tw_text, "Thrust-to-weight ratio(s) at ignition, comma-separated")
+                 ->type_name("LIST")->capture_default_str();
+  cmd->add_option("--g0", opts->g0_mps2, "Gravity for weights (T/W) and for Isp -> ve, m/s^2")
+      ->capture_default_str()->check(decimal_number());
+  auto* stages = cmd->add_option("--stages", opts->stage_count, "Number of stages, 1 to " + std::to_string(kMaxStages) +
+                                                                    " (default: from the lists, else 3)")
                      ->check(integer_in(0, kMaxStages));
   cmd->add_option("--diameter", opts->diameter_m, "Vehicle diameter for --toml, m")
-      ->capture_default_str()
-      ->check(decimal_number());
+      ->capture_default_str()->check(decimal_number());
   auto* json = cmd->add_flag("--json", opts->json, "Print one JSON document");
   auto* toml = cmd->add_flag("--toml", opts->toml, "Print the [vehicle] section of a case file");
   json->excludes(toml);

@@ -1,19 +1,20 @@
 #pragma once
-// JSON documents and text summaries of simulation results, shared by subcommands.
+// Text summaries of simulation results and JSON helpers shared by subcommands; the
+// JSON documents themselves come from ascendo/io/simulation_json.hpp.
 #include <cstdio>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "ascendo/io/case_file.hpp"
+#include "ascendo/io/simulation_json.hpp"
 #include "ascendo/sim/simulator.hpp"
 
 namespace ascendo::cli {
 
+/// flight_point_json and orbital_elements_json of ascendo/io/simulation_json.hpp.
 nlohmann::json injection_json(const FlightPoint& p);
 nlohmann::json orbit_json(const EarthModel& earth, const OrbitalElements& el);
-/// The `ascendo simulate --json` document.
-nlohmann::json simulation_json(const Mission& m, const SimulationResult& r);
 /// A readable summary of one simulation.
 void print_summary(std::FILE* out, const Mission& m, const SimulationResult& r);
 

@@ -1,4 +1,6 @@
-# ascendo::io: case files (toml++) and the data embedded in the library.
+# ascendo::io: case files (toml++), the data embedded in the library, and the CSV,
+# JSON and TOML documents of results (nlohmann_json, public: its json type is in
+# the headers).
 set(ASCENDO_EMBEDDED_FILES data/cases/paper_guajira.toml data/aero/cd_paper.csv)
 set(ASCENDO_EMBEDDED_DEPENDS "")
 foreach(f IN LISTS ASCENDO_EMBEDDED_FILES)
@@ -17,7 +19,10 @@ ascendo_library(ascendo_io io
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
     ${PROJECT_SOURCE_DIR}/src/io/trajectory_csv.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/simulation_json.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/sizing_json.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/vehicle_toml.cpp
     ${PROJECT_BINARY_DIR}/generated/embedded_data.cpp
-  PUBLIC ascendo::sim ascendo::fit_models
+  PUBLIC ascendo::sim ascendo::fit_models nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 target_link_libraries(ascendo_all INTERFACE ascendo::io)

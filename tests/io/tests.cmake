@@ -1,3 +1,8 @@
 # Case files under hostile input (include/ascendo/io/case_file.hpp): nesting and
 # length limits before the TOML parser, file types, contents never quoted, ranges.
 ascendo_test(test_io_case_file_limits SOURCES io/test_case_file_limits.cpp LIBS ascendo::io)
+# JSON and TOML documents of results (include/ascendo/io/simulation_json.hpp,
+# sizing_json.hpp, vehicle_toml.hpp): units, independent recomputation, round trip.
+ascendo_test(test_io_simulation_json SOURCES io/test_simulation_json.cpp LIBS ascendo::io)
+ascendo_test(test_io_sizing_json SOURCES io/test_sizing_json.cpp LIBS ascendo::io)
+ascendo_test(test_io_vehicle_toml SOURCES io/test_vehicle_toml.cpp LIBS ascendo::io)

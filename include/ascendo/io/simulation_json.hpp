@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// JSON documents of simulated flights: the `ascendo simulate --json` document and
+/// its parts, and the result of a pitch-kick calibration. Every key carries its unit
+/// as a suffix: lengths in km (`_km`, converted from the library's metres), speeds in
+/// m/s, angles in degrees (`_deg`, converted from the orbital elements' radians),
+/// masses in kg, times in s, dynamic pressure in Pa, the period in minutes. An entry
+/// the flight does not have (no injection, a stage that never lands) is null.
+
+#include <nlohmann/json.hpp>
+
+#include "ascendo/sim/calibration.hpp"
+#include "ascendo/sim/simulator.hpp"
+
+namespace ascendo {
+
+/// One point of a flight: t_s, r_km, altitude_km, speed_mps, inertial_speed_mps,
+/// flight_angle_deg, inertial_flight_angle_deg, latitude_deg, longitude_deg,
+/// mass_kg. A time that is not finite is written as 0.
+nlohmann::json flight_point_json(const FlightPoint& p);
+
+/// Osculating elements seen from `earth`: a_km, e, perigee_alt_km and apogee_alt_km
+/// (above the Earth's radius), period_min (0 for an unbound orbit, a <= 0),
+/// inclination_deg, raan_deg, arg_perigee_deg, true_anomaly_deg.
+nlohmann::json orbital_elements_json(const EarthModel& earth, const OrbitalElements& el);
+
+/// The whole flight: case, azimuth_deg, reached_orbit, termination, max_q,
+/// injection, orbit (with paper_inclination_deg, the paper's formula from the
+/// azimuth and the site latitude), one entry per core stage (burnout, apogee and
+/// impact of its spent body), one per booster group (ignition_t_s, burnout,
+/// apogee, impact) and the integrator's counters.
+nlohmann::json simulation_json(const Mission& m, const SimulationResult& r);
+
+/// A kick-angle calibration: kick_angle_deg, radius_error_m, simulations,
+/// converged, failure and the injection point of the calibrated flight.
+nlohmann::json calibration_json(const KickCalibration& cal);
+
+}  // namespace ascendo

@@ -1,0 +1,126 @@
+#include "ascendo/io/simulation_json.hpp"
+
+#include <cmath>
+
+#include "ascendo/core/angles.hpp"
+
+namespace ascendo {
+
+using nlohmann::json;
+
+namespace {
+
+double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
+
+json burnout_json(const FlightEvent* e) {
+  return e ? json{{"t_s", e->at.t_s}, {"altitude_km", e->at.altitude_m / 1e3}, {"speed_mps", e->at.speed_mps},
+                  {"inertial_speed_mps", e->at.inertial_speed_mps}}
+           : json(nullptr);
+}
+
+json apogee_json(const FlightEvent* e) {
+  return e ? json{{"t_s", e->at.t_s}, {"altitude_km", e->at.altitude_m / 1e3}} : json(nullptr);
+}
+
+json impact_json(const FlightEvent* e) {
+  return e ? json{{"t_s", e->at.t_s}, {"latitude_deg", e->at.latitude_deg},
+                  {"longitude_deg", e->at.longitude_deg}, {"downrange_km", e->at.downrange_km}}
+           : json(nullptr);
+}
+
+}  // namespace
+
+json flight_point_json(const FlightPoint& p) {
+  return {{"t_s", finite_or_zero(p.t_s)},
+          {"r_km", p.r_m / 1e3},
+          {"altitude_km", p.altitude_m / 1e3},
+          {"speed_mps", p.speed_mps},
+          {"inertial_speed_mps", p.inertial_speed_mps},
+          {"flight_angle_deg", p.flight_angle_deg},
+          {"inertial_flight_angle_deg", p.inertial_flight_angle_deg},
+          {"latitude_deg", p.latitude_deg},
+          {"longitude_deg", p.longitude_deg},
+          {"mass_kg", p.mass_kg}};
+}
+
+json orbital_elements_json(const EarthModel& earth, const OrbitalElements& el) {
+  return {{"a_km", el.a_m / 1e3},
+          {"e", el.e},
+          {"perigee_alt_km", (el.perigee_radius_m() - earth.radius_m) / 1e3},
+          {"apogee_alt_km", (el.apogee_radius_m() - earth.radius_m) / 1e3},
+          {"period_min", el.a_m > 0 ? el.period_s(earth.mu_m3ps2) / 60.0 : 0.0},
+          {"inclination_deg", rad_to_deg(el.i_rad)},
+          {"raan_deg", rad_to_deg(el.raan_rad)},
+          {"arg_perigee_deg", rad_to_deg(el.arg_perigee_rad)},
+          {"true_anomaly_deg", rad_to_deg(el.true_anomaly_rad)}};
+}
+
+json simulation_json(const Mission& m, const SimulationResult& r) {
+  json j;
+  j["case"] = m.name;
+  j["azimuth_deg"] = m.azimuth_deg;
+  j["reached_orbit"] = r.reached_orbit;
+  j["termination"] = r.termination;
+  if (const FlightEvent* q = r.max_q()) {
+    j["max_q"] = {{"t_s", q->at.t_s}, {"q_pa", q->at.dynamic_pressure_pa},
+                  {"altitude_km", q->at.altitude_m / 1e3}, {"speed_mps", q->at.speed_mps},
+                  {"mach", q->at.mach}};
+  } else {
+    j["max_q"] = nullptr;
+  }
+  j["injection"] = r.injection ? flight_point_json(*r.injection) : json(nullptr);
+  if (r.orbit) {
+    j["orbit"] = orbital_elements_json(m.earth, *r.orbit);
+    j["orbit"]["paper_inclination_deg"] = rad_to_deg(inclination_from_azimuth_rad(
+        deg_to_rad(m.azimuth_deg), deg_to_rad(m.site.latitude_deg)));
+  } else {
+    j["orbit"] = nullptr;
+  }
+  json stages = json::array();
+  const int n = static_cast<int>(m.vehicle.stages.size());
+  for (int k = 1; k <= n; ++k) {
+    json s;
+    s["stage"] = k;
+    const FlightEvent* bo = r.find(EventKind::kBurnout, 0, k);
+    if (!bo) bo = r.find(EventKind::kSeparation, 0, k);
+    s["burnout"] = burnout_json(bo);
+    const int body = r.stage_body(k);
+    const FlightEvent* ap = body >= 0 ? r.find(EventKind::kApogee, body) : r.find(EventKind::kApogee, 0, k);
+    s["apogee"] = apogee_json(ap);
+    s["impact"] = impact_json(body >= 0 ? r.find(EventKind::kImpact, body) : nullptr);
+    stages.push_back(s);
+  }
+  j["stages"] = stages;
+  // Strap-on booster groups: when they burn, and where the dropped motors fall.
+  json boosters = json::array();
+  for (std::size_t g = 0; g < m.vehicle.boosters.size(); ++g) {
+    const BoosterGroup& bg = m.vehicle.boosters[g];
+    const int id = static_cast<int>(g) + 1;
+    json s{{"booster", id}, {"name", bg.name}, {"count", bg.count}, {"stage", bg.stage}};
+    // Air-lit groups have their own ignition event; the others light with their stage.
+    const FlightEvent* ig = r.find(EventKind::kIgnition, 0, 0, id);
+    if (!ig && bg.ignition_delay_s <= Vehicle::kMergeS)
+      ig = r.find(bg.stage == 1 ? EventKind::kLiftoff : EventKind::kIgnition, 0, bg.stage);
+    s["ignition_t_s"] = ig ? json(ig->at.t_s) : json(nullptr);
+    s["burnout"] = burnout_json(r.find(EventKind::kBurnout, 0, 0, id));
+    const int body = r.booster_body(id);
+    s["apogee"] = apogee_json(body >= 0 ? r.find(EventKind::kApogee, body) : nullptr);
+    s["impact"] = impact_json(body >= 0 ? r.find(EventKind::kImpact, body) : nullptr);
+    boosters.push_back(s);
+  }
+  j["boosters"] = boosters;
+  j["integrator"] = {{"steps", r.stats.steps}, {"rhs_evaluations", r.stats.rhs_evaluations},
+                     {"segments", r.stats.segments}};
+  return j;
+}
+
+json calibration_json(const KickCalibration& cal) {
+  return {{"kick_angle_deg", cal.kick_angle_deg},
+          {"radius_error_m", cal.radius_error_m},
+          {"simulations", cal.simulations},
+          {"converged", cal.converged},
+          {"failure", cal.failure},
+          {"injection", flight_point_json(cal.injection)}};
+}
+
+}  // namespace ascendo
