@@ -100,4 +100,19 @@ void refuse_empty_values(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) refuse_empty_values(*sub);
 }
 
+std::vector<std::pair<std::string, double>> key_values(const std::vector<std::string>& items,
+                                                       const std::string& option) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw InputError("command line", option, "expected KEY=VALUE, got '" + item + "'");
+    const std::string key = item.substr(0, eq), named = option + " " + key;
+    const double value = number_value(item.substr(eq + 1), named);
+    for (const auto& kv : out)
+      if (kv.first == key) throw InputError("command line", named, "given twice");
+    out.emplace_back(key, value);
+  }
+  return out;
+}
+
 }  // namespace ascendo::cli

@@ -4,6 +4,7 @@
 // string or trailing text), lists without empty items, KEY=VALUE values with the
 // same rules, and no empty string for any option or positional argument.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -19,6 +20,12 @@ CLI::Validator integer_in(long long lo, long long hi);
 double number_value(const std::string& text, const std::string& option);
 /// A comma-separated list of decimal numbers; an empty item is refused.
 std::vector<double> number_list(const std::string& text, const std::string& option);
+
+/// The KEY=VALUE items of a repeatable option (`option`, e.g. "--target"), in order:
+/// each split at its first '=', no key given twice, each value a strict decimal
+/// number (InputError naming "OPTION KEY").
+std::vector<std::pair<std::string, double>> key_values(const std::vector<std::string>& items,
+                                                       const std::string& option);
 
 /// True when `s` is well-formed UTF-8 (no overlong forms, surrogates or code
 /// points above U+10FFFF).

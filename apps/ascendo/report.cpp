@@ -10,10 +10,6 @@ namespace ascendo::cli {
 using nlohmann::json;
 
 // The documents themselves are built by the library (ascendo/io/simulation_json.hpp).
-json injection_json(const FlightPoint& p) { return flight_point_json(p); }
-
-json orbit_json(const EarthModel& earth, const OrbitalElements& el) { return orbital_elements_json(earth, el); }
-
 void print_summary(std::FILE* out, const Mission& m, const SimulationResult& r) {
   std::fprintf(out, "ascendo simulate: %s  (source %s)\n", m.name.c_str(), m.source.c_str());
   std::fprintf(out, "  site %.5f N %.5f E, azimuth %.2f deg, lift-off mass %.2f kg, payload %.1f kg\n",

@@ -12,9 +12,6 @@
 
 namespace ascendo::cli {
 
-/// flight_point_json and orbital_elements_json of ascendo/io/simulation_json.hpp.
-nlohmann::json injection_json(const FlightPoint& p);
-nlohmann::json orbit_json(const EarthModel& earth, const OrbitalElements& el);
 /// A readable summary of one simulation.
 void print_summary(std::FILE* out, const Mission& m, const SimulationResult& r);
 

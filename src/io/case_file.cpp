@@ -231,7 +231,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
                bool embedded) {
   const Table root(doc, "", source);
   root.allow({"case", "earth", "site", "flight", "pitch_program", "staging", "models", "vehicle",
-              "simulation", "tolerances", "output"});
+              "simulation", "tolerances", "output", "target"});
   CaseFile c;
   Mission& m = c.mission;
   m.source = source;
@@ -445,6 +445,19 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     const Table t = root.table("output");
     t.allow({"step_s"});
     c.sim.output_step_s = t.number_or("step_s", c.sim.output_step_s);
+  }
+  if (root.has("target")) {
+    // The injection state `ascendo optimize` aims at when no --target is given.
+    const Table t = root.table("target");
+    t.allow({"radius_km", "inertial_speed_mps", "inertial_flight_angle_deg"});
+    InjectionConditions tg;
+    tg.radius_m = t.number("radius_km") * 1e3;
+    tg.inertial_speed_mps = t.number("inertial_speed_mps");
+    tg.inertial_flight_angle_deg = t.number("inertial_flight_angle_deg");
+    need_range(t, "radius_km", tg.radius_m / 1e3, m.earth.radius_m / 1e3 + 80.0, 1e6, "km");
+    need_range(t, "inertial_speed_mps", tg.inertial_speed_mps, 1.0, 1e5, "m/s");
+    need_range(t, "inertial_flight_angle_deg", tg.inertial_flight_angle_deg, 1e-6, 180.0 - 1e-6, "deg");
+    c.target = tg;
   }
   // Whole-mission checks (T/W at lift-off, pitch program against the burn, ...).
   c.sim.validate(source);

@@ -17,12 +17,13 @@ add_custom_command(
 ascendo_library(ascendo_io io
   SOURCES
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/optimize_report.cpp
     ${PROJECT_SOURCE_DIR}/src/io/trajectory_csv.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
     ${PROJECT_SOURCE_DIR}/src/io/simulation_json.cpp
     ${PROJECT_SOURCE_DIR}/src/io/sizing_json.cpp
     ${PROJECT_SOURCE_DIR}/src/io/vehicle_toml.cpp
     ${PROJECT_BINARY_DIR}/generated/embedded_data.cpp
-  PUBLIC ascendo::sim ascendo::fit_models nlohmann_json::nlohmann_json
+  PUBLIC ascendo::sim ascendo::fit_models ascendo::opt nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 target_link_libraries(ascendo_all INTERFACE ascendo::io)

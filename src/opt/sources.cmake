@@ -6,7 +6,10 @@ ascendo_library(ascendo_opt opt
     ${PROJECT_SOURCE_DIR}/src/opt/nlp.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/trajectory.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/ipopt_solver.cpp
+    ${PROJECT_SOURCE_DIR}/src/opt/ascent_program.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/from_simulation.cpp
+    ${PROJECT_SOURCE_DIR}/src/opt/optimiser_models.cpp
+    ${PROJECT_SOURCE_DIR}/src/opt/optimize.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/orbit_target.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/verify.cpp
   PUBLIC ascendo::sim ascendo::fit_models

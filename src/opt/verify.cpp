@@ -82,7 +82,7 @@ const char* verified_status(const SolveResult& result, const ReflightCheck& chec
   return to_string(result.status);
 }
 
-ReflightCheck verify_reflight(const AscentTarget& target, const FlightPoint& reflown,
+ReflightCheck verify_reflight(const InjectionTarget& target, const FlightPoint& reflown,
                               const ReflightTolerances& tol) {
   tol.validate();
   ReflightCheck out;
@@ -139,14 +139,6 @@ ReflightCheck verify_reflight(const OrbitTarget& target, const EarthModel& earth
     c.push_back(item("arg_perigee_deg", *target.arg_perigee_deg, rad_to_deg(el.arg_perigee_rad),
                      tol.arg_perigee_deg, true));
   return out;
-}
-
-ReflightCheck verify_reflight(const OrbitGoal& goal, const OrbitAscentRun& run, const ReflightTolerances& tol) {
-  if (!run.resimulated)
-    throw InputError("orbit ascent run", "resimulated", "the run was not re-flown (it was not solved)");
-  const Resimulation& re = *run.resimulated;
-  if (goal.target.empty()) return verify_reflight(run.setup.spec.target, re.injection, tol);
-  return verify_reflight(goal.target, run.mission.earth, re.orbit, tol);
 }
 
 }  // namespace ascendo::opt

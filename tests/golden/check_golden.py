@@ -4,8 +4,11 @@
     check_golden.py ASCENDO [--record]
 
 Each run of manifest.json is executed with the given executable; its JSON output is
-compared number by number with the golden file: |a - b| <= rel * max(|a|, |b|) + 1e-300,
-integers and strings exactly. A number that appears or disappears in a compared part is a
+compared number by number with the golden file: |a - b| <= rel * max(|a|, |b|) + abs,
+integers and strings exactly. `rel` is the run's, abs 1e-300, unless a `tolerances`
+entry whose `prefix` starts the number's path gives its own `rel` and `abs`; paths
+under an `exclude` prefix are not compared (ill-defined values, said why in the
+manifest). A number that appears or disappears in a compared part is a
 difference too. --record rewrites the golden files from the current executable: use it
 only for a change of answers that its commit explains.
 """
@@ -66,9 +69,23 @@ def compared(doc, spec):
     return out
 
 
-def differences(got, want, rel):
+def tolerance(spec, path):
+    for t in spec.get("tolerances", []):
+        if path == t["prefix"] or path.startswith(t["prefix"] + ".") or path.startswith(t["prefix"] + "["):
+            return t["rel"], t.get("abs", 1e-300)
+    return spec["rel"], 1e-300
+
+
+def excluded(spec, path):
+    return any(path == e or path.startswith(e + ".") for e in spec.get("exclude", []))
+
+
+def differences(got, want, spec):
     bad = []
     for p in sorted(set(got) | set(want)):
+        if excluded(spec, p):
+            continue
+        rel, floor = tolerance(spec, p)
         if p not in got or p not in want:
             bad.append(f"{p}: {'missing now' if p not in got else 'new'}")
             continue
@@ -80,7 +97,7 @@ def differences(got, want, rel):
         elif isinstance(a, int) and isinstance(b, int):
             if a != b:
                 bad.append(f"{p}: {a} (golden {b})")
-        elif not (math.isfinite(a) and math.isfinite(b)) or abs(a - b) > rel * max(abs(a), abs(b)) + 1e-300:
+        elif not (math.isfinite(a) and math.isfinite(b)) or abs(a - b) > rel * max(abs(a), abs(b)) + floor:
             r = abs(a - b) / max(abs(a), abs(b), 1e-300)
             bad.append(f"{p}: {a!r} (golden {b!r}, relative difference {r:.2e} > {rel:g})")
     return bad
@@ -96,11 +113,12 @@ def main():
         doc = run(exe, spec["args"])
         path = HERE / spec["file"]
         if record:
-            path.write_text(json.dumps(compared(doc, spec), indent=1, sort_keys=True) + "\n")
+            kept = {p: v for p, v in compared(doc, spec).items() if not excluded(spec, p)}
+            path.write_text(json.dumps(kept, indent=1, sort_keys=True) + "\n")
             print(f"recorded {spec['name']}")
             continue
         want = json.loads(path.read_text())
-        bad = differences(compared(doc, spec), want, spec["rel"])
+        bad = differences(compared(doc, spec), want, spec)
         print(f"{spec['name']}: {len(want)} values, {'OK' if not bad else f'{len(bad)} differ'}")
         for line in bad[:40]:
             print("  " + line)

@@ -14,6 +14,7 @@
 /// it is parsed. A message about a file in the wrong format (a Cd table, a fit)
 /// names the file, the line and what was expected, never the file's content.
 
+#include <optional>
 #include <string>
 
 #include "ascendo/sim/mission.hpp"
@@ -21,9 +22,19 @@
 
 namespace ascendo {
 
+/// Injection conditions a case may state in its [target] table: the state at the end
+/// of the last burn that `ascendo optimize` aims at when no --target is given
+/// (radius_km, inertial_speed_mps, inertial_flight_angle_deg from the local vertical).
+struct InjectionConditions {
+  double radius_m = 0.0;
+  double inertial_speed_mps = 0.0;
+  double inertial_flight_angle_deg = 0.0;
+};
+
 struct CaseFile {
   Mission mission;
   SimOptions sim;
+  std::optional<InjectionConditions> target;  ///< [target], if the case has one
 };
 
 /// Reads and validates a case file from disk. Relative paths inside it (the Cd

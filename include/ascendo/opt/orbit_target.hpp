@@ -23,7 +23,7 @@
 /// A circular orbit has no perigee: its eccentricity constraint |e_vec|² = 0 and a
 /// perigee equal to the apogee both have a vanishing gradient at the solution, so
 /// those are rejected and the circular form (three regular conditions) is required.
-/// Without yaw steering (AscentSpec::allow_yaw false) the orbit plane follows from
+/// Without yaw steering (ProgramOptions::allow_yaw false) the orbit plane follows from
 /// the launch azimuth; an inclination or node target then needs `allow_yaw`.
 
 #include <algorithm>
@@ -40,8 +40,7 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/core/orbit.hpp"
 #include "ascendo/core/types.hpp"
-#include "ascendo/opt/ascent.hpp"
-#include "ascendo/opt/from_simulation.hpp"
+#include "ascendo/opt/problem.hpp"
 #include "ascendo/opt/solver.hpp"
 
 namespace ascendo::opt {
@@ -178,6 +177,37 @@ struct OrbitTarget {
   }
 };
 
+/// The elements by the keys `ascendo optimize --target` takes (altitudes in km,
+/// angles in degrees), with the field names validate() reports.
+struct OrbitTargetKey {
+  const char* key;    ///< "circular_km", ...
+  const char* field;  ///< "circular_altitude", ... (the keys of validate's errors)
+  std::optional<double> OrbitTarget::*member;
+  double si_per_unit;
+};
+inline const OrbitTargetKey kOrbitTargetKeys[] = {
+    {"circular_km", "circular_altitude", &OrbitTarget::circular_altitude_m, 1e3},
+    {"a_km", "semi_major_axis", &OrbitTarget::semi_major_axis_m, 1e3},
+    {"e", "eccentricity", &OrbitTarget::eccentricity, 1.0},
+    {"perigee_km", "perigee_altitude", &OrbitTarget::perigee_altitude_m, 1e3},
+    {"apogee_km", "apogee_altitude", &OrbitTarget::apogee_altitude_m, 1e3},
+    {"inclination_deg", "inclination", &OrbitTarget::inclination_deg, 1.0},
+    {"raan_deg", "raan", &OrbitTarget::raan_deg, 1.0},
+    {"arg_perigee_deg", "arg_perigee", &OrbitTarget::arg_perigee_deg, 1.0}};
+
+/// Sets the element named by `key` (kOrbitTargetKeys) to `value` in that key's unit.
+/// Throws InputError (file "orbit target", key `key`) for an unknown key.
+inline void set_orbit_element(OrbitTarget& target, const std::string& key, double value) {
+  for (const OrbitTargetKey& k : kOrbitTargetKeys)
+    if (key == k.key) {
+      target.*(k.member) = value * k.si_per_unit;
+      return;
+    }
+  std::string known;
+  for (const OrbitTargetKey& k : kOrbitTargetKeys) known += std::string(known.empty() ? "" : ", ") + k.key;
+  throw InputError("orbit target", key, "unknown element '" + key + "' (" + known + ")");
+}
+
 /// What the optimiser maximises or minimises.
 enum class AscentObjective {
   kMinimumSteering,   ///< ∫ ε² dt (the paper's program), payload fixed
@@ -217,58 +247,6 @@ struct AscentPathLimits {
   }
 };
 
-/// Dynamic pressure ½ ρ |v_rel|² at an ECI state with the atmosphere `atm`.
-template <class T, class Atmosphere>
-T dynamic_pressure(const EarthModel& earth, const Atmosphere& atm, const T* x) {
-  using std::sqrt;
-  const Vec3<T> r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
-  const Vec3<T> v_rel = relative_velocity(earth, r, v);
-  return 0.5 * atm.at(sqrt(r.squaredNorm()) - earth.radius_m).density_kgpm3 * v_rel.squaredNorm();
-}
-
-/// Adds the limits to every burn of a built problem (see AscentPathLimits).
-template <class Atmosphere>
-void add_path_limits(AscentProblem& ap, const Atmosphere& atm, const AscentPathLimits& lim) {
-  lim.validate();
-  const EarthModel earth = ap.spec.earth;
-  for (std::size_t k = 0; k < ap.burns.size(); ++k) {
-    const auto h = ap.burns[k];
-    const std::string n = " (burn " + std::to_string(k + 1) + ")";
-    if (lim.max_dynamic_pressure_pa > 0.0)
-      ap.problem.add_path_constraint<7, 3, 0, 1>(
-          h, "dynamic pressure limit" + n,
-          [earth, atm](const auto&, const auto* x, const auto*, const auto*, auto* g) {
-            g[0] = dynamic_pressure(earth, atm, x);
-          },
-          {0.0}, {lim.max_dynamic_pressure_pa}, {lim.max_dynamic_pressure_pa});
-    if (lim.max_q_alpha_pa_rad > 0.0) {
-      const double L = lim.max_q_alpha_pa_rad;
-      ap.problem.add_path_constraint<7, 3, 0, 1>(
-          h, "q-alpha limit" + n,
-          [earth, atm](const auto&, const auto* x, const auto* u, const auto*, auto* g) {
-            using T = std::decay_t<decltype(x[0])>;
-            const Vec3<T> r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
-            const T q = dynamic_pressure(earth, atm, x);
-            g[0] = q * q * angle_squared(Vec3<T>(u[0], u[1], u[2]), relative_velocity(earth, r, v));
-          },
-          {0.0}, {L * L}, {L * L});
-    }
-    if (lim.max_angle_of_attack_deg > 0.0 && ap.spec.stage_of_burn(k) <= lim.atmospheric_stages) {
-      const double c = std::cos(lim.max_angle_of_attack_deg * kRadPerDeg);
-      ap.problem.add_path_constraint<7, 3, 0, 1>(
-          h, "angle-of-attack bound" + n,
-          [earth](const auto&, const auto* x, const auto* u, const auto*, auto* g) {
-            using T = std::decay_t<decltype(x[0])>;
-            using std::sqrt;
-            const Vec3<T> r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
-            const Vec3<T> w = relative_velocity(earth, r, v), d(u[0], u[1], u[2]);
-            g[0] = d.dot(w) / sqrt(d.squaredNorm() * w.squaredNorm());
-          },
-          {c}, {kInf}, {1.0});
-    }
-  }
-}
-
 /// The largest q, q·α and α over the collocation points of the burns (coasts
 /// have no control) of a solution, with the atmosphere `atm`.
 struct PathExtremes {
@@ -276,48 +254,6 @@ struct PathExtremes {
   double max_q_alpha_pa_rad = 0.0;
   double max_angle_of_attack_deg = 0.0;  ///< over all burns
 };
-template <class Atmosphere>
-PathExtremes path_extremes(const EarthModel& earth, const Atmosphere& atm, const SolveResult& result) {
-  PathExtremes e;
-  for (const PhaseTrajectory& ph : result.phases) {
-    if (ph.is_coast()) continue;
-    for (std::size_t j = 0; j < ph.time_s.size(); ++j) {
-      const Eigen::VectorXd& x = ph.state[j];
-      const Vec3<double> r = x.head<3>(), u = ph.control[j].head<3>();
-      const double q = dynamic_pressure<double>(earth, atm, x.data());
-      const double a = std::sqrt(angle_squared(u, relative_velocity(earth, r, Vec3<double>(x.segment<3>(3)))));
-      e.max_dynamic_pressure_pa = std::max(e.max_dynamic_pressure_pa, q);
-      e.max_q_alpha_pa_rad = std::max(e.max_q_alpha_pa_rad, q * a);
-      e.max_angle_of_attack_deg = std::max(e.max_angle_of_attack_deg, a * kDegPerRad);
-    }
-  }
-  return e;
-}
-
-/// Target and objective of an orbit-targeting solve.
-struct OrbitGoal {
-  OrbitTarget target;
-  AscentObjective objective = AscentObjective::kMaximumPayload;
-  /// Weight of the steering cost ∫ ε² dt kept beside a mass objective, so that
-  /// the thrust direction stays unique where it does not affect the mass. A mass
-  /// objective costs 0.01 per kg, so the payload given up for the steering cost is
-  /// of order weight × J / 0.01 kg (J in rad²·s: 1e-4 × 3 rad²·s / 0.01 = 0.03 kg).
-  double steering_regularisation = 1e-4;
-  /// Free coasts before ignitions (AscentSpec::coast_max_s: one bound per stage,
-  /// entry 0 zero; empty: back-to-back burns).
-  std::vector<double> coast_max_s;
-  AscentPathLimits limits;       ///< q, q·α and α limits in the atmosphere
-  /// > 0: the last stage may cut off early, after at least this much burn
-  /// (AscentSpec::last_burn_min_s); with kMaximumFinalMass the unburnt propellant
-  /// is the gain.
-  double last_burn_min_s = 0.0;
-  /// Per core stage (empty: none; entry k for stage k + 1): > 0 lets that stage cut
-  /// off early after at least this much burn from its ignition; its unburnt
-  /// propellant separates with it. The last stage may use either field. A stage
-  /// with strap-on boosters cannot cut off.
-  std::vector<double> stage_burn_min_s;
-};
-
 /// The constraint functions of the target, at the inertial state x (6 values),
 /// in SI. `count()` rows; rows [0, count_equalities) are equalities, the rest >= 0.
 struct OrbitTargetFunctions {
@@ -410,67 +346,13 @@ struct OrbitTargetFunctions {
   }
 };
 
-/// Adds the target's rows at the end of the last burn of a built
-/// problem (build it with `injection_target = false` to drop the paper's
-/// radius/speed/flight-angle conditions). Throws InputError for an invalid target.
-void add_orbit_target(AscentProblem& ap, const OrbitTarget& target);
+/// Adds the target's rows as one function constraint on `final_state` (the six
+/// position and velocity variables of the state where the target applies).
+/// Throws InputError for an invalid target.
+void add_orbit_target_rows(Problem& problem, const VarBlock& final_state, const OrbitTarget& target,
+                           const EarthModel& earth);
 
-/// Adds the objective's cost term (the steering cost is the builder's, weighted by
-/// AscentSpec::steering_cost_weight). kMaximumPayload needs `free_payload`.
-void add_objective(AscentProblem& ap, AscentObjective objective);
-
-/// The spec an orbit-targeting solve builds: the paper's injection conditions
-/// dropped when a target is given, the payload free for kMaximumPayload, the
-/// steering cost reduced to the regularisation for a mass objective.
-AscentSpec orbit_spec(const AscentSpec& spec, const OrbitGoal& goal);
-
-/// The result of an orbit-targeting solve.
-struct OrbitSolution {
-  SolveResult result;
-  double payload_kg = 0.0;       ///< the (free or fixed) payload of the solution
-  double final_mass_kg = 0.0;    ///< at the end of the last burn
-  std::vector<double> coast_s;   ///< per stage: the coast before its ignition (0: none)
-  double last_burn_s = 0.0;      ///< duration of the last burn (its burn time unless cut off)
-  std::vector<double> stage_burn_s;  ///< per core stage: its burn from ignition to cut-off or burnout
-  PathExtremes path;             ///< q, q·α, α extremes of the collocation solution
-  OrbitalElements achieved;      ///< osculating elements of the final collocation state
-};
-
-/// The elements of the final state of the last phase of a result.
+/// The osculating elements of the final state of the last phase of a result.
 OrbitalElements final_elements(const EarthModel& earth, const SolveResult& result);
-
-/// Builds, extends and solves an orbit-targeting problem with the smooth models.
-OrbitSolution solve_orbit_ascent_smooth(const AscentSpec& spec, const OptimiserModels& models,
-                                        const AscentGuess& guess, const OrbitGoal& goal,
-                                        const SolverOptions& options = {});
-
-/// An orbit-targeting solve fed and verified by the simulator.
-struct OrbitAscentRun {
-  /// The mission as re-flown: the input with the solution's payload and coasts, and
-  /// with a cut-off last stage shortened to the solved burn (its unburnt propellant
-  /// moved to the structure that stays with the payload).
-  Mission mission;
-  AscentSetup setup;             ///< of the last solve
-  OrbitSolution solution;
-  int solves = 0;                ///< collocation solves (start-state updates + 1)
-  double solve_wall_s = 0.0;     ///< Ipopt wall time summed over the solves
-  std::optional<Resimulation> resimulated;  ///< CVODE re-flight (when solved)
-};
-
-/// The fixed start state (end of the pitch kick) depends on the lift-off mass, so a
-/// free payload changes it: the problem is set up from the simulated gravity turn
-/// with the mission's payload, solved, and set up again from the solved payload
-/// (warm-started from the previous solution) until the payload changes by less
-/// than `payload_tolerance_kg` or `max_solves` is reached. With coasts the guess is
-/// the gravity turn with each coast at a quarter of its bound (at most 60 s: a long
-/// unpowered arc of the gravity turn falls back to the ground), then the solved
-/// coasts (StagingPlan::coast_before_s of `mission`). A solved run is re-flown with
-/// the CVODE simulator (`resimulate`) with the mission's own models and the solved
-/// coasts.
-OrbitAscentRun solve_orbit_from_simulation(const Mission& mission, const SimOptions& sim,
-                                           const OptimiserModels& models, const OrbitGoal& goal,
-                                           int segments_per_burn = 20,
-                                           const SolverOptions& options = {}, bool allow_yaw = false,
-                                           int max_solves = 4, double payload_tolerance_kg = 0.01);
 
 }  // namespace ascendo::opt

@@ -10,7 +10,7 @@
 /// last burn with what was asked for, one check per target quantity, and a result
 /// is only "solved" when every check passes.
 ///
-///  - The paper's injection state (AscentTarget): radius, speed and flight angle in
+///  - The paper's injection state (InjectionTarget): radius, speed and flight angle in
 ///    the target's frame (inertial for the paper).
 ///  - An orbit target (OrbitTarget): each requested element of the re-flown
 ///    osculating orbit; a circular target checks the perigee and the apogee
@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "ascendo/core/orbit.hpp"
-#include "ascendo/opt/ascent.hpp"
+#include "ascendo/opt/ascent_dynamics.hpp"
 #include "ascendo/opt/orbit_target.hpp"
 #include "ascendo/sim/simulator.hpp"
 
@@ -81,7 +81,7 @@ struct ReflightCheck {
 const char* verified_status(const SolveResult& result, const ReflightCheck& check);
 
 /// The re-flown injection point against the paper's injection state.
-ReflightCheck verify_reflight(const AscentTarget& target, const FlightPoint& reflown,
+ReflightCheck verify_reflight(const InjectionTarget& target, const FlightPoint& reflown,
                               const ReflightTolerances& tolerances = {});
 
 /// The re-flown osculating orbit against each requested element (altitudes above
@@ -89,11 +89,5 @@ ReflightCheck verify_reflight(const AscentTarget& target, const FlightPoint& ref
 ReflightCheck verify_reflight(const OrbitTarget& target, const EarthModel& earth,
                               const OrbitalElements& reflown, const ReflightTolerances& tolerances = {});
 
-/// The check of an orbit-targeting run (solve_orbit_from_simulation): each element
-/// of `goal.target` against the re-flown orbit, or, without a target, the paper's
-/// injection state the run's spec imposes. Throws InputError for a run that was not
-/// re-flown (not solved).
-ReflightCheck verify_reflight(const OrbitGoal& goal, const OrbitAscentRun& run,
-                              const ReflightTolerances& tolerances = {});
 
 }  // namespace ascendo::opt

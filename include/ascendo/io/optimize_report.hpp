@@ -1,0 +1,47 @@
+#pragma once
+/// \file
+/// The documents of an optimisation (opt/optimize.hpp): the `ascendo optimize --json`
+/// report, its CSV files, its text summary, and the problem export
+/// `ascendo-ascent-problem/1` read by independent implementations of the same
+/// transcription (bench/peers/casadi_ascent.py).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ascendo/io/trajectory_csv.hpp"
+#include "ascendo/opt/optimize.hpp"
+
+namespace ascendo {
+
+/// The report as JSON. `hessian` names the Hessian mode the request used.
+nlohmann::json optimize_json(const std::string& case_name, const opt::OptimizeRequest& request,
+                             const opt::OptimizeReport& report);
+
+/// The target of a request as JSON (injection: r_km, inertial speed and flight
+/// angle; orbit: the requested elements, altitudes in km, angles in degrees).
+nlohmann::json target_json(const opt::OptimizeRequest& request);
+
+/// pitch_program.csv and states.csv (the collocation points of the burns),
+/// resimulated_vehicle.csv and resimulated_events.csv (the CVODE re-flight).
+/// Requires a re-flown report.
+std::vector<CsvFile> optimize_csv_files(const opt::OptimizeReport& report);
+
+/// A readable summary of the report: solve, objective, orbit and injection next to
+/// the re-flight, and the verification table.
+std::string optimize_summary(const std::string& case_name, const opt::OptimizeRequest& request,
+                             const opt::OptimizeReport& report);
+
+/// The problem definition and initial guess of an injection-state request, format
+/// `ascendo-ascent-problem/1`: Earth, one "stage" per burn phase (propellant,
+/// dropped mass, burn time, exhaust velocity), payload, azimuth, reference area,
+/// start time and state, target, segments, models, solver options, and the
+/// simulated samples per burn that the program interpolates onto its mesh. Throws
+/// InputError (file "command line", key --export-guess) for a request the format
+/// cannot describe (orbit targets, coasts, cut-offs, path limits, a lift-off start,
+/// a mass objective, yaw).
+nlohmann::json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& request,
+                                   const opt::OptimizeSetup& setup);
+
+}  // namespace ascendo

@@ -1,0 +1,543 @@
+#pragma once
+/// \file
+/// The ascent of a Mission as a multi-phase direct-collocation program
+/// (Hermite–Simpson, opt/problem.hpp), built from the mission's vehicle, site and
+/// staging; goals add their own pieces to it.
+///
+/// `AscentProgram<Atmosphere, Cd>` lays out one collocation phase per burn phase of
+/// the vehicle (Vehicle::burn_phases: one per stage without boosters, one per
+/// interval of constant thrust with them) and one per free coast, linked by the
+/// mass dropped at each staging, with:
+///  - the dynamics of the one force model (opt/ascent_dynamics.hpp), with the
+///    smooth `Atmosphere` and drag coefficient `Cd` given to the constructor and
+///    the vehicle's reference area and CL;
+///  - the path constraints every steered burn needs: |u|² = 1; unless yaw is
+///    allowed, the thrust in the vertical plane of the Earth-relative velocity,
+///    u·(r × w) = 0 (the paper's bank σ = 0: the launch azimuth is kept); the
+///    thrust downrange, u·ĥ_A >= 0 (ĥ_A the horizontal unit vector at the launch
+///    azimuth at the current position; without it the vehicle may tip back over the
+///    vertical and fly the mirror trajectory at A + 180°, a second local minimum);
+///  - the start (ProgramStart): position and velocity fixed; the mass through the
+///    payload, a static variable fixed unless `free_payload`;
+///  - canonical units Re, sqrt(μ/Re), the start mass and sqrt(Re³/μ).
+/// The shape of the program — where it starts, free coasts, early cut-offs, a free
+/// payload, the mesh — is set by ProgramOptions, because it decides the phases and
+/// their links. Everything else is added afterwards, each by its own method and
+/// nothing rewriting what is there: the steering cost, the injection or orbit
+/// target, path limits (q, q·α, α), a mass objective. Users add their own pieces to
+/// `problem()` with the handles of `burns()`, `coasts()` and `payload()`
+/// (docs/architecture.md).
+///
+/// Where the steering starts (SteerFrom):
+///  - kKick: after the mission's vertical rise and pitch kick (the simulated state
+///    there), as the paper does; the kick sets the azimuth and costs payload;
+///  - kLiftoff: from the pad at t = 0, steering free. The Earth-relative velocity is
+///    zero there, so the steering angle and the vertical plane of the velocity are
+///    not defined. The program measures the steering angle from
+///    w = v_rel + v_ref r̂ and takes the plane of r and v_rel + v_ref ĥ_A, with v_ref
+///    = ProgramOptions::liftoff_reference_speed_mps (1 m/s): on the pad w is the
+///    vertical and the plane the launch azimuth's; above a few tens of m/s both are
+///    those of v_rel to within v_ref/|v_rel| rad. The dynamics need nothing: the
+///    Cartesian form is regular at rest and the drag of zero speed is zero.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "ascendo/core/constants.hpp"
+#include "ascendo/core/error.hpp"
+#include "ascendo/core/orbit.hpp"
+#include "ascendo/core/types.hpp"
+#include "ascendo/dynamics/ascent.hpp"
+#include "ascendo/opt/ascent_dynamics.hpp"
+#include "ascendo/opt/orbit_target.hpp"
+#include "ascendo/opt/problem.hpp"
+#include "ascendo/opt/solver.hpp"
+#include "ascendo/sim/mission.hpp"
+
+namespace ascendo::opt {
+
+/// Where the optimised steering starts.
+enum class SteerFrom {
+  kKick,     ///< after the mission's vertical rise and pitch kick (the paper's start)
+  kLiftoff,  ///< at lift-off, steering free from t = 0
+};
+const char* to_string(SteerFrom s);
+/// "kick" or "liftoff"; throws InputError(file, key, ...) otherwise.
+SteerFrom steer_from_string(const std::string& s, const std::string& file, const std::string& key);
+
+/// The shape of the program: start, mesh, and the freedoms that decide its phases.
+/// Per-stage vectors are indexed by stage − 1 and may be empty (no such freedom).
+struct ProgramOptions {
+  SteerFrom steer_from = SteerFrom::kKick;
+  int segments_per_burn = 20;     ///< Hermite–Simpson segments of each burn phase
+  int coast_segments = 10;        ///< of each coast phase
+  bool allow_yaw = false;         ///< out-of-plane steering (no vertical-plane constraint)
+  bool free_payload = false;      ///< the payload as a decision variable
+  double payload_lower_kg = 0.0, payload_upper_kg = 1e4;
+  /// Per stage: an unpowered coast of free duration in (0, coast_max_s[k]] before
+  /// stage k + 1 ignites (after stage k separates). Entry 0 must be 0.
+  std::vector<double> coast_max_s;
+  /// Per stage: > 0 lets the stage cut off early (a liquid stage) after at least
+  /// this much burn from its ignition (lift-off for stage 1); its unburnt propellant
+  /// separates with it (or, for the last stage, stays in the final mass). A stage
+  /// with strap-on boosters burns in several phases and cannot cut off.
+  std::vector<double> cutoff_min_s;
+  /// v_ref of the lift-off start (see the file comment).
+  double liftoff_reference_speed_mps = 1.0;
+
+  double coast_max_of(std::size_t stage_index) const {
+    return stage_index < coast_max_s.size() ? coast_max_s[stage_index] : 0.0;
+  }
+  double cutoff_min_of(std::size_t stage_index) const {
+    return stage_index < cutoff_min_s.size() ? cutoff_min_s[stage_index] : 0.0;
+  }
+  /// Throws InputError (file "program options", key naming the field) for values
+  /// out of range or that the mission's vehicle cannot have (sizes, a coast before
+  /// stage 1, a cut-off of a stage with boosters or not within its burn).
+  void validate(const Mission& mission) const;
+};
+
+/// Where the program starts: the time and ECI state there (the mass includes the
+/// mission's payload).
+struct ProgramStart {
+  double time_s = 0.0;
+  Vec7<double> state = Vec7<double>::Zero();
+};
+
+/// A burn phase as the program flies it (Vehicle::burn_phases).
+struct ProgramBurn {
+  int stage = 1;              ///< 1-based core stage
+  double thrust_N = 0.0;
+  double mass_flow_kgps = 0.0;
+  double nominal_duration_s = 0.0;  ///< burning to its end (the first burn from the start)
+  double dropped_kg = 0.0;    ///< mass dropped at its end (boosters, or the stage structure)
+  bool starts_stage = false, ends_stage = false;
+  double coast_max_s = 0.0;   ///< free coast before it (0: none)
+  double min_duration_s = 0.0;  ///< > 0: may cut off after this long (from the phase start)
+};
+
+/// What a solution of the program says, in the mission's terms.
+struct ProgramSolution {
+  double payload_kg = 0.0;           ///< the (free or fixed) payload
+  double final_mass_kg = 0.0;        ///< at the end of the last burn
+  std::vector<double> coast_s;       ///< per stage: the coast before its ignition (0: none)
+  std::vector<double> stage_burn_s;  ///< per stage: its burn from ignition to cut-off or burnout
+  double last_burn_s = 0.0;          ///< the last stage's burn
+  PathExtremes path;                 ///< q, q·α, α extremes over the collocation points
+  OrbitalElements orbit;             ///< osculating elements of the final state
+};
+
+template <class Atmosphere, class DragCoefficient>
+class AscentProgram {
+ public:
+  using Burn = BurnDynamics<Atmosphere, DragCoefficient>;
+  using Coast = CoastDynamics<Atmosphere, DragCoefficient>;
+
+  /// Builds the phases of `mission` from `start` with `guess` (one sampled phase per
+  /// burn phase; coasts optional). Throws InputError for invalid options, start or
+  /// guess (file: the mission's source).
+  AscentProgram(const Mission& mission, Atmosphere atmosphere, DragCoefficient cd, const ProgramOptions& options,
+                const ProgramStart& start, const AscentGuess& guess);
+
+  Problem& problem() { return problem_; }
+  const Problem& problem() const { return problem_; }
+  const Mission& mission() const { return mission_; }
+  const ProgramOptions& options() const { return options_; }
+  const ProgramStart& start() const { return start_; }
+  const std::vector<ProgramBurn>& burn_data() const { return burns_data_; }
+  const std::vector<PhaseHandle<7, 3, 0>>& burns() const { return burns_; }
+  const std::vector<PhaseHandle<7, 0, 0>>& coasts() const { return coasts_; }  ///< in firing order
+  VarBlock payload() const { return payload_; }
+  const Atmosphere& atmosphere() const { return atmosphere_; }
+  const EarthModel& earth() const { return mission_.earth; }
+
+  /// The direction the steering angle is measured from at ECI state x: the
+  /// Earth-relative velocity, plus v_ref r̂ when steering from lift-off.
+  template <class T>
+  Vec3<T> steering_reference(const T* x) const {
+    const Vec3<T> r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
+    const Vec3<T> w = relative_velocity(mission_.earth, r, v);
+    if (v_ref_ == 0.0) return w;
+    using std::sqrt;
+    return Vec3<T>(w + (v_ref_ / sqrt(r.squaredNorm())) * r);
+  }
+
+  /// weight × ∫ ε² dt over every burn, ε the angle between the thrust and
+  /// steering_reference (ε ≡ 0 is the gravity turn).
+  void add_steering_cost(double weight);
+  /// Radius, speed and flight angle at the end of the last burn.
+  void add_injection_target(const InjectionTarget& target);
+  /// Orbital elements at the end of the last burn (opt/orbit_target.hpp). A plane
+  /// element (inclination, node) needs `allow_yaw`.
+  void add_orbit_target(const OrbitTarget& target);
+  /// q, q·α and α limits at every collocation point of the burns.
+  void add_path_limits(const AscentPathLimits& limits);
+  /// A mass objective (kMaximumPayload needs `free_payload`); kMinimumSteering adds
+  /// nothing (the steering cost is add_steering_cost's).
+  void add_objective(AscentObjective objective);
+
+  /// The mission's reading of a solution of problem().
+  ProgramSolution read(const SolveResult& result) const;
+  /// The largest q, q·α and α over the collocation points of the burns.
+  PathExtremes path_extremes(const SolveResult& result) const;
+
+ private:
+  void link_after_burn(std::size_t k, int next_phase_index);
+
+  Mission mission_;
+  Atmosphere atmosphere_;
+  DragCoefficient cd_;
+  ProgramOptions options_;
+  ProgramStart start_;
+  double v_ref_ = 0.0;
+  Problem problem_;
+  std::vector<ProgramBurn> burns_data_;
+  std::vector<PhaseHandle<7, 3, 0>> burns_;
+  std::vector<PhaseHandle<7, 0, 0>> coasts_;
+  std::vector<int> coast_before_;  ///< per burn: index into coasts_, −1 without
+  VarBlock payload_;
+};
+
+/// The burn phases of `mission` as the program flies them from `start_time_s`,
+/// with the coasts and cut-offs of `options`.
+std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOptions& options, double start_time_s);
+
+// ---- implementation --------------------------------------------------------------
+
+namespace detail {
+/// The mass objectives' cost per kilogram: a few hundred kilograms make an objective
+/// of order one in the solver's units (the objective scale is Tu × 1e-3).
+inline constexpr double kMassCostPerKg = 1e-2;
+}  // namespace detail
+
+template <class A, class C>
+AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, const ProgramOptions& options,
+                                   const ProgramStart& start, const AscentGuess& guess)
+    : mission_(mission), atmosphere_(std::move(atmosphere)), cd_(std::move(cd)), options_(options), start_(start) {
+  const std::string& f = mission_.source;
+  options_.validate(mission_);
+  const EarthModel& earth = mission_.earth;
+  burns_data_ = program_burns(mission_, options_, start_.time_s);
+  if (!(start_.state.allFinite() && start_.state.head<3>().norm() >= earth.radius_m * 0.999))
+    throw InputError(f, "start", "the start position is below the surface or not finite");
+  if (!(start_.state(6) > 0.0)) throw InputError(f, "start", "the start mass must be positive");
+  if (guess.phases.size() != burns_data_.size())
+    throw InputError(f, "guess", "one sampled phase per burn phase is needed (" +
+                                     std::to_string(burns_data_.size()) + "), got " +
+                                     std::to_string(guess.phases.size()));
+  v_ref_ = options_.steer_from == SteerFrom::kLiftoff ? options_.liftoff_reference_speed_mps : 0.0;
+  const double payload = mission_.vehicle.payload_kg;
+  const double Lu = earth.radius_m, Vu = std::sqrt(earth.mu_m3ps2 / earth.radius_m), Tu = Lu / Vu;
+  const double M = start_.state(6);
+  Problem& p = problem_;
+  payload_ = p.add_variables("payload_kg", {options_.free_payload ? options_.payload_lower_kg : payload},
+                             {options_.free_payload ? options_.payload_upper_kg : payload},
+                             {std::max(payload, 1.0)}, {payload});
+  const SmoothAero<C> aero{cd_, mission_.vehicle.aero.cl, mission_.vehicle.aero.reference_area_m2};
+  const std::vector<double> xlo = {-2 * Lu, -2 * Lu, -2 * Lu, -2 * Vu, -2 * Vu, -2 * Vu, 1.0};
+  const std::vector<double> xhi = {2 * Lu, 2 * Lu, 2 * Lu, 2 * Vu, 2 * Vu, 2 * Vu, 2 * M};
+  const std::vector<double> xsc = {Lu, Lu, Lu, Vu, Vu, Vu, M};
+  double t0 = start_.time_s;
+  double coast_total = 0.0;   // the latest ignition is t0 + the sum of the coasts so far
+  double cutoff_total = 0.0;  // the earliest is t0 − the sum of the cut-off margins so far
+  coast_before_.assign(burns_data_.size(), -1);
+  for (std::size_t k = 0; k < burns_data_.size(); ++k) {
+    const ProgramBurn& b = burns_data_[k];
+    if (k > 0 && b.coast_max_s > 0.0) {
+      PhaseSpec cs;
+      cs.name = "coast before burn " + std::to_string(k + 1);
+      cs.segments = options_.coast_segments;
+      cs.start_time_lower_s = t0 - cutoff_total;
+      cs.start_time_upper_s = t0 + coast_total;
+      cs.duration_lower_s = 1e-3;
+      cs.duration_upper_s = b.coast_max_s;
+      cs.time_scale_s = Tu;
+      cs.state_lower = xlo;
+      cs.state_upper = xhi;
+      cs.state_scale = xsc;
+      const auto c = p.add_phase(cs, Coast{earth, atmosphere_, aero});
+      coast_before_[k] = static_cast<int>(coasts_.size());
+      coasts_.push_back(c);
+      PhaseGuess cg;
+      if (k < guess.coasts.size() && !guess.coasts[k].time_s.empty()) {
+        cg = guess.coasts[k];
+      } else {
+        const PhaseGuess& prev = guess.phases[k - 1];
+        Eigen::VectorXd x = prev.state.back();
+        x(6) -= burns_data_[k - 1].dropped_kg;
+        cg.time_s = {prev.time_s.back(), prev.time_s.back() + std::min(0.25 * b.coast_max_s, 60.0)};
+        cg.state = {x, x};
+        cg.control = {Eigen::VectorXd(0), Eigen::VectorXd(0)};
+      }
+      p.set_phase_guess(c, cg);
+      link_after_burn(k - 1, c.index);
+      coast_total += b.coast_max_s;
+    }
+    PhaseSpec ps;
+    ps.name = "burn " + std::to_string(k + 1);
+    ps.segments = options_.segments_per_burn;
+    const double D = b.nominal_duration_s;
+    ps.start_time_lower_s = t0 - cutoff_total;
+    ps.start_time_upper_s = t0 + coast_total;
+    ps.duration_lower_s = ps.duration_upper_s = D;
+    if (b.min_duration_s > 0.0) {
+      ps.duration_lower_s = b.min_duration_s;
+      cutoff_total += D - b.min_duration_s;
+    }
+    ps.time_scale_s = Tu;
+    ps.state_lower = xlo;
+    ps.state_upper = xhi;
+    ps.state_scale = xsc;
+    ps.control_lower = {-1.5, -1.5, -1.5};
+    ps.control_upper = {1.5, 1.5, 1.5};
+    ps.control_scale = {1.0, 1.0, 1.0};
+    const auto h = p.add_phase(ps, Burn{earth, atmosphere_, aero, b.thrust_N, b.mass_flow_kgps});
+    burns_.push_back(h);
+    p.set_phase_guess(h, guess.phases[k]);
+    p.add_path_constraint<7, 3, 0, 1>(
+        h, "unit thrust direction (" + ps.name + ")",
+        [](const auto&, const auto*, const auto* u, const auto*, auto* g) {
+          g[0] = u[0] * u[0] + u[1] * u[1] + u[2] * u[2] - 1.0;
+        },
+        {0.0}, {0.0}, {1.0});
+    const double az = mission_.azimuth_deg * kRadPerDeg;
+    const double sa = std::sin(az), ca = std::cos(az);
+    if (!options_.allow_yaw) {
+      // u · n = 0, n the unit normal of the plane of r and v_rel (+ v_ref ĥ_A from lift-off).
+      const double v_ref = v_ref_;
+      p.add_path_constraint<7, 3, 0, 1>(
+          h, "no yaw steering (" + ps.name + ")",
+          [earth, v_ref, sa, ca](const auto&, const auto* x, const auto* u, const auto*, auto* g) {
+            using T = std::decay_t<decltype(x[0])>;
+            using std::sqrt;
+            const Vec3<T> r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
+            Vec3<T> w = relative_velocity(earth, r, v);
+            if (v_ref != 0.0) {
+              Vec3<T> up, east, north;
+              local_axes_eci(r, up, east, north);
+              w += v_ref * (sa * east + ca * north);
+            }
+            const Vec3<T> n = r.cross(w);
+            g[0] = Vec3<T>(u[0], u[1], u[2]).dot(n) / sqrt(n.squaredNorm());
+          },
+          {0.0}, {0.0}, {1.0});
+    }
+    p.add_path_constraint<7, 3, 0, 1>(
+        h, "downrange thrust (" + ps.name + ")",
+        [sa, ca](const auto&, const auto* x, const auto* u, const auto*, auto* g) {
+          using T = std::decay_t<decltype(x[0])>;
+          using std::sqrt;
+          const Vec3<T> r(x[0], x[1], x[2]);
+          const Vec3<T> east(-r(1), r(0), T(0.0));  // ẑ × r
+          const Vec3<T> north = r.cross(east);
+          const Vec3<T> hA = sa * east / sqrt(east.squaredNorm()) + ca * north / sqrt(north.squaredNorm());
+          g[0] = Vec3<T>(u[0], u[1], u[2]).dot(hA);
+        },
+        {0.0}, {kInf}, {1.0});
+    if (k > 0 && coast_before_[k] >= 0) {
+      p.link_phases(coasts_[static_cast<std::size_t>(coast_before_[k])], h, std::vector<double>(7, 0.0));
+    } else if (k > 0) {
+      link_after_burn(k - 1, h.index);
+    }
+    t0 += D;
+  }
+  // Start: position and velocity fixed, mass through the payload.
+  const PhaseLayout& first = p.phase(burns_.front());
+  p.fix({first.initial_state().offset, 6}, {start_.state(0), start_.state(1), start_.state(2), start_.state(3),
+                                            start_.state(4), start_.state(5)});
+  const double base = start_.state(6) - payload;
+  p.add_function_constraint<2, 1>(
+      "initial mass", gather_inputs<2>({scalar_block(first.initial_state()[6]), payload_}),
+      [base](const auto* in, auto* g) { g[0] = in[0] - in[1] - base; }, {0.0}, {0.0}, {M});
+  p.set_objective_scale(Tu * 1e-3);
+}
+
+template <class A, class C>
+void AscentProgram<A, C>::link_after_burn(std::size_t k, int next_phase_index) {
+  // −dropped(D) = −dropped + ṁ (D − D_nominal) for a burn that may cut off.
+  const ProgramBurn& b = burns_data_[k];
+  std::vector<double> jump(7, 0.0), per_second(7, 0.0);
+  jump[6] = -b.dropped_kg;
+  if (b.min_duration_s > 0.0) per_second[6] = b.mass_flow_kgps;
+  const PhaseHandle<7, 0, 0> coast_next{next_phase_index};
+  const PhaseHandle<7, 3, 0> burn_next{next_phase_index};
+  // The next phase is a coast (no control) or a burn: link to the right handle type.
+  if (problem_.phases().at(static_cast<std::size_t>(next_phase_index)).nu == 0)
+    problem_.link_phases(burns_[k], coast_next, jump, per_second, b.nominal_duration_s);
+  else
+    problem_.link_phases(burns_[k], burn_next, jump, per_second, b.nominal_duration_s);
+}
+
+template <class A, class C>
+void AscentProgram<A, C>::add_steering_cost(double weight) {
+  if (!(std::isfinite(weight) && weight >= 0.0))
+    throw InputError(mission_.source, "steering_cost_weight", "must be finite and not negative");
+  if (weight == 0.0) return;
+  const EarthModel earth = mission_.earth;
+  const double v_ref = v_ref_;
+  for (std::size_t k = 0; k < burns_.size(); ++k)
+    problem_.add_lagrange_cost(burns_[k], "steering angle squared (burn " + std::to_string(k + 1) + ")",
+                               [earth, weight, v_ref](const auto&, const auto* x, const auto* u, const auto*) {
+                                 using T = std::decay_t<decltype(x[0])>;
+                                 using std::sqrt;
+                                 const Vec3<T> r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
+                                 Vec3<T> w = relative_velocity(earth, r, v);
+                                 if (v_ref != 0.0) w += (v_ref / sqrt(r.squaredNorm())) * r;
+                                 return weight * angle_squared(Vec3<T>(u[0], u[1], u[2]), w);
+                               });
+}
+
+template <class A, class C>
+void AscentProgram<A, C>::add_injection_target(const InjectionTarget& tg) {
+  tg.validate(mission_.earth);
+  const PhaseLayout& last = problem_.phase(burns_.back());
+  const EarthModel earth = mission_.earth;
+  const double gamma = tg.flight_angle_deg * kRadPerDeg;
+  const double Lu = earth.radius_m, Vu = std::sqrt(earth.mu_m3ps2 / earth.radius_m);
+  problem_.add_function_constraint<6, 3>(
+      "injection radius, speed, flight angle", gather_inputs<6>({{last.final_state().offset, 6}}),
+      [earth, tg, gamma](const auto* in, auto* g) {
+        using T = std::decay_t<decltype(in[0])>;
+        const T x[6] = {in[0], in[1], in[2], in[3], in[4], in[5]};
+        const auto f = injection_functions<T>(earth, x, tg.frame);
+        g[0] = f[0] - tg.radius_m;
+        g[1] = f[1] - tg.speed_mps;
+        g[2] = f[2] - gamma;
+      },
+      {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {Lu, Vu, 1.0});
+}
+
+template <class A, class C>
+void AscentProgram<A, C>::add_orbit_target(const OrbitTarget& target) {
+  target.validate(mission_.earth);
+  if (!options_.allow_yaw && (target.inclination_deg || target.raan_deg))
+    throw InputError("orbit target", target.inclination_deg ? "inclination" : "raan",
+                     "without yaw steering the orbit plane follows from the launch azimuth; "
+                     "allow yaw to target the plane");
+  add_orbit_target_rows(problem_, {problem_.phase(burns_.back()).final_state().offset, 6}, target, mission_.earth);
+}
+
+template <class A, class C>
+void AscentProgram<A, C>::add_objective(AscentObjective objective) {
+  switch (objective) {
+    case AscentObjective::kMinimumSteering:
+      return;
+    case AscentObjective::kMaximumPayload:
+      if (!options_.free_payload)
+        throw InputError(mission_.source, "free_payload", "maximising the payload needs a free payload");
+      problem_.add_function_cost<1>("payload (maximised)", {payload_[0]},
+                                    [](const auto* in) { return -detail::kMassCostPerKg * in[0]; });
+      return;
+    case AscentObjective::kMaximumFinalMass:
+      problem_.add_function_cost<1>("final mass (maximised)", {problem_.phase(burns_.back()).final_state()[6]},
+                                    [](const auto* in) { return -detail::kMassCostPerKg * in[0]; });
+      return;
+  }
+}
+
+template <class A, class C>
+void AscentProgram<A, C>::add_path_limits(const AscentPathLimits& lim) {
+  lim.validate();
+  const EarthModel earth = mission_.earth;
+  const A atm = atmosphere_;
+  const double v_ref = v_ref_;
+  // The steering reference of steering_reference(), captured by value.
+  const auto reference = [earth, v_ref](const auto* x) {
+    using T = std::decay_t<decltype(x[0])>;
+    using std::sqrt;
+    const Vec3<T> r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
+    Vec3<T> w = relative_velocity(earth, r, v);
+    if (v_ref != 0.0) w += (v_ref / sqrt(r.squaredNorm())) * r;
+    return w;
+  };
+  const auto q_of = [earth, atm](const auto* x) {
+    using T = std::decay_t<decltype(x[0])>;
+    Vec7<T> xx;
+    xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
+    return aero_state(earth, atm, xx).dynamic_pressure_pa;
+  };
+  for (std::size_t k = 0; k < burns_.size(); ++k) {
+    const auto h = burns_[k];
+    const std::string n = " (burn " + std::to_string(k + 1) + ")";
+    if (lim.max_dynamic_pressure_pa > 0.0)
+      problem_.add_path_constraint<7, 3, 0, 1>(
+          h, "dynamic pressure limit" + n,
+          [q_of](const auto&, const auto* x, const auto*, const auto*, auto* g) { g[0] = q_of(x); }, {0.0},
+          {lim.max_dynamic_pressure_pa}, {lim.max_dynamic_pressure_pa});
+    if (lim.max_q_alpha_pa_rad > 0.0) {
+      const double L = lim.max_q_alpha_pa_rad;
+      problem_.add_path_constraint<7, 3, 0, 1>(
+          h, "q-alpha limit" + n,
+          [q_of, reference](const auto&, const auto* x, const auto* u, const auto*, auto* g) {
+            using T = std::decay_t<decltype(x[0])>;
+            const T q = q_of(x);
+            g[0] = q * q * angle_squared(Vec3<T>(u[0], u[1], u[2]), reference(x));
+          },
+          {0.0}, {L * L}, {L * L});
+    }
+    if (lim.max_angle_of_attack_deg > 0.0 && burns_data_[k].stage <= lim.atmospheric_stages) {
+      const double c = std::cos(lim.max_angle_of_attack_deg * kRadPerDeg);
+      problem_.add_path_constraint<7, 3, 0, 1>(
+          h, "angle-of-attack bound" + n,
+          [reference](const auto&, const auto* x, const auto* u, const auto*, auto* g) {
+            using T = std::decay_t<decltype(x[0])>;
+            using std::sqrt;
+            const Vec3<T> w = reference(x), d(u[0], u[1], u[2]);
+            g[0] = d.dot(w) / sqrt(d.squaredNorm() * w.squaredNorm());
+          },
+          {c}, {kInf}, {1.0});
+    }
+  }
+}
+
+template <class A, class C>
+PathExtremes AscentProgram<A, C>::path_extremes(const SolveResult& result) const {
+  PathExtremes e;
+  for (const PhaseTrajectory& ph : result.phases) {
+    if (ph.is_coast()) continue;
+    for (std::size_t j = 0; j < ph.time_s.size(); ++j) {
+      const Eigen::VectorXd& x = ph.state[j];
+      const Vec7<double> xx = x.head<7>();
+      const double q = aero_state(mission_.earth, atmosphere_, xx).dynamic_pressure_pa;
+      const double a = std::sqrt(angle_squared(Vec3<double>(ph.control[j].head<3>()), steering_reference(x.data())));
+      e.max_dynamic_pressure_pa = std::max(e.max_dynamic_pressure_pa, q);
+      e.max_q_alpha_pa_rad = std::max(e.max_q_alpha_pa_rad, q * a);
+      e.max_angle_of_attack_deg = std::max(e.max_angle_of_attack_deg, a * kDegPerRad);
+    }
+  }
+  return e;
+}
+
+template <class A, class C>
+ProgramSolution AscentProgram<A, C>::read(const SolveResult& result) const {
+  ProgramSolution out;
+  const std::size_t stages = mission_.vehicle.stages.size();
+  out.payload_kg = result.z.empty() ? mission_.vehicle.payload_kg : result.z[static_cast<std::size_t>(payload_[0])];
+  out.coast_s.assign(stages, 0.0);
+  if (!result.z.empty())
+    for (std::size_t k = 0; k < burns_data_.size(); ++k)
+      if (coast_before_[k] >= 0)
+        out.coast_s[static_cast<std::size_t>(burns_data_[k].stage - 1)] =
+            result.z[static_cast<std::size_t>(problem_.phase(coasts_[static_cast<std::size_t>(coast_before_[k])]).duration)];
+  if (result.phases.empty()) return out;
+  // The burn of each stage: its phases (several with boosters), from its ignition
+  // (lift-off for stage 1, whose first phase starts at the program's start).
+  out.stage_burn_s.assign(stages, 0.0);
+  out.stage_burn_s[0] = start_.time_s;
+  std::size_t burn = 0;
+  for (const PhaseTrajectory& ph : result.phases) {
+    if (ph.is_coast()) continue;
+    out.stage_burn_s[static_cast<std::size_t>(burns_data_.at(burn++).stage - 1)] += ph.end_time_s() - ph.start_time_s();
+  }
+  out.last_burn_s = out.stage_burn_s.back();
+  const Eigen::VectorXd& xf = result.phases.back().state.back();
+  out.final_mass_kg = xf(6);
+  out.orbit = elements_from_state(mission_.earth.mu_m3ps2, Vec3<double>(xf.head<3>()), Vec3<double>(xf.segment<3>(3)));
+  out.path = path_extremes(result);
+  return out;
+}
+
+}  // namespace ascendo::opt

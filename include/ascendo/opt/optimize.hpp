@@ -1,0 +1,108 @@
+#pragma once
+/// \file
+/// The whole optimisation pipeline behind one call:
+///
+///     OptimizeReport r = opt::optimize(mission, request);
+///
+/// 1. the request is validated against the mission (targets before anything else);
+/// 2. the smooth models are chosen (opt/optimiser_models.hpp);
+/// 3. the mission's gravity turn is simulated for the start and the guess
+///    (opt/from_simulation.hpp);
+/// 4. the AscentProgram is built and the request's pieces added to it: the
+///    steering cost, the injection or orbit target, path limits, the objective;
+///    Ipopt solves it;
+/// 5. with a free payload and a start after the pitch kick, the start depends on the
+///    lift-off mass: 3–4 are repeated from the solved payload (warm-started) until
+///    it changes by less than `payload_tolerance_kg` (a lift-off start does not
+///    depend on the payload and is solved once);
+/// 6. the solution is re-flown open loop with the CVODE simulator and the mission's
+///    own models, and the re-flight is judged against the target (opt/verify.hpp).
+/// The report says "solved" only when the re-flight meets the target.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ascendo/opt/ascent_dynamics.hpp"
+#include "ascendo/opt/ascent_program.hpp"
+#include "ascendo/opt/from_simulation.hpp"
+#include "ascendo/opt/optimiser_models.hpp"
+#include "ascendo/opt/orbit_target.hpp"
+#include "ascendo/opt/solver.hpp"
+#include "ascendo/opt/verify.hpp"
+#include "ascendo/sim/mission.hpp"
+#include "ascendo/sim/simulator.hpp"
+
+namespace ascendo::opt {
+
+/// What to optimise and how. Exactly one target: `injection` or a non-empty `orbit`.
+struct OptimizeRequest {
+  std::optional<InjectionTarget> injection;  ///< radius, speed, flight angle at the end of the last burn
+  OrbitTarget orbit;                          ///< orbital elements there
+  AscentObjective objective = AscentObjective::kMinimumSteering;
+  /// Weight of the steering cost kept beside a mass objective, so that the thrust
+  /// direction stays unique where it does not affect the mass. A mass objective
+  /// costs 0.01 per kg, so the payload given up is of order weight × J / 0.01 kg
+  /// (J in rad²·s: 1e-4 × 3 rad²·s / 0.01 = 0.03 kg).
+  double steering_regularisation = 1e-4;
+  ProgramOptions program;    ///< start, mesh, yaw, coasts, cut-offs (free_payload: set by the objective)
+  AscentPathLimits limits;   ///< q, q·α, α limits (none by default)
+  SolverOptions solver;
+  SimOptions sim;            ///< the simulator of the guess and of the re-flight
+  ReflightTolerances tolerances;
+  /// The smooth models; when empty they are loaded from `fits_dir`.
+  std::optional<OptimiserModels> models;
+  std::string fits_dir;
+  int max_solves = 4;                  ///< payload iterations of a kick start
+  double payload_tolerance_kg = 0.01;
+  double guess_sample_step_s = 1.0;    ///< sampling of the simulated guess
+
+  /// Throws InputError for a missing or double target, a target the vehicle cannot
+  /// reach from its site (OrbitTarget::validate_for_site), invalid options, or a
+  /// request the mission cannot have (ProgramOptions::validate).
+  void validate(const Mission& mission) const;
+};
+
+/// Everything a run of the pipeline found.
+struct OptimizeReport {
+  /// "solved" only when Ipopt converged and the re-flight met the target;
+  /// "reflight_mismatch" when it converged and the re-flight did not; otherwise
+  /// the solver's status (to_string(SolveStatus)).
+  std::string status;
+  SolveResult result;           ///< the last solve
+  ProgramSolution solution;     ///< its reading in the mission's terms
+  std::vector<int> burn_stage;  ///< per burn phase: its 1-based stage
+  /// The mission as re-flown: the input with the solution's payload and coasts, a
+  /// cut-off stage shortened to its solved burn (the unburnt propellant moved to its
+  /// structure), and without the rise and kick when steering from lift-off.
+  Mission mission;
+  ProgramStart start;           ///< of the last solve
+  FlightPoint guess_injection;  ///< the simulated gravity turn's
+  std::optional<FlightPoint> collocation_injection;
+  std::optional<Resimulation> resimulated;
+  std::optional<ReflightCheck> verification;
+  std::string reflight_error;   ///< why there is no re-flight (the vehicle hit the ground, ...)
+  int solves = 0;
+  double solve_wall_s = 0.0;            ///< Ipopt's time, summed over the solves
+  double build_and_solve_wall_s = 0.0;  ///< building the NLP and solving it, summed
+  double build_and_solve_cpu_s = 0.0;
+  double total_wall_s = 0.0;            ///< the whole pipeline
+  std::string atmosphere_model, cd_model;  ///< OptimiserModels' descriptions
+
+  bool converged() const { return result.solved(); }
+  bool verified() const { return verification && verification->passed(); }
+};
+
+/// Runs the pipeline (see the file comment). Throws InputError for invalid input
+/// and missing fits; a failed solve or re-flight is a report, not an exception.
+OptimizeReport optimize(const Mission& mission, const OptimizeRequest& request);
+
+/// Steps 1–3 alone: the models, the start and the guess the pipeline would use.
+struct OptimizeSetup {
+  OptimiserModels models;
+  SimulatedStart start;
+  std::vector<ProgramBurn> burns;
+};
+OptimizeSetup prepare(const Mission& mission, const OptimizeRequest& request);
+
+}  // namespace ascendo::opt

@@ -1,0 +1,281 @@
+// The documents of an optimisation (io/optimize_report.hpp).
+#include "ascendo/io/optimize_report.hpp"
+
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <sstream>
+
+#include "ascendo/core/angles.hpp"
+#include "ascendo/core/error.hpp"
+#include "ascendo/io/simulation_json.hpp"
+
+namespace ascendo {
+namespace {
+
+using nlohmann::json;
+
+// The steered phases of a result (a coast has no control).
+std::vector<const opt::PhaseTrajectory*> burns_of(const opt::SolveResult& r) {
+  std::vector<const opt::PhaseTrajectory*> out;
+  for (const opt::PhaseTrajectory& ph : r.phases)
+    if (!ph.is_coast()) out.push_back(&ph);
+  return out;
+}
+
+// The largest angle between the thrust and the Earth-relative velocity over the
+// collocation points of the burns.
+double max_steering_angle_deg(const EarthModel& earth, const opt::SolveResult& r) {
+  double m = 0.0;
+  for (const opt::PhaseTrajectory* ph : burns_of(r))
+    for (std::size_t j = 0; j < ph->time_s.size(); ++j)
+      m = std::max(m, opt::steering_angles(earth, Vec7<double>(ph->state[j].head<7>()),
+                                           Vec3<double>(ph->control[j].head<3>()))
+                          .angle_of_attack_deg);
+  return m;
+}
+
+json verification_json(const opt::ReflightCheck& check) {
+  json checks = json::array();
+  for (const opt::ReflightCheckItem& c : check.checks)
+    checks.push_back({{"name", c.name}, {"target", c.target}, {"reflown", c.reflown},
+                      {"difference", c.difference}, {"tolerance", c.tolerance}, {"passed", c.passed}});
+  return {{"what", "CVODE re-flight with the mission's own models against the target"},
+          {"passed", check.passed()}, {"checks", checks}};
+}
+
+std::string line(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string line(const char* format, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, format);
+  std::vsnprintf(buf, sizeof buf, format, ap);
+  va_end(ap);
+  return buf;
+}
+
+}  // namespace
+
+json target_json(const opt::OptimizeRequest& rq) {
+  if (rq.injection)
+    return {{"r_km", rq.injection->radius_m / 1e3}, {"inertial_speed_mps", rq.injection->speed_mps},
+            {"inertial_flight_angle_deg", rq.injection->flight_angle_deg}};
+  const opt::OrbitTarget& t = rq.orbit;
+  json j = json::object();
+  if (t.circular_altitude_m) j["circular_altitude_km"] = *t.circular_altitude_m / 1e3;
+  if (t.semi_major_axis_m) j["a_km"] = *t.semi_major_axis_m / 1e3;
+  if (t.eccentricity) j["e"] = *t.eccentricity;
+  if (t.perigee_altitude_m) j["perigee_alt_km"] = *t.perigee_altitude_m / 1e3;
+  if (t.apogee_altitude_m) j["apogee_alt_km"] = *t.apogee_altitude_m / 1e3;
+  if (t.inclination_deg) j["inclination_deg"] = *t.inclination_deg;
+  if (t.raan_deg) j["raan_deg"] = *t.raan_deg;
+  if (t.arg_perigee_deg) j["arg_perigee_deg"] = *t.arg_perigee_deg;
+  return j;
+}
+
+json optimize_json(const std::string& case_name, const opt::OptimizeRequest& rq, const opt::OptimizeReport& rep) {
+  const opt::SolveResult& r = rep.result;
+  const EarthModel& earth = rep.mission.earth;
+  json j = {{"case", case_name},
+            {"models", {{"atmosphere", rep.atmosphere_model}, {"cd", rep.cd_model}}},
+            {"status", rep.status},
+            {"ipopt_status", r.ipopt_status},
+            {"solver", r.solver},
+            {"iterations", r.iterations},
+            {"objective", r.objective},
+            {"max_constraint_violation", r.max_constraint_violation}};
+  j["objective_kind"] = opt::to_string(rq.objective);
+  j["steer_from"] = opt::to_string(rq.program.steer_from);
+  j["start_time_s"] = rep.start.time_s;
+  j["solves"] = rep.solves;
+  j["solve_time_s"] = rep.solve_wall_s;
+  j["build_and_solve_wall_s"] = rep.build_and_solve_wall_s;
+  j["build_and_solve_cpu_s"] = rep.build_and_solve_cpu_s;
+  j["total_wall_s"] = rep.total_wall_s;
+  j["segments_per_burn"] = rq.program.segments_per_burn;
+  j["hessian"] = rq.solver.hessian == opt::HessianMode::kExact ? "exact" : "lbfgs";
+  j["allow_yaw"] = rq.program.allow_yaw;
+  j["payload_kg"] = rep.solution.payload_kg;
+  j["final_mass_kg"] = rep.solution.final_mass_kg;
+  j["coast_before_stage_s"] = rep.solution.coast_s;
+  json burn_phases = json::array();
+  std::size_t burn = 0;
+  for (const opt::PhaseTrajectory* ph : burns_of(r))
+    burn_phases.push_back({{"stage", rep.burn_stage.at(burn++)}, {"t_begin_s", ph->start_time_s()},
+                           {"t_end_s", ph->end_time_s()}, {"mass_begin_kg", ph->state.front()(6)},
+                           {"mass_end_kg", ph->state.back()(6)}});
+  j["burn_phases"] = burn_phases;
+  j["last_burn_s"] = rep.solution.last_burn_s;
+  j["stage_burn_s"] = rep.solution.stage_burn_s;
+  j["path"] = {{"max_q_kpa", rep.solution.path.max_dynamic_pressure_pa / 1e3},
+               {"max_q_alpha_kpa_deg", rep.solution.path.max_q_alpha_pa_rad / 1e3 * kDegPerRad},
+               {"max_angle_of_attack_deg", rep.solution.path.max_angle_of_attack_deg}};
+  j["target"] = target_json(rq);
+  if (r.phases.empty()) return j;
+  j["orbit"] = orbital_elements_json(earth, rep.solution.orbit);
+  if (!rep.converged()) return j;
+  j["max_steering_angle_deg"] = max_steering_angle_deg(earth, r);
+  if (rep.collocation_injection) j["injection"] = flight_point_json(*rep.collocation_injection);
+  if (rep.verification) j["verification"] = verification_json(*rep.verification);
+  if (!rep.reflight_error.empty()) j["reflight_error"] = rep.reflight_error;
+  if (rep.resimulated)
+    j["resimulated"] = {{"injection", flight_point_json(rep.resimulated->injection)},
+                        {"orbit", orbital_elements_json(earth, rep.resimulated->orbit)}};
+  return j;
+}
+
+std::vector<CsvFile> optimize_csv_files(const opt::OptimizeReport& rep) {
+  ASCENDO_CHECK(rep.resimulated, "optimize_csv_files: a report without a re-flight");
+  const Mission& m = rep.mission;
+  std::ostringstream pitch, states;
+  pitch << "# optimised thrust direction at the collocation points (nodes and midpoints)\n"
+           "# pitch_deg: from the local vertical; yaw_deg: heading of the thrust's horizontal part"
+           " from north, clockwise; angle_of_attack_deg: between the thrust and the Earth-relative"
+           " velocity\n"
+           "t_s,burn,pitch_deg,yaw_deg,angle_of_attack_deg\n";
+  states << "# collocation state at the nodes and midpoints (ECI; speeds and angles as in"
+            " `ascendo simulate`)\n"
+            "t_s,burn,r_km,altitude_km,speed_mps,inertial_speed_mps,flight_angle_deg,"
+            "inertial_flight_angle_deg,azimuth_deg,latitude_deg,longitude_deg,mass_kg,"
+            "x_m,y_m,z_m,vx_mps,vy_mps,vz_mps\n";
+  char buf[512];
+  const std::vector<const opt::PhaseTrajectory*> burns = burns_of(rep.result);
+  for (std::size_t k = 0; k < burns.size(); ++k) {
+    const opt::PhaseTrajectory& ph = *burns[k];
+    for (std::size_t j = 0; j < ph.time_s.size(); ++j) {
+      const Vec7<double> x = ph.state[j].head<7>();
+      const opt::SteeringAngles a = opt::steering_angles(m.earth, x, Vec3<double>(ph.control[j].head<3>()));
+      std::snprintf(buf, sizeof buf, "%.6f,%zu,%.9f,%.9f,%.9f\n", ph.time_s[j], k + 1, a.pitch_deg, a.yaw_deg,
+                    a.angle_of_attack_deg);
+      pitch << buf;
+      const FlightPoint p = describe_state(m, ph.time_s[j], x);
+      std::snprintf(buf, sizeof buf,
+                    "%.6f,%zu,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f\n",
+                    p.t_s, k + 1, p.r_m / 1e3, p.altitude_m / 1e3, p.speed_mps, p.inertial_speed_mps,
+                    p.flight_angle_deg, p.inertial_flight_angle_deg, p.azimuth_deg, p.latitude_deg,
+                    p.longitude_deg, p.mass_kg, x(0), x(1), x(2), x(3), x(4), x(5));
+      states << buf;
+    }
+  }
+  std::vector<CsvFile> files{{"pitch_program.csv", pitch.str()}, {"states.csv", states.str()}};
+  files.push_back({"resimulated_vehicle.csv", trajectory_csv(rep.resimulated->simulation.bodies.front())});
+  files.push_back({"resimulated_events.csv", events_csv(rep.resimulated->simulation)});
+  return files;
+}
+
+std::string optimize_summary(const std::string& case_name, const opt::OptimizeRequest& rq,
+                             const opt::OptimizeReport& rep) {
+  const opt::SolveResult& r = rep.result;
+  const opt::ProgramSolution& s = rep.solution;
+  std::string out = line("ascendo optimize: %s, %s, target %s\n", case_name.c_str(), opt::to_string(rq.objective),
+                         target_json(rq).dump().c_str());
+  out += line("  models: %s, %s\n", rep.atmosphere_model.c_str(), rep.cd_model.c_str());
+  out += line("  %d segments per burn, %s Hessian, steering from t = %.3f s (%s)\n", rq.program.segments_per_burn,
+              rq.solver.hessian == opt::HessianMode::kExact ? "exact" : "lbfgs", rep.start.time_s,
+              rq.program.steer_from == opt::SteerFrom::kLiftoff ? "lift-off" : "end of the pitch kick");
+  out += line("  status: %s (%s), %d iterations in the last of %d solves, %.3f s Ipopt wall\n", rep.status.c_str(),
+              r.ipopt_status.c_str(), r.iterations, rep.solves, rep.solve_wall_s);
+  if (!rep.converged()) return out;
+  out += line("  objective: %.6e, max constraint violation: %.3e\n", r.objective, r.max_constraint_violation);
+  out += line("  payload: %.3f kg, final mass: %.3f kg, last burn %.3f s\n", s.payload_kg, s.final_mass_kg,
+              s.last_burn_s);
+  for (std::size_t k = 0; k + 1 < s.stage_burn_s.size(); ++k)
+    if (rq.program.cutoff_min_of(k) > 0.0)
+      out += line("  stage %zu burns %.3f s\n", k + 1, s.stage_burn_s[k]);
+  for (std::size_t k = 0; k < s.coast_s.size(); ++k)
+    if (s.coast_s[k] > 0.0) out += line("  coast before stage %zu: %.3f s\n", k + 1, s.coast_s[k]);
+  out += line("  max q: %.3f kPa, max q-alpha: %.3f kPa deg, max angle of attack: %.3f deg\n",
+              s.path.max_dynamic_pressure_pa / 1e3, s.path.max_q_alpha_pa_rad / 1e3 * kDegPerRad,
+              s.path.max_angle_of_attack_deg);
+  if (!rep.resimulated) {
+    out += "  re-flight: " + rep.reflight_error + "\n";
+    return out;
+  }
+  const EarthModel& earth = rep.mission.earth;
+  const double Re = earth.radius_m;
+  const OrbitalElements& el = s.orbit;
+  const OrbitalElements& ro = rep.resimulated->orbit;
+  out += line("  %-28s %16s %16s\n", "orbit", "collocation", "CVODE re-flown");
+  out += line("  %-28s %16.4f %16.4f\n", "perigee altitude [km]", (el.perigee_radius_m() - Re) / 1e3,
+              (ro.perigee_radius_m() - Re) / 1e3);
+  out += line("  %-28s %16.4f %16.4f\n", "apogee altitude [km]", (el.apogee_radius_m() - Re) / 1e3,
+              (ro.apogee_radius_m() - Re) / 1e3);
+  out += line("  %-28s %16.3e %16.3e\n", "eccentricity", el.e, ro.e);
+  out += line("  %-28s %16.5f %16.5f\n", "inclination [deg]", rad_to_deg(el.i_rad), rad_to_deg(ro.i_rad));
+  out += line("  %-28s %16.5f %16.5f\n", "RAAN [deg]", rad_to_deg(el.raan_rad), rad_to_deg(ro.raan_rad));
+  const FlightPoint& col = *rep.collocation_injection;
+  const FlightPoint& sim = rep.resimulated->injection;
+  out += line("  %-28s %16s %16s %12s\n", "injection", "collocation", "CVODE re-flown", "difference");
+  out += line("  %-28s %16.4f %16.4f %12.4f\n", "radius [km]", col.r_m / 1e3, sim.r_m / 1e3, (sim.r_m - col.r_m) / 1e3);
+  out += line("  %-28s %16.4f %16.4f %12.4f\n", "inertial speed [m/s]", col.inertial_speed_mps,
+              sim.inertial_speed_mps, sim.inertial_speed_mps - col.inertial_speed_mps);
+  out += line("  %-28s %16.5f %16.5f %12.5f\n", "inertial flight angle [deg]", col.inertial_flight_angle_deg,
+              sim.inertial_flight_angle_deg, sim.inertial_flight_angle_deg - col.inertial_flight_angle_deg);
+  out += line("  %-28s %16.4f %16.4f %12.4f\n", "mass [kg]", col.mass_kg, sim.mass_kg, sim.mass_kg - col.mass_kg);
+  if (rep.verification) {
+    const opt::ReflightCheck& check = *rep.verification;
+    out += line("\n  verification (CVODE re-flight against the target): %s\n", check.passed() ? "passed" : "FAILED");
+    out += line("  %-26s %16s %16s %12s %10s\n", "check", "target", "re-flown", "difference", "tolerance");
+    for (const opt::ReflightCheckItem& c : check.checks)
+      out += line("  %-26s %16.6f %16.6f %12.6f %10.4g  %s\n", c.name.c_str(), c.target, c.reflown, c.difference,
+                  c.tolerance, c.passed ? "ok" : "MISMATCH");
+  }
+  return out;
+}
+
+json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& rq, const opt::OptimizeSetup& setup) {
+  const auto refuse = [](const std::string& what) {
+    throw InputError("command line", "--export-guess",
+                     "the export format ascendo-ascent-problem/1 describes an injection-state ascent steered from "
+                     "the pitch kick, with fixed burns and payload; it cannot describe " + what);
+  };
+  if (!rq.injection) refuse("an orbit target");
+  if (rq.objective != opt::AscentObjective::kMinimumSteering) refuse("a mass objective");
+  if (rq.program.steer_from != opt::SteerFrom::kKick) refuse("a lift-off start");
+  if (rq.program.allow_yaw) refuse("yaw steering");
+  if (rq.limits.any()) refuse("path limits");
+  for (const opt::ProgramBurn& b : setup.burns)
+    if (b.coast_max_s > 0.0 || b.min_duration_s > 0.0) refuse("coasts or cut-offs");
+  if (mission.vehicle.aero.cl != 0.0) refuse("lift (CL != 0)");
+  if (!std::holds_alternative<SmoothAtmosphere>(setup.models.atmosphere)) refuse("an exponential atmosphere");
+  const EarthModel& e = mission.earth;
+  const opt::ProgramStart& st = setup.start.start;
+  json j;
+  j["format"] = "ascendo-ascent-problem/1";
+  j["earth"] = {{"radius_m", e.radius_m}, {"mu_m3ps2", e.mu_m3ps2}, {"j2", e.j2}, {"omega_radps", e.omega_radps}};
+  json stages = json::array();
+  for (std::size_t k = 0; k < setup.burns.size(); ++k) {
+    const opt::ProgramBurn& b = setup.burns[k];
+    const double burn_time = b.nominal_duration_s + (k == 0 ? st.time_s : 0.0);
+    stages.push_back({{"propellant_kg", b.mass_flow_kgps * burn_time}, {"structure_kg", k + 1 == setup.burns.size() ? mission.vehicle.stages.back().structure_kg : b.dropped_kg},
+                      {"burn_time_s", burn_time}, {"exhaust_velocity_mps", b.thrust_N / b.mass_flow_kgps}});
+  }
+  j["stages"] = stages;
+  j["payload_kg"] = mission.vehicle.payload_kg;
+  j["launch_azimuth_deg"] = mission.azimuth_deg;
+  j["reference_area_m2"] = mission.vehicle.aero.reference_area_m2;
+  j["start_time_s"] = st.time_s;
+  j["start_state"] = std::vector<double>(st.state.data(), st.state.data() + 7);
+  j["target"] = {{"radius_m", rq.injection->radius_m}, {"speed_mps", rq.injection->speed_mps},
+                 {"flight_angle_deg", rq.injection->flight_angle_deg},
+                 {"frame", rq.injection->frame == opt::VelocityFrameKind::kInertial ? "inertial" : "earth_relative"}};
+  j["segments"] = std::vector<int>(setup.burns.size(), rq.program.segments_per_burn);
+  j["models"] = {{"atmosphere", setup.models.atmosphere_file}, {"cd", setup.models.cd_file}};
+  const opt::SolverOptions& so = rq.solver;
+  j["solver"] = {{"tol", so.tolerance}, {"constr_viol_tol", so.constraint_tolerance},
+                 {"max_iter", so.max_iterations}, {"linear_solver", so.linear_solver},
+                 {"mu_strategy", so.adaptive_barrier ? "adaptive" : "monotone"},
+                 {"hessian", so.hessian == opt::HessianMode::kExact ? "exact" : "lbfgs"},
+                 {"limited_memory_max_history", so.lbfgs_memory}};
+  json phases = json::array();
+  for (const auto& pg : setup.start.guess.phases) {
+    json sx = json::array(), u = json::array();
+    for (const auto& x : pg.state) sx.push_back(std::vector<double>(x.data(), x.data() + x.size()));
+    for (const auto& c : pg.control) u.push_back(std::vector<double>(c.data(), c.data() + c.size()));
+    phases.push_back({{"time_s", pg.time_s}, {"state", sx}, {"control", u}});
+  }
+  j["guess"] = phases;
+  return j;
+}
+
+}  // namespace ascendo

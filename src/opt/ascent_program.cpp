@@ -1,0 +1,107 @@
+// The ascent program's non-template parts and its instantiations for the optimiser's
+// smooth models (opt/ascent_program.hpp).
+#include "ascendo/opt/ascent_program.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "ascendo/environment/exponential_atmosphere.hpp"
+#include "ascendo/fit/smooth_atmosphere.hpp"
+#include "ascendo/fit/smooth_cd.hpp"
+
+namespace ascendo::opt {
+
+const char* to_string(SteerFrom s) {
+  switch (s) {
+    case SteerFrom::kKick: return "kick";
+    case SteerFrom::kLiftoff: return "liftoff";
+  }
+  return "unknown";
+}
+
+SteerFrom steer_from_string(const std::string& s, const std::string& file, const std::string& key) {
+  if (s == "kick") return SteerFrom::kKick;
+  if (s == "liftoff") return SteerFrom::kLiftoff;
+  throw InputError(file, key, "expected kick or liftoff, got '" + s + "'");
+}
+
+void InjectionTarget::validate(const EarthModel& earth) const {
+  const char* f = "injection target";
+  if (!(std::isfinite(radius_m) && radius_m > earth.radius_m))
+    throw InputError(f, "radius_m", "must lie above the surface (" + std::to_string(earth.radius_m) + " m)");
+  if (!(std::isfinite(speed_mps) && speed_mps > 0.0)) throw InputError(f, "speed_mps", "must be positive");
+  if (!(flight_angle_deg > 0.0 && flight_angle_deg < 180.0))
+    throw InputError(f, "flight_angle_deg", "must lie in (0, 180) deg from the local vertical");
+}
+
+void ProgramOptions::validate(const Mission& mission) const {
+  const char* f = "program options";
+  const Vehicle& veh = mission.vehicle;
+  const std::size_t n = veh.stages.size();
+  if (segments_per_burn < 1) throw InputError(f, "segments_per_burn", "at least one segment per burn phase");
+  if (coast_segments < 1) throw InputError(f, "coast_segments", "at least one segment per coast");
+  if (!(std::isfinite(payload_lower_kg) && std::isfinite(payload_upper_kg) && payload_lower_kg >= 0.0 &&
+        payload_upper_kg >= payload_lower_kg))
+    throw InputError(f, "payload_lower_kg", "payload bounds must be finite with 0 <= lower <= upper");
+  if (!(std::isfinite(liftoff_reference_speed_mps) && liftoff_reference_speed_mps > 0.0))
+    throw InputError(f, "liftoff_reference_speed_mps", "must be positive and finite");
+  if (!coast_max_s.empty() && coast_max_s.size() != n)
+    throw InputError(f, "coast_max_s", "one value per stage (" + std::to_string(n) + ")");
+  for (std::size_t k = 0; k < coast_max_s.size(); ++k)
+    if (!(std::isfinite(coast_max_s[k]) && coast_max_s[k] >= 0.0 && (k > 0 || coast_max_s[k] == 0.0)))
+      throw InputError(f, "coast_max_s[" + std::to_string(k) + "]",
+                       k == 0 ? "must be 0 (no coast before stage 1)" : "must be finite and not negative");
+  if (!cutoff_min_s.empty() && cutoff_min_s.size() != n)
+    throw InputError(f, "cutoff_min_s", "one value per stage (" + std::to_string(n) + ")");
+  for (std::size_t k = 0; k < cutoff_min_s.size(); ++k) {
+    const double b = cutoff_min_s[k];
+    const std::string key = "cutoff_min_s[" + std::to_string(k) + "]";
+    if (!(std::isfinite(b) && b >= 0.0)) throw InputError(f, key, "must be finite and not negative");
+    if (b == 0.0) continue;
+    for (const BoosterGroup& g : veh.boosters)
+      if (g.stage == static_cast<int>(k) + 1)
+        throw InputError(mission.source, "vehicle.boosters",
+                         "an early cut-off needs a stage without boosters (stage " + std::to_string(k + 1) + ")");
+    if (!(b < veh.stages[k].burn_time_s))
+      throw InputError(f, key, "must lie in (0, " + std::to_string(veh.stages[k].burn_time_s) +
+                                   " s), the stage's burn time");
+  }
+}
+
+std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOptions& options, double start_time_s) {
+  const Vehicle& veh = mission.vehicle;
+  const std::vector<BurnPhase> phases = veh.burn_phases();
+  std::vector<ProgramBurn> out;
+  for (std::size_t j = 0; j < phases.size(); ++j) {
+    const BurnPhase& bp = phases[j];
+    ProgramBurn b;
+    b.stage = bp.stage;
+    b.thrust_N = bp.thrust_N;
+    b.mass_flow_kgps = bp.mdot_kgps;
+    b.nominal_duration_s = bp.duration_s() - (j == 0 ? start_time_s : 0.0);
+    b.dropped_kg = j + 1 < phases.size() ? veh.dropped_after_kg(phases, j) : 0.0;
+    b.starts_stage = j == 0 || phases[j - 1].stage != bp.stage;
+    b.ends_stage = j + 1 == phases.size() || phases[j + 1].stage != bp.stage;
+    const std::size_t si = static_cast<std::size_t>(bp.stage - 1);
+    if (b.starts_stage && j > 0) b.coast_max_s = options.coast_max_of(si);
+    const double cut = options.cutoff_min_of(si);
+    if (cut > 0.0 && b.ends_stage) {
+      // validate() refused stages with boosters: this burn is the whole stage.
+      b.min_duration_s = cut - (j == 0 ? start_time_s : 0.0);
+      if (!(b.min_duration_s > 0.0))
+        throw InputError("program options", "cutoff_min_s[" + std::to_string(si) + "]",
+                         "the shortest burn must end after the optimisation starts (t = " +
+                             std::to_string(start_time_s) + " s)");
+    }
+    if (!(b.nominal_duration_s > 0.0))
+      throw InputError(mission.source, "start", "the optimisation must start within the first burn phase (before " +
+                                                    std::to_string(bp.duration_s()) + " s)");
+    out.push_back(b);
+  }
+  return out;
+}
+
+template class AscentProgram<SmoothAtmosphere, SmoothCd>;
+template class AscentProgram<ExponentialAtmosphere, SmoothCd>;
+
+}  // namespace ascendo::opt
