@@ -13,7 +13,7 @@
 #include "ascendo/environment/atmosphere.hpp"
 #include "ascendo/fit/atmosphere_fit.hpp"
 #include "ascendo/fit/cd_fit.hpp"
-#include "ascendo/fit/smooth_atmosphere.hpp"
+#include "ascendo/environment/smooth_atmosphere.hpp"
 #include "ascendo/vehicle/aero.hpp"
 
 namespace {

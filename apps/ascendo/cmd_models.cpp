@@ -13,7 +13,7 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/core/files.hpp"
 #include "ascendo/environment/atmosphere.hpp"
-#include "ascendo/fit/smooth_cd.hpp"
+#include "ascendo/vehicle/smooth_cd.hpp"
 #include "ascendo/io/case_file.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"

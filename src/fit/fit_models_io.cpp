@@ -10,8 +10,8 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/fit/fit_key.hpp"
 #include "ascendo/core/files.hpp"
-#include "ascendo/fit/smooth_atmosphere.hpp"
-#include "ascendo/fit/smooth_cd.hpp"
+#include "ascendo/environment/smooth_atmosphere.hpp"
+#include "ascendo/vehicle/smooth_cd.hpp"
 
 namespace ascendo {
 

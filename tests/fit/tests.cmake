@@ -1,6 +1,5 @@
-# Smooth-model fits (include/ascendo/fit/): B-spline evaluator, Ceres spline fitter,
+# Smooth-model fits (include/ascendo/fit/): Ceres spline fitter,
 # Cd(Mach) and atmosphere fits, their JSON files.
-ascendo_test(test_fit_bspline SOURCES fit/test_bspline.cpp LIBS Ceres::ceres)
 ascendo_test(test_fit_spline_fit SOURCES fit/test_spline_fit.cpp LIBS ascendo::fit)
 ascendo_test(test_fit_cd SOURCES fit/test_cd_fit.cpp LIBS ascendo::fit Ceres::ceres)
 ascendo_test(test_fit_atmosphere SOURCES fit/test_atmosphere_fit.cpp fit/allocation_counter.cpp LIBS ascendo::fit Ceres::ceres)

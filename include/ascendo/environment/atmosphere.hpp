@@ -23,12 +23,12 @@
 #include "ascendo/environment/atmosphere_state.hpp"
 #include "ascendo/environment/exponential_atmosphere.hpp"
 #include "ascendo/environment/us1976.hpp"
-#include "ascendo/fit/smooth_atmosphere.hpp"
+#include "ascendo/environment/smooth_atmosphere.hpp"
 
 namespace ascendo {
 
 /// Any of ascendo's atmosphere models (default: Ardc1959, the paper's). The last
-/// alternative is a smooth fit loaded from data/fits (fit/smooth_atmosphere.hpp);
+/// alternative is a smooth fit loaded from data/fits (smooth_atmosphere.hpp);
 /// it has no default parameters, so atmosphere_from_name does not build it.
 using AtmosphereModel =
     std::variant<Ardc1959, UsStandard1976, ExponentialAtmosphere, SmoothAtmosphere>;

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "ascendo/environment/atmosphere.hpp"
-#include "ascendo/fit/smooth_atmosphere.hpp"
+#include "ascendo/environment/smooth_atmosphere.hpp"
 #include "ascendo/fit/spline_fit.hpp"
 
 namespace ascendo {

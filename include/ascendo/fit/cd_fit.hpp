@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "ascendo/fit/smooth_cd.hpp"
+#include "ascendo/vehicle/smooth_cd.hpp"
 #include "ascendo/fit/spline_fit.hpp"
 #include "ascendo/vehicle/aero.hpp"
 

@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "ascendo/fit/bspline.hpp"
+#include "ascendo/core/bspline.hpp"
 
 namespace ascendo {
 

@@ -29,8 +29,8 @@
 #include <vector>
 
 #include "ascendo/core/orbit.hpp"
-#include "ascendo/fit/smooth_atmosphere.hpp"
-#include "ascendo/fit/smooth_cd.hpp"
+#include "ascendo/environment/smooth_atmosphere.hpp"
+#include "ascendo/vehicle/smooth_cd.hpp"
 #include "ascendo/opt/ascent.hpp"
 #include "ascendo/opt/solver.hpp"
 #include "ascendo/sim/mission.hpp"

@@ -8,7 +8,7 @@
 ///    (Fritsch-Carlson PCHIP). Continuous and C1 inside the table, monotone between
 ///    nodes (no overshoot of the data), but its second derivative jumps at the nodes.
 ///    This is what the forward simulator uses.
-///  - SmoothCd (fit/smooth_cd.hpp): a C2 B-spline fitted to the table, for the
+///  - SmoothCd (smooth_cd.hpp): a C2 B-spline fitted to the table, for the
 ///    optimiser (Ipopt needs continuous second derivatives).
 /// AeroModel holds either behind a std::variant.
 
@@ -25,7 +25,7 @@
 #include "ascendo/core/files.hpp"
 #include "ascendo/core/numbers.hpp"
 #include "ascendo/core/scalar.hpp"
-#include "ascendo/fit/smooth_cd.hpp"
+#include "ascendo/vehicle/smooth_cd.hpp"
 
 namespace ascendo {
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// SmoothCd: a C2 drag-coefficient model Cd(Mach) fitted to a table (see
-/// fit/table_fit.hpp and docs/model-fits.md), for optimisers that need continuous
+/// fit/spline_fit.hpp and docs/model-fits.md), for optimisers that need continuous
 /// first and second derivatives.
 ///
 /// The model is a clamped cubic B-spline in Mach with "flat" ends: the first three and
@@ -15,7 +15,7 @@
 #include <string>
 #include <utility>
 
-#include "ascendo/fit/bspline.hpp"
+#include "ascendo/core/bspline.hpp"
 
 namespace ascendo {
 

@@ -37,7 +37,7 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/core/scalar.hpp"
 #include "ascendo/environment/atmosphere_state.hpp"
-#include "ascendo/fit/bspline.hpp"
+#include "ascendo/core/bspline.hpp"
 
 namespace ascendo {
 

@@ -19,7 +19,7 @@
 /// Outside [b_0, b_m] the spline continues as the straight line tangent at the end
 /// (value and first derivative continuous). That continuation is C2 exactly when the
 /// spline's second derivative vanishes at that end; every spline that ascendo's fits
-/// produce is built that way ("natural" or "flat" ends, see fit/table_fit.hpp), so
+/// produce is built that way ("natural" or "flat" ends, see fit/spline_fit.hpp), so
 /// the fitted models are C2 on the whole real line.
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "ascendo/fit/bspline.hpp"
+#include "ascendo/core/bspline.hpp"
 
 #include <gtest/gtest.h>
 
