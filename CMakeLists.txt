@@ -19,7 +19,31 @@ include(CMakePackageConfigHelpers)
 
 # ---- dependencies (Debian packages; nothing is downloaded) -------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(SUNDIALS 6.0 REQUIRED)
+# SUNDIALS 6.4 to 6.x: the 6.x interface (SUNContext_Create(void* comm, ...), changed
+# in 7.0), built and tested with 6.4.1. The 6.x releases after 6.4 integrate on the
+# serial vector (ASCENDO_FIXED_NVECTOR below).
+find_package(SUNDIALS 6.4...<7 REQUIRED)
+# CVODE Adams integrates on a fixed-size N_Vector (src/sim/ode_integrator.cpp) that
+# copies the serial vector's kernels and fills the operation table of SUNDIALS 6.4, the
+# release it was checked against bit for bit (tests/sim/test_fixed_nvector.cpp). It is
+# ON by default for 6.4.x only; OFF, or any other release, uses N_VNew_Serial.
+if(SUNDIALS_VERSION VERSION_GREATER_EQUAL 6.4 AND SUNDIALS_VERSION VERSION_LESS 6.5)
+  set(ASCENDO_FIXED_NVECTOR_VERIFIED ON)
+else()
+  set(ASCENDO_FIXED_NVECTOR_VERIFIED OFF)
+endif()
+option(ASCENDO_FIXED_NVECTOR "Integrate CVODE Adams on the fixed-size N_Vector (SUNDIALS 6.4 only)"
+  ${ASCENDO_FIXED_NVECTOR_VERIFIED})
+if(ASCENDO_FIXED_NVECTOR AND NOT ASCENDO_FIXED_NVECTOR_VERIFIED)
+  message(WARNING "ascendo: the fixed-size N_Vector was checked against SUNDIALS 6.4 only, "
+                  "not ${SUNDIALS_VERSION}; integrating on SUNDIALS' serial vector")
+endif()
+if(ASCENDO_FIXED_NVECTOR AND ASCENDO_FIXED_NVECTOR_VERIFIED)
+  set(ASCENDO_FIXED_NVECTOR_ACTIVE ON)
+else()
+  set(ASCENDO_FIXED_NVECTOR_ACTIVE OFF)
+endif()
+message(STATUS "ascendo: SUNDIALS ${SUNDIALS_VERSION}, fixed-size N_Vector ${ASCENDO_FIXED_NVECTOR_ACTIVE}")
 find_package(Ceres 2.0 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

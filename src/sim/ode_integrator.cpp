@@ -5,6 +5,7 @@
 #include <cvode/cvode.h>
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
+#include <sundials/sundials_config.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -53,6 +54,22 @@ P* check_ptr(P* p, const char* call) {
 // integration is identical to the last bit (tests/sim/test_fixed_nvector.cpp
 // compares every operation with the serial vector, bit for bit; a build that let
 // the compiler contract a*x + b*y into fused multiply-adds would fail it).
+//
+// It fills SUNDIALS' operation table field by field and copies the kernels of one
+// release, so it is compiled only for the releases it was checked against (6.4.x,
+// ASCENDO_FIXED_NVECTOR_VERIFIED below) and only when the CMake option
+// ASCENDO_FIXED_NVECTOR (ON by default for those releases) passes
+// ASCENDO_FIXED_NVECTOR=1. Any other build integrates on SUNDIALS' own serial vector
+// with its fused kernels: the same numbers, more slowly (tests/sim/test_serial_fallback.cpp
+// flies the paper case on it).
+#define ASCENDO_FIXED_NVECTOR_VERIFIED (SUNDIALS_VERSION_MAJOR == 6 && SUNDIALS_VERSION_MINOR == 4)
+#if defined(ASCENDO_FIXED_NVECTOR) && ASCENDO_FIXED_NVECTOR && ASCENDO_FIXED_NVECTOR_VERIFIED
+#define ASCENDO_USE_FIXED7 1
+#else
+#define ASCENDO_USE_FIXED7 0
+#endif
+
+#if ASCENDO_USE_FIXED7
 namespace fixed7 {
 
 // One allocation per vector: the generic header, its operation table, and the data.
@@ -422,6 +439,7 @@ N_Vector make(SUNContext ctx) {
 }
 
 }  // namespace fixed7
+#endif  // ASCENDO_USE_FIXED7
 
 // ---- move-only owners ------------------------------------------------------
 class Context {
@@ -440,7 +458,7 @@ class Context {
 
 // Which N_Vector implementation backs an integrator's vectors. CVODE's Adams
 // method with fixed-point iteration needs only vector operations and uses the
-// fixed-size vector; the dense linear solvers (BDF, IDA) accept only SUNDIALS'
+// fixed-size vector where it is compiled in; the dense linear solvers (BDF, IDA) accept only SUNDIALS'
 // serial vector.
 enum class VectorKind { kSerial, kFixed7 };
 
@@ -459,7 +477,11 @@ class Vector {
 
  private:
   static N_Vector create(SUNContext ctx, VectorKind kind) {
+#if ASCENDO_USE_FIXED7
     if (kind == VectorKind::kFixed7) return fixed7::make(ctx);
+#else
+    (void)kind;  // the serial vector for every integrator
+#endif
     N_Vector v = check_ptr(N_VNew_Serial(kN, ctx), "N_VNew_Serial");
     // Fused kernels: one call per linear combination in the Nordsieck updates
     // instead of one per term; for 7 states the per-call overhead dominates.
@@ -785,7 +807,11 @@ class IdaIntegrator final : public OdeIntegrator, private CallbackGuard {
 
 }  // namespace
 
+bool fixed_vector7_compiled() { return ASCENDO_USE_FIXED7 != 0; }
+
+#if ASCENDO_USE_FIXED7
 N_Vector new_fixed_vector7(SUNContext ctx) { return fixed7::make(ctx); }
+#endif
 
 std::unique_ptr<OdeIntegrator> make_integrator(const SimOptions& options) {
   switch (options.integrator) {

@@ -1,9 +1,10 @@
 #pragma once
 // Private integrator adapters over SUNDIALS CVODE and IDA for the 7-state ascent
 // problem, behind an interface that knows nothing of SUNDIALS. Every SUNDIALS
-// handle is owned by a move-only RAII wrapper in the .cpp file. CVODE's Adams
-// method runs on a fixed-size 7-element N_Vector whose kernels round exactly as
-// SUNDIALS' serial vector does (tests/sim/test_fixed_nvector.cpp compares them).
+// handle is owned by a move-only RAII wrapper in the .cpp file. With SUNDIALS 6.4
+// and ASCENDO_FIXED_NVECTOR on, CVODE's Adams method runs on a fixed-size 7-element
+// N_Vector whose kernels round exactly as SUNDIALS' serial vector does
+// (tests/sim/test_fixed_nvector.cpp compares them); otherwise on the serial vector.
 
 #include <memory>
 #include <string>
@@ -18,8 +19,13 @@ struct _SUNContext;
 
 namespace ascendo::detail {
 
+/// Whether CVODE Adams integrates on the fixed-size vector in this build (SUNDIALS
+/// 6.4 and ASCENDO_FIXED_NVECTOR on) rather than on SUNDIALS' serial vector.
+bool fixed_vector7_compiled();
+
 /// A new fixed-size 7-element N_Vector, the one CVODE Adams integrates on; the
-/// caller releases it with N_VDestroy. Exposed for its test against the serial vector.
+/// caller releases it with N_VDestroy. Exposed for its test against the serial
+/// vector; defined only where fixed_vector7_compiled().
 _generic_N_Vector* new_fixed_vector7(_SUNContext* ctx);
 
 /// The system being integrated: x' = f(t, x) with root functions g(t, x).

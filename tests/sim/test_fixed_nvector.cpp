@@ -99,6 +99,12 @@ class FixedVector7 : public ::testing::Test {
   Pool fixed_, serial_;
 };
 
+// This test is built where CMake compiles the fixed-size vector in; the library must
+// then have selected it (SUNDIALS 6.4, the version check in ode_integrator.cpp).
+TEST(FixedVector7Build, TheLibraryIntegratesOnIt) {
+  EXPECT_TRUE(ascendo::detail::fixed_vector7_compiled());
+}
+
 TEST_F(FixedVector7, ReportsItsLengthAndClonesOwnData) {
   EXPECT_EQ(N_VGetLength(fixed_[0]), kN);
   EXPECT_EQ(N_VGetVectorID(fixed_[0]), SUNDIALS_NVEC_CUSTOM);

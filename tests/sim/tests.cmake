@@ -1,5 +1,36 @@
 ascendo_test(test_sim_simulator SOURCES sim/test_simulator.cpp LIBS ascendo::io ascendo::sim)
 ascendo_test(test_sim_boosters SOURCES sim/test_boosters.cpp LIBS ascendo::io ascendo::sim)
-ascendo_test(test_sim_fixed_nvector SOURCES sim/test_fixed_nvector.cpp LIBS ascendo::sim SUNDIALS::nvecserial_shared)
-target_include_directories(test_sim_fixed_nvector PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The fixed-size N_Vector against the installed serial vector, where it is compiled in
+# (SUNDIALS 6.4 and ASCENDO_FIXED_NVECTOR=ON; see the top-level CMakeLists.txt).
+if(ASCENDO_FIXED_NVECTOR_ACTIVE)
+  ascendo_test(test_sim_fixed_nvector SOURCES sim/test_fixed_nvector.cpp LIBS ascendo::sim SUNDIALS::nvecserial_shared)
+  target_include_directories(test_sim_fixed_nvector PRIVATE ${PROJECT_SOURCE_DIR}/src)
+endif()
 ascendo_test(test_sim_calibration_failure SOURCES sim/test_calibration_failure.cpp LIBS ascendo::io ascendo::sim)
+
+# The fallback of other SUNDIALS releases, in every build: the simulator's and the
+# case reader's translation units compiled a second time, into this test alone, with
+# ASCENDO_FIXED_NVECTOR=0 (CVODE Adams on N_VNew_Serial). It links no ascendo::sim or
+# ascendo::io, so no symbol exists twice.
+set(ASCENDO_FALLBACK_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/serial_fallback/embedded_data.cpp)
+add_custom_command(
+  OUTPUT ${ASCENDO_FALLBACK_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${ASCENDO_FALLBACK_EMBEDDED}
+    -DROOT=${PROJECT_SOURCE_DIR} "-DFILES=${ASCENDO_EMBEDDED_LIST}"
+    -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${ASCENDO_EMBEDDED_DEPENDS} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding data files for test_sim_serial_fallback" VERBATIM)
+ascendo_test(test_sim_serial_fallback
+  SOURCES sim/test_serial_fallback.cpp
+    ${PROJECT_SOURCE_DIR}/src/sim/ode_integrator.cpp
+    ${PROJECT_SOURCE_DIR}/src/sim/simulator.cpp
+    ${PROJECT_SOURCE_DIR}/src/sim/calibration.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
+    ${ASCENDO_FALLBACK_EMBEDDED}
+  LIBS ascendo::fit_models tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+    SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
+    SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+    SUNDIALS::sunnonlinsolfixedpoint_shared)
+target_include_directories(test_sim_serial_fallback PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_sim_serial_fallback PRIVATE ASCENDO_FIXED_NVECTOR=0)
