@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
+#include <variant>
 #include <sstream>
 
 #include "ascendo/core/error.hpp"
@@ -307,7 +308,8 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
   }
   if (root.has("models")) {
     const Table t = root.table("models");
-    t.allow({"atmosphere", "atmosphere_fit"});
+    t.allow({"atmosphere", "atmosphere_fit", "exponential_rho0_kgpm3", "exponential_scale_height_m",
+             "exponential_temperature_K"});
     if (t.has("atmosphere") && t.has("atmosphere_fit")) {
       throw InputError(source, "models", "give at most one of atmosphere and atmosphere_fit");
     }
@@ -325,6 +327,31 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
       } catch (const InputError& e) {
         throw InputError(source, "models.atmosphere", e.problem());
       }
+    }
+    // The parameters of the exponential atmosphere rho0 exp(-z/H) at temperature T,
+    // each within its physical range (docs/reliability.md); the model's defaults
+    // where a key is absent.
+    const bool exponential = std::holds_alternative<ExponentialAtmosphere>(m.atmosphere);
+    const ExponentialAtmosphere defaults;
+    struct Parameter {
+      const char* key;
+      double value, lo, hi;
+      const char* unit;
+    } parameters[] = {{"exponential_rho0_kgpm3", defaults.rho0_kgpm3(), 1e-6, 1e3, "kg/m^3"},
+                      {"exponential_scale_height_m", defaults.scale_height_m(), 1e2, 1e6, "m"},
+                      {"exponential_temperature_K", defaults.temperature_K(), 1.0, 1e4, "K"}};
+    for (Parameter& p : parameters) {
+      if (!t.has(p.key)) continue;
+      if (!exponential) {
+        const std::string what = t.has("atmosphere_fit") ? std::string("the fit of atmosphere_fit")
+                                                         : "\"" + std::string(atmosphere_name(m.atmosphere)) + "\"";
+        throw InputError(source, t.key(p.key), "only with atmosphere = \"exponential\" (this case's atmosphere is " + what + ")");
+      }
+      p.value = t.number(p.key);
+      need_range(t, p.key, p.value, p.lo, p.hi, p.unit);
+    }
+    if (exponential) {
+      m.atmosphere = ExponentialAtmosphere(parameters[0].value, parameters[1].value, parameters[2].value);
     }
   }
   {
