@@ -458,8 +458,8 @@ class Context {
 
 // Which N_Vector implementation backs an integrator's vectors. CVODE's Adams
 // method with fixed-point iteration needs only vector operations and uses the
-// fixed-size vector where it is compiled in; the dense linear solvers (BDF, IDA) accept only SUNDIALS'
-// serial vector.
+// fixed-size vector where it is compiled in; the dense linear solvers (BDF, IDA)
+// accept only SUNDIALS' serial vector.
 enum class VectorKind { kSerial, kFixed7 };
 
 class Vector {
