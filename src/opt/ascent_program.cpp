@@ -6,8 +6,8 @@
 #include <string>
 
 #include "ascendo/environment/exponential_atmosphere.hpp"
-#include "ascendo/fit/smooth_atmosphere.hpp"
-#include "ascendo/fit/smooth_cd.hpp"
+#include "ascendo/environment/smooth_atmosphere.hpp"
+#include "ascendo/vehicle/smooth_cd.hpp"
 
 namespace ascendo::opt {
 

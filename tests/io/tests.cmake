@@ -6,3 +6,6 @@ ascendo_test(test_io_case_file_limits SOURCES io/test_case_file_limits.cpp LIBS 
 ascendo_test(test_io_simulation_json SOURCES io/test_simulation_json.cpp LIBS ascendo::io)
 ascendo_test(test_io_sizing_json SOURCES io/test_sizing_json.cpp LIBS ascendo::io)
 ascendo_test(test_io_vehicle_toml SOURCES io/test_vehicle_toml.cpp LIBS ascendo::io)
+# The exponential atmosphere's reference density, scale height and temperature as
+# [models] keys: the density law flown, refusal with other models, ranges.
+ascendo_test(test_io_case_exponential_atmosphere SOURCES io/test_case_exponential_atmosphere.cpp LIBS ascendo::io)

@@ -16,8 +16,8 @@
 #include <variant>
 
 #include "ascendo/environment/exponential_atmosphere.hpp"
-#include "ascendo/fit/smooth_atmosphere.hpp"
-#include "ascendo/fit/smooth_cd.hpp"
+#include "ascendo/environment/smooth_atmosphere.hpp"
+#include "ascendo/vehicle/smooth_cd.hpp"
 #include "ascendo/opt/ascent_program.hpp"
 #include "ascendo/sim/mission.hpp"
 
