@@ -36,12 +36,18 @@ struct OptimizeArgs {
 // Per-stage minimum burns from --cutoff STAGE=MIN_S (stages 1-based) and --cutoff-min (the last).
 std::vector<double> parse_cutoffs(const OptimizeArgs& a, std::size_t stages) {
   std::vector<double> mins;
-  for (const auto& [ks, value] : key_values(a.cutoffs, "--cutoff")) {
-    const bool digits = !ks.empty() && ks.size() <= 3 && ks.find_first_not_of("0123456789") == std::string::npos;
-    const unsigned long stage = digits ? std::stoul(ks) : 0;
+  for (const std::string& item : a.cutoffs) {
+    const auto eq = item.find('=');
+    const std::string ks = item.substr(0, eq);
+    double value = 0.0;
+    if (eq == std::string::npos || ks.empty() || ks.find_first_not_of("0123456789") != std::string::npos ||
+        !parse_decimal(item.substr(eq + 1), value))
+      throw InputError("command line", "--cutoff", "expected STAGE=MIN_S (numbers), got '" + item + "'");
+    const unsigned long stage = ks.size() > 3 ? 0 : std::stoul(ks);
     if (stage < 1 || stage > stages)
-      throw InputError("command line", "--cutoff", "no stage '" + ks + "' (the vehicle has " + std::to_string(stages) + ")");
+      throw InputError("command line", "--cutoff", "no stage " + ks + " (the vehicle has " + std::to_string(stages) + ")");
     mins.resize(stages, 0.0);
+    if (mins[stage - 1] > 0.0) throw InputError("command line", "--cutoff " + ks, "given twice");
     mins[stage - 1] = value;
   }
   if (a.cutoff_min_s != 0.0) {
@@ -73,8 +79,9 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
   else if (!a.maximize.empty()) throw InputError("command line", "--maximize", "expected payload or final-mass, got '" + a.maximize + "'");
   if (a.hessian == "lbfgs") rq.solver.hessian = opt::HessianMode::kLimitedMemory;
   else if (a.hessian != "exact") throw InputError("command line", "--hessian", "expected exact or lbfgs, got '" + a.hessian + "'");
-  if (a.segments < 2 || a.segments > kMaxSegments)
-    throw InputError("command line", "--segments", "must lie in [2, " + std::to_string(kMaxSegments) + "] (the NLP grows "
+  if (a.segments < 2) throw InputError("command line", "--segments", "must be at least 2, got " + std::to_string(a.segments));
+  if (a.segments > kMaxSegments)
+    throw InputError("command line", "--segments", "must be at most " + std::to_string(kMaxSegments) + " (the NLP grows "
                      "with the segments; 20 reproduce the paper), got " + std::to_string(a.segments));
   rq.solver.max_iterations = a.max_iterations;
   rq.program.steer_from = opt::steer_from_string(a.steer_from, "command line", "--steer-from");

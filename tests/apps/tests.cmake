@@ -100,11 +100,14 @@ if(TARGET ascendo_cli)
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--hessian;bfgs;--fits;${_fits}" -DRC=2
       "-DREGEX=--hessian: expected exact or lbfgs" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   # Strap-on boosters to a five-element elliptic orbit from Andøya, maximum payload.
+  # The argument of perigee is the rtol-1e-12 re-flight's, 119.999017 deg, within 2 x
+  # the largest gap of the default rtol-1e-9 re-flight to it seen so far (2.1e-5 deg:
+  # a change of the solution in its 14th digit moved the rtol-1e-9 value by that much).
   # docs/optimizer.md: 275.8 kg, re-flown 250.005 x 799.996 km, i 89.8, RAAN 15.2,
   # arg. of perigee 119.999 deg. Tolerances: the payload loop stops when the payload
-  # moves by less than 0.01 kg (solve_orbit_from_simulation), so 0.01 kg; the re-flown
+  # moves by less than 0.01 kg (opt::optimize), so 0.01 kg; the re-flown
   # elements 2 x their change at rtol 1e-12, atol 1000 x smaller (perigee 7.3e-5 km,
-  # apogee 5.1e-4 km, arg. of perigee 4e-6 deg), the plane angles, which the solve
+  # apogee 5.1e-4 km), the plane angles, which the solve
   # fixes, to Ipopt's tol (1e-8 rad = 6e-7 deg) rounded up to 1e-6 deg.
   ascendo_cli_json(cli_optimize_boosters_five_elements
     ARGS optimize ${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml --json --fits ${_fits}
@@ -117,7 +120,7 @@ if(TARGET ascendo_cli)
     "resimulated.orbit.apogee_alt_km=799.996363~1e-3"
     "resimulated.orbit.inclination_deg=89.800002~1e-6"
     "resimulated.orbit.raan_deg=15.200004~1e-6"
-    "resimulated.orbit.arg_perigee_deg=119.999013~1e-5")
+    "resimulated.orbit.arg_perigee_deg=119.999017~5e-5")
   # Stage 2 cut off early into a circular orbit the full burns overshoot (188.44 s in
   # full; docs/optimizer.md: 179.72 s, re-flown 271.46 x 271.56 km). The stage burns
   # ending at 310.17 s leave 2529.80 kg at its cut-off (structure, stage 3 and 338.5 kg

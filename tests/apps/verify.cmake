@@ -33,8 +33,10 @@ if(TARGET ascendo_cli)
   ascendo_verify_expect(two_segments_message 4 "verification failed: .*r_km: re-flown 6646.35, target 6649.7"
     optimize --json --segments 2 --fits ${_fits})
   # The text output names the failing numbers too.
+  # The re-flown radius is pinned to 10 m: the re-flight is an rtol-1e-9 integration
+  # whose last printed digits follow the integrator's step sequence.
   ascendo_verify_expect(two_segments_text 4
-    "status: reflight_mismatch.*verification .CVODE re-flight against the target.: FAILED.*r_km +6649.700000 +6646.354896 +-3.345104 +1  MISMATCH"
+    "status: reflight_mismatch.*verification .CVODE re-flight against the target.: FAILED.*r_km +6649.700000 +6646.35[0-9]+ +-3.34[0-9]+ +1  MISMATCH"
     optimize --segments 2 --fits ${_fits})
   # The same with the tolerances widened past the misses: accepted.
   ascendo_verify_json(two_segments_wide_tolerances 0 solved "r_km:passed;inertial_speed_mps:passed"
@@ -48,6 +50,9 @@ if(TARGET ascendo_cli)
   file(READ ${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml _boosters)
   string(REPLACE "structure_kg = 812.60" "structure_kg = 7.0" _boosters "${_boosters}")
   string(REPLACE "\"../aero/cd_paper.csv\"" "\"${PROJECT_SOURCE_DIR}/data/aero/cd_paper.csv\"" _boosters "${_boosters}")
+  # The paper's Table 3 injection state as this vehicle's target (the boosters case
+  # states none; the optimiser has no default target).
+  string(APPEND _boosters "\n[target]\nradius_km = 6649.7\ninertial_speed_mps = 8041.57\ninertial_flight_angle_deg = 90.94\n")
   file(WRITE ${_vout}/cases/boosters_light_stage2.toml "${_boosters}")
   ascendo_verify_json(boosters_light_stage2_mismatch 4 reflight_mismatch "inertial_speed_mps:failed:13:14.5;r_km:failed"
     ${_vout}/cases/boosters_light_stage2.toml)
