@@ -138,6 +138,12 @@ FlightPoint describe_state(const Mission& mission, double t_s, const Vec7<double
   return p;
 }
 
+Vec7<double> flight_rate(const Mission& mission, const Vec7<double>& x, const Vec3<double>& thrust_dir_eci,
+                         double thrust_N, double mdot_kgps) {
+  return ascent_derivative(mission.earth, mission.atmosphere, mission.vehicle.aero, x, thrust_dir_eci, thrust_N,
+                           mdot_kgps);
+}
+
 Vec7<double> liftoff_state(const Mission& mission) {
   Vec7<double> s;
   s << mission.earth.radius_m, deg_to_rad(mission.site.latitude_deg),
@@ -179,7 +185,7 @@ class FlightSystem final : public OdeSystem {
     if (!x.allFinite() || !(x(cart::kMass) > 0.0)) return false;
     const Vec3<double> u = steering_ == Steering::kExternal ? law_->direction(t, x, phase_) : thrust_direction(x);
     if (!u.allFinite()) return false;
-    dx = ascent_derivative(m_.earth, m_.atmosphere, m_.vehicle.aero, x, u, thrust_, mdot_);
+    dx = flight_rate(m_, x, u, thrust_, mdot_);
     return true;
   }
   int num_roots() const override { return kNumRoots; }

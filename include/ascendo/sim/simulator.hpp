@@ -153,6 +153,14 @@ FlightPoint describe_state(const Mission& mission, double t_s, const Vec7<double
 /// towards the azimuth), full lift-off mass.
 Vec7<double> liftoff_state(const Mission& mission);
 
+/// The equations of motion the simulator integrates for a flying body: the one
+/// force model (dynamics/ascent.hpp, ascent_derivative) with the mission's Earth,
+/// atmosphere and aerodynamics, thrust `thrust_N` along the unit vector
+/// `thrust_dir_eci` and mass flow `mdot_kgps` (0 and 0 on a coast). The optimiser's
+/// collocation dynamics call the same function (opt/ascent_dynamics.hpp).
+Vec7<double> flight_rate(const Mission& mission, const Vec7<double>& x_eci, const Vec3<double>& thrust_dir_eci,
+                         double thrust_N, double mdot_kgps);
+
 /// Simulates the mission. Throws InputError for an invalid mission or options and
 /// SolveError when the integrator fails; an ascent that does not reach orbit is a
 /// normal result with reached_orbit = false and `termination` saying why.
