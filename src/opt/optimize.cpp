@@ -52,6 +52,10 @@ void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
     program.add_orbit_target(rq.orbit);
   program.add_objective(rq.objective);
   if (rq.limits.any()) program.add_path_limits(rq.limits);
+  if (rq.extend) {
+    ProgramPieces pieces{program.problem(), program.burns(), program.coasts(), program.payload(), program.mission()};
+    rq.extend(pieces);
+  }
   rep.result = solve(program.problem(), rq.solver);
   rep.build_and_solve_cpu_s += static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   rep.build_and_solve_wall_s += seconds_since(wall0);

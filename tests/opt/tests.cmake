@@ -9,3 +9,5 @@ ascendo_test(test_opt_target_validation SOURCES opt/test_target_validation.cpp L
 ascendo_test(test_opt_fit_key SOURCES opt/test_fit_key.cpp LIBS ascendo::opt ascendo::io)
 # One force model: collocation dynamics against the simulator's right-hand side.
 ascendo_test(test_opt_ascent_dynamics SOURCES opt/test_ascent_dynamics.cpp LIBS ascendo::opt ascendo::io)
+# The worked example of docs/architecture.md: a user's constraint through OptimizeRequest::extend.
+ascendo_test(test_opt_architecture_example SOURCES opt/test_architecture_example.cpp LIBS ascendo::opt ascendo::io)

@@ -19,6 +19,7 @@
 ///    own models, and the re-flight is judged against the target (opt/verify.hpp).
 /// The report says "solved" only when the re-flight meets the target.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,16 @@
 #include "ascendo/sim/simulator.hpp"
 
 namespace ascendo::opt {
+
+/// What a user's extension of the program sees: the problem and the handles of the
+/// program's phases and payload (docs/architecture.md shows one in use).
+struct ProgramPieces {
+  Problem& problem;
+  const std::vector<PhaseHandle<7, 3, 0>>& burns;   ///< one per burn phase, in firing order
+  const std::vector<PhaseHandle<7, 0, 0>>& coasts;  ///< the free coasts, in firing order
+  VarBlock payload;
+  const Mission& mission;
+};
 
 /// What to optimise and how. Exactly one target: `injection` or a non-empty `orbit`.
 struct OptimizeRequest {
@@ -56,6 +67,9 @@ struct OptimizeRequest {
   int max_solves = 4;                  ///< payload iterations of a kick start
   double payload_tolerance_kg = 0.01;
   double guess_sample_step_s = 1.0;    ///< sampling of the simulated guess
+  /// Called on every program after the request's own pieces, before the solve: adds
+  /// the user's constraints or costs. The re-flight checks only the target.
+  std::function<void(ProgramPieces&)> extend;
 
   /// Throws InputError for a missing or double target, a target the vehicle cannot
   /// reach from its site (OrbitTarget::validate_for_site), invalid options, or a
