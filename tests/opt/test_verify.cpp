@@ -7,13 +7,31 @@
 
 #include "ascendo/core/angles.hpp"
 #include "ascendo/io/case_file.hpp"
-#include "ascendo/opt/from_simulation.hpp"
+#include "ascendo/opt/optimize.hpp"
 #include "ascendo/opt/verify.hpp"
 
 namespace {
 
 using namespace ascendo;
 using namespace ascendo::opt;
+
+// The paper's Table 3 injection state (the [target] of the default case).
+InjectionTarget table3() {
+  const CaseFile c = load_default_case();
+  if (!c.target) throw InputError(c.mission.source, "target", "the paper case has no [target]");
+  return {c.target->radius_m, c.target->inertial_speed_mps, c.target->inertial_flight_angle_deg,
+          VelocityFrameKind::kInertial};
+}
+
+// The paper's problem as a request: Table 3, the case's integrator, the fits of data/.
+OptimizeRequest paper_request(const CaseFile& c, int segments) {
+  OptimizeRequest rq;
+  rq.injection = table3();
+  rq.sim = c.sim;
+  rq.program.segments_per_burn = segments;
+  rq.fits_dir = std::string(ASCENDO_SOURCE_DIR) + "/data/fits";
+  return rq;
+}
 
 const ReflightCheckItem* find(const ReflightCheck& c, const std::string& name) {
   for (const auto& i : c.checks)
@@ -32,7 +50,10 @@ OrbitalElements orbit_at_perigee(const EarthModel& earth, double rp, double ra, 
 }
 
 TEST(Verify, InjectionStateChecks) {
-  const AscentTarget t;
+  const InjectionTarget t = table3();
+  ASSERT_EQ(t.radius_m, 6649.7e3);  // Table 3
+  ASSERT_EQ(t.speed_mps, 8041.57);
+  ASSERT_EQ(t.flight_angle_deg, 90.94);
   FlightPoint p;
   p.r_m = t.radius_m + 900.0;
   p.inertial_speed_mps = t.speed_mps - 0.9;
@@ -62,7 +83,7 @@ TEST(Verify, InjectionStateChecks) {
 }
 
 TEST(Verify, EarthRelativeFrameChecksRelativeSpeed) {
-  AscentTarget t;
+  InjectionTarget t = table3();
   t.frame = VelocityFrameKind::kEarthRelative;
   t.speed_mps = 7600.0;
   t.flight_angle_deg = 90.0;
@@ -199,50 +220,69 @@ TEST(Verify, ToleranceKeys) {
 // The paper's problem solved and re-flown: 20 segments per burn land within
 // 1 km / 1 m/s / 0.02 deg of the injection state (about 20 m, 12 mm/s), 2 segments
 // do not (the transcription error of the coarse mesh: about -3.3 km, -40 m/s).
+// The pipeline judges the injection state by its three checks.
 TEST(Verify, PaperSolveVerifiedOnlyOnAFineEnoughMesh) {
   const CaseFile c = load_default_case();
-  const OptimiserModels models = load_optimiser_models(c.mission, std::string(ASCENDO_SOURCE_DIR) + "/data/fits");
   for (const int segments : {2, 20}) {
-    const AscentSetup setup = ascent_setup_from_simulation(c.mission, c.sim, AscentTarget{}, segments);
-    const AscentSolution sol = solve_ascent_smooth(setup.spec, models, setup.guess);
-    ASSERT_TRUE(sol.result.solved()) << segments;
-    const Resimulation re = resimulate(c.mission, c.sim, sol.result);
-    const ReflightCheck check = verify_reflight(setup.spec.target, re.injection);
+    const OptimizeReport rep = optimize(c.mission, paper_request(c, segments));
+    ASSERT_TRUE(rep.result.solved()) << segments;
+    ASSERT_TRUE(rep.resimulated.has_value()) << rep.reflight_error;
+    ASSERT_TRUE(rep.verification.has_value());
+    const ReflightCheck& check = *rep.verification;
+    ASSERT_EQ(check.checks.size(), 3u);
+    EXPECT_EQ(check.checks[0].name, "r_km");
+    EXPECT_EQ(check.checks[1].name, "inertial_speed_mps");
+    EXPECT_EQ(check.checks[2].name, "inertial_flight_angle_deg");
+    // The report's check is the re-flight's against the target, recomputed here.
+    const ReflightCheck again = verify_reflight(table3(), rep.resimulated->injection);
+    EXPECT_EQ(again.passed(), check.passed());
+    EXPECT_EQ(find(again, "r_km")->difference, find(check, "r_km")->difference);
     if (segments == 2) {
       EXPECT_FALSE(check.passed());
-      EXPECT_STREQ(verified_status(sol.result, check), "reflight_mismatch");
+      EXPECT_STREQ(verified_status(rep.result, check), "reflight_mismatch");
+      EXPECT_EQ(rep.status, "reflight_mismatch");
+      EXPECT_FALSE(rep.verified());
       EXPECT_LT(find(check, "r_km")->difference, -1.0);
       EXPECT_LT(find(check, "inertial_speed_mps")->difference, -10.0);
     } else {
       EXPECT_TRUE(check.passed()) << check.failures();
-      EXPECT_STREQ(verified_status(sol.result, check), "solved");
+      EXPECT_STREQ(verified_status(rep.result, check), "solved");
+      EXPECT_EQ(rep.status, "solved");
+      EXPECT_TRUE(rep.verified());
       EXPECT_LT(std::fabs(find(check, "r_km")->difference), 0.1);
       EXPECT_LT(std::fabs(find(check, "inertial_speed_mps")->difference), 0.1);
     }
   }
 }
 
-}  // namespace
-
-namespace {
-// An orbit-targeting run is judged on its target's elements, or on the paper's
-// injection state when it has none; a run without a re-flight is not judged.
+// An orbit-targeting run is judged on its target's elements (a circular orbit: the
+// perigee floor, the perigee and the apogee), an injection run on the injection
+// state (above); a run whose solve fails is neither re-flown nor judged.
 TEST(Verify, OrbitRunChoosesItsChecks) {
-  using namespace ascendo;
-  using namespace ascendo::opt;
-  OrbitAscentRun run;
-  OrbitGoal goal;
-  EXPECT_THROW(verify_reflight(goal, run), InputError);
-  run.resimulated = Resimulation{};
-  run.resimulated->injection.r_m = run.setup.spec.target.radius_m;
-  run.resimulated->orbit.a_m = run.mission.earth.radius_m + 300e3;
-  const ReflightCheck injection = verify_reflight(goal, run);
-  ASSERT_EQ(injection.checks.size(), 3u);
-  EXPECT_EQ(injection.checks[0].name, "r_km");
-  EXPECT_TRUE(injection.checks[0].passed);
-  goal.target.circular_altitude_m = 300e3;
-  const ReflightCheck orbit = verify_reflight(goal, run);
-  ASSERT_EQ(orbit.checks.size(), 3u);
-  EXPECT_TRUE(orbit.passed()) << orbit.failures();
+  const CaseFile c = load_default_case();
+  OptimizeRequest rq = paper_request(c, 20);
+  rq.injection.reset();
+  rq.orbit.circular_altitude_m = 300e3;
+  const OptimizeReport orbit = optimize(c.mission, rq);
+  ASSERT_TRUE(orbit.verification.has_value()) << orbit.status << " " << orbit.reflight_error;
+  const ReflightCheck& oc = *orbit.verification;
+  ASSERT_EQ(oc.checks.size(), 3u);
+  EXPECT_EQ(oc.checks[0].name, "perigee_floor_alt_km");
+  EXPECT_EQ(oc.checks[1].name, "perigee_alt_km");
+  EXPECT_EQ(oc.checks[2].name, "apogee_alt_km");
+  EXPECT_TRUE(oc.passed()) << oc.failures();
+  EXPECT_EQ(orbit.status, "solved");
+  EXPECT_EQ(find(oc, "perigee_alt_km")->reflown,
+            (orbit.resimulated->orbit.perigee_radius_m() - c.mission.earth.radius_m) / 1e3);
+  // Two Ipopt iterations do not converge: no re-flight, no verdict, the solver's status.
+  rq.solver.max_iterations = 2;
+  const OptimizeReport cut = optimize(c.mission, rq);
+  EXPECT_FALSE(cut.result.solved());
+  EXPECT_FALSE(cut.resimulated.has_value());
+  EXPECT_FALSE(cut.verification.has_value());
+  EXPECT_FALSE(cut.verified());
+  EXPECT_EQ(cut.status, to_string(cut.result.status));
+  EXPECT_NE(cut.status, "solved");
 }
+
 }  // namespace
