@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ascendo/io/case_file.hpp"
+#include "ascendo/opt/optimize.hpp"
 #include "ascendo/opt/orbit_target.hpp"
 #include "ascendo/sim/simulator.hpp"
 
@@ -106,18 +107,29 @@ TEST(TargetValidation, InclinationBelowTheSiteLatitudeNeedsYaw) {
   EXPECT_THROW(t.validate_for_site(earth, 12.0, false), InputError);
   t.inclination_deg = 12.5;
   EXPECT_FALSE(t.needs_dog_leg(12.0));
-  // The library's orbit solve refuses it before simulating anything.
+  // The library's pipeline refuses it before simulating anything: the request is
+  // validated first, so the refusal comes ahead of the missing models (no models,
+  // no fits directory) that would stop it next.
   const CaseFile c = load_default_case();
-  OrbitGoal goal;
-  goal.target.circular_altitude_m = 300e3;
-  goal.target.inclination_deg = std::fabs(c.mission.site.latitude_deg) - 1.0;
-  try {
-    solve_orbit_from_simulation(c.mission, c.sim, OptimiserModels{}, goal, 20, {}, false);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "inclination");
-    EXPECT_NE(std::string(e.problem()).find("dog-leg"), std::string::npos) << e.problem();
+  OptimizeRequest rq;
+  rq.sim = c.sim;
+  rq.orbit.circular_altitude_m = 300e3;
+  rq.orbit.inclination_deg = std::fabs(c.mission.site.latitude_deg) - 1.0;
+  for (const bool through_optimize : {false, true}) {
+    try {
+      if (through_optimize)
+        optimize(c.mission, rq);
+      else
+        rq.validate(c.mission);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "inclination");
+      EXPECT_NE(std::string(e.problem()).find("dog-leg"), std::string::npos) << e.problem();
+    }
   }
+  // With yaw allowed the same request passes validation.
+  rq.program.allow_yaw = true;
+  EXPECT_NO_THROW(rq.validate(c.mission));
 }
 
 }  // namespace
