@@ -11,7 +11,7 @@
 
 #include "ascendo/core/angles.hpp"
 #include "ascendo/io/case_file.hpp"
-#include "ascendo/opt/from_simulation.hpp"
+#include "ascendo/opt/optimize.hpp"
 #include "ascendo/opt/orbit_target.hpp"
 
 namespace {
@@ -218,18 +218,29 @@ TEST(OrbitTarget, SimulatorCoastsBeforeAnIgnition) {
   EXPECT_THROW(simulate(m, o), InputError);
 }
 
+// A circular orbit of the paper's rocket as a request: the case's integrator, 20
+// segments per burn, the fits of data/.
+OptimizeRequest circular_request(const CaseFile& c, double altitude_m, AscentObjective objective) {
+  OptimizeRequest rq;
+  rq.orbit.circular_altitude_m = altitude_m;
+  rq.objective = objective;
+  rq.sim = c.sim;
+  rq.program.segments_per_burn = 20;
+  rq.fits_dir = fits_dir();
+  return rq;
+}
+
 struct Capability {
   double altitude_km;
-  OrbitAscentRun run;
+  OptimizeReport run;
 };
 
 Capability max_payload(double altitude_km, int segments, const SolverOptions& so = {}) {
   const CaseFile c = load_default_case();
-  const OptimiserModels models = load_optimiser_models(c.mission, fits_dir());
-  OrbitGoal goal;
-  goal.target.circular_altitude_m = altitude_km * 1e3;
-  goal.objective = AscentObjective::kMaximumPayload;
-  return {altitude_km, solve_orbit_from_simulation(c.mission, c.sim, models, goal, segments, so)};
+  OptimizeRequest rq = circular_request(c, altitude_km * 1e3, AscentObjective::kMaximumPayload);
+  rq.program.segments_per_burn = segments;
+  rq.solver = so;
+  return {altitude_km, optimize(c.mission, rq)};
 }
 
 // The maximum payload into a circular orbit, re-flown with CVODE: the re-flown
@@ -240,13 +251,14 @@ TEST(OrbitTarget, MaximumPayloadFallsWithAltitudeAndReflies) {
   std::vector<Capability> caps;
   for (double h : {300.0, 400.0, 500.0}) caps.push_back(max_payload(h, 20));
   for (const Capability& c : caps) {
-    const OrbitAscentRun& run = c.run;
+    const OptimizeReport& run = c.run;
     std::printf("%.0f km: %s, payload %.3f kg, %d solves, %.2f s\n", c.altitude_km,
-                run.solution.result.brief_report().c_str(), run.solution.payload_kg, run.solves,
+                run.result.brief_report().c_str(), run.solution.payload_kg, run.solves,
                 run.solve_wall_s);
-    ASSERT_TRUE(run.solution.result.solved()) << run.solution.result.ipopt_status;
+    ASSERT_TRUE(run.result.solved()) << run.result.ipopt_status;
     ASSERT_TRUE(run.resimulated.has_value());
-    const OrbitalElements& col = run.solution.achieved;
+    EXPECT_EQ(run.status, "solved");
+    const OrbitalElements& col = run.solution.orbit;
     const OrbitalElements& re = run.resimulated->orbit;
     EXPECT_NEAR(col.a_m - earth.radius_m, c.altitude_km * 1e3, 1.0);
     EXPECT_LT(col.e, 1e-6);
@@ -270,12 +282,10 @@ TEST(OrbitTarget, MaximumPayloadFallsWithAltitudeAndReflies) {
 TEST(OrbitTarget, CoastBeforeTheLastStageRaisesThePayloadAndReflies) {
   const EarthModel earth = EarthModel::paper();
   const CaseFile c = load_default_case();
-  const OptimiserModels models = load_optimiser_models(c.mission, fits_dir());
-  OrbitGoal goal;
-  goal.target.circular_altitude_m = 500e3;
-  goal.coast_max_s = {0.0, 0.0, 1500.0};
-  const OrbitAscentRun run = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
-  const SolveResult& r = run.solution.result;
+  OptimizeRequest rq = circular_request(c, 500e3, AscentObjective::kMaximumPayload);
+  rq.program.coast_max_s = {0.0, 0.0, 1500.0};
+  const OptimizeReport run = optimize(c.mission, rq);
+  const SolveResult& r = run.result;
   std::printf("%s, payload %.3f kg, coast %.3f s\n", r.brief_report().c_str(), run.solution.payload_kg,
               run.solution.coast_s[2]);
   ASSERT_TRUE(r.solved()) << r.ipopt_status;
@@ -293,7 +303,7 @@ TEST(OrbitTarget, CoastBeforeTheLastStageRaisesThePayloadAndReflies) {
   EXPECT_NEAR(re.perigee_radius_m() - earth.radius_m, 500e3, 1e3);
   EXPECT_NEAR(re.apogee_radius_m() - earth.radius_m, 500e3, 1e3);
   EXPECT_LT(re.e, 1e-3);
-  EXPECT_NEAR(rad_to_deg(re.i_rad), rad_to_deg(run.solution.achieved.i_rad), 0.02);
+  EXPECT_NEAR(rad_to_deg(re.i_rad), rad_to_deg(run.solution.orbit.i_rad), 0.02);
   // The direct ascent to 500 km carries less (docs/reproduction.md: 126.6 kg).
   EXPECT_GT(run.solution.payload_kg, max_payload(500.0, 20).run.solution.payload_kg + 10.0);
 }
@@ -303,15 +313,13 @@ TEST(OrbitTarget, CoastBeforeTheLastStageRaisesThePayloadAndReflies) {
 TEST(OrbitTarget, QAlphaLimitHoldsAndCostsPayload) {
   const EarthModel earth = EarthModel::paper();
   const CaseFile c = load_default_case();
-  const OptimiserModels models = load_optimiser_models(c.mission, fits_dir());
-  OrbitGoal goal;
-  goal.target.circular_altitude_m = 400e3;
-  const OrbitAscentRun free_run = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
+  OptimizeRequest rq = circular_request(c, 400e3, AscentObjective::kMaximumPayload);
+  const OptimizeReport free_run = optimize(c.mission, rq);
   const double limit = 150e3 * kRadPerDeg;  // Pa·rad
-  goal.limits.max_q_alpha_pa_rad = limit;
-  const OrbitAscentRun run = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
-  ASSERT_TRUE(free_run.solution.result.solved());
-  ASSERT_TRUE(run.solution.result.solved()) << run.solution.result.ipopt_status;
+  rq.limits.max_q_alpha_pa_rad = limit;
+  const OptimizeReport run = optimize(c.mission, rq);
+  ASSERT_TRUE(free_run.result.solved());
+  ASSERT_TRUE(run.result.solved()) << run.result.ipopt_status;
   EXPECT_GT(free_run.solution.path.max_q_alpha_pa_rad, 3.0 * limit);  // the limit binds
   EXPECT_LT(run.solution.path.max_q_alpha_pa_rad, limit * (1.0 + 1e-6));
   EXPECT_GT(run.solution.path.max_q_alpha_pa_rad, limit * (1.0 - 1e-3));  // and is active
@@ -331,13 +339,10 @@ TEST(OrbitTarget, QAlphaLimitHoldsAndCostsPayload) {
 TEST(OrbitTarget, EarlyCutOffMaximisesFinalMass) {
   const EarthModel earth = EarthModel::paper();
   const CaseFile c = load_default_case();
-  const OptimiserModels models = load_optimiser_models(c.mission, fits_dir());
-  OrbitGoal goal;
-  goal.target.circular_altitude_m = 271.56e3;
-  goal.objective = AscentObjective::kMaximumFinalMass;
-  goal.last_burn_min_s = 50.0;
-  const OrbitAscentRun run = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
-  const SolveResult& r = run.solution.result;
+  OptimizeRequest rq = circular_request(c, 271.56e3, AscentObjective::kMaximumFinalMass);
+  rq.program.cutoff_min_s = {0.0, 0.0, 50.0};
+  const OptimizeReport run = optimize(c.mission, rq);
+  const SolveResult& r = run.result;
   ASSERT_TRUE(r.solved()) << r.ipopt_status;
   const Stage& s3 = c.mission.vehicle.stages.back();
   std::printf("last burn %.3f s of %.3f, final mass %.3f kg\n", run.solution.last_burn_s, s3.burn_time_s,
@@ -368,20 +373,17 @@ TEST(OrbitTarget, EarlyCutOffMaximisesFinalMass) {
 TEST(OrbitTarget, MiddleStageCutOffSeparatesItsUnburntPropellant) {
   const EarthModel earth = EarthModel::paper();
   const CaseFile c = load_default_case();
-  const OptimiserModels models = load_optimiser_models(c.mission, fits_dir());
-  OrbitGoal goal;
-  goal.target.circular_altitude_m = 271.56e3;
-  goal.objective = AscentObjective::kMinimumSteering;
-  const OrbitAscentRun fixed = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
-  goal.stage_burn_min_s = {0.0, 20.0, 0.0};
-  const OrbitAscentRun run = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
-  ASSERT_TRUE(fixed.solution.result.solved()) << fixed.solution.result.ipopt_status;
-  const SolveResult& r = run.solution.result;
+  OptimizeRequest rq = circular_request(c, 271.56e3, AscentObjective::kMinimumSteering);
+  const OptimizeReport fixed = optimize(c.mission, rq);
+  rq.program.cutoff_min_s = {0.0, 20.0, 0.0};
+  const OptimizeReport run = optimize(c.mission, rq);
+  ASSERT_TRUE(fixed.result.solved()) << fixed.result.ipopt_status;
+  const SolveResult& r = run.result;
   ASSERT_TRUE(r.solved()) << r.ipopt_status;
   const Stage& s2 = c.mission.vehicle.stages[1];
   const double burn2 = run.solution.stage_burn_s.at(1);
   std::printf("stage 2 burns %.3f s of %.3f; steering %.6g rad^2 s (all burns fixed: %.6g)\n", burn2,
-              s2.burn_time_s, r.objective, fixed.solution.result.objective);
+              s2.burn_time_s, r.objective, fixed.result.objective);
   EXPECT_LT(burn2, s2.burn_time_s - 1.0);
   EXPECT_GT(burn2, 20.0);
   EXPECT_NEAR(run.solution.stage_burn_s.at(2), c.mission.vehicle.stages[2].burn_time_s, 1e-9);
@@ -409,16 +411,13 @@ TEST(OrbitTarget, MiddleStageCutOffSeparatesItsUnburntPropellant) {
 TEST(OrbitTarget, FirstStageAndCoastedCutOffsDropTheirUnburntPropellant) {
   const EarthModel earth = EarthModel::paper();
   const CaseFile c = load_default_case();
-  const OptimiserModels models = load_optimiser_models(c.mission, fits_dir());
   for (const int stage : {1, 2}) {
-    OrbitGoal goal;
-    goal.target.circular_altitude_m = 271.56e3;
-    goal.objective = AscentObjective::kMinimumSteering;
-    goal.stage_burn_min_s.assign(3, 0.0);
-    goal.stage_burn_min_s[static_cast<std::size_t>(stage - 1)] = 60.0;
-    if (stage == 2) goal.coast_max_s = {0.0, 0.0, 200.0};
-    const OrbitAscentRun run = solve_orbit_from_simulation(c.mission, c.sim, models, goal, 20);
-    const SolveResult& r = run.solution.result;
+    OptimizeRequest rq = circular_request(c, 271.56e3, AscentObjective::kMinimumSteering);
+    rq.program.cutoff_min_s.assign(3, 0.0);
+    rq.program.cutoff_min_s[static_cast<std::size_t>(stage - 1)] = 60.0;
+    if (stage == 2) rq.program.coast_max_s = {0.0, 0.0, 200.0};
+    const OptimizeReport run = optimize(c.mission, rq);
+    const SolveResult& r = run.result;
     ASSERT_TRUE(r.solved()) << "stage " << stage << ": " << r.ipopt_status;
     const Stage& st = c.mission.vehicle.stages[static_cast<std::size_t>(stage - 1)];
     const double burn = run.solution.stage_burn_s.at(static_cast<std::size_t>(stage - 1));
@@ -450,8 +449,11 @@ TEST(OrbitTarget, FirstStageAndCoastedCutOffsDropTheirUnburntPropellant) {
   }
 }
 
-// A cut-off is refused, with the key named, for a stage that burns in several
-// phases and for a stage with strap-on boosters.
+// A cut-off is refused, with the key named, for a stage with strap-on boosters (it
+// burns in several phases), for sizes that are not one per stage, for a minimum burn
+// not within the stage's burn or ending before the optimisation starts; a coast
+// before stage 1 is refused. ProgramOptions::validate is where the program checks
+// them, and OptimizeRequest::validate passes them on before any work.
 std::string input_error_of(const std::function<void()>& f) {
   try {
     f();
@@ -463,33 +465,47 @@ std::string input_error_of(const std::function<void()>& f) {
 
 TEST(OrbitTarget, CutOffNeedsAStageBurningAlone) {
   const CaseFile c = load_default_case();
-  AscentSpec spec = ascent_setup_from_simulation(c.mission, c.sim, AscentTarget{}, 4).spec;
-  spec.burn_min_s = {0.0, 20.0, 0.0};
-  EXPECT_NO_THROW(spec.validate());
-  spec.last_burn_min_s = 10.0;
-  EXPECT_NO_THROW(spec.validate());
-  spec.burn_min_s = {0.0, 0.0, 20.0};  // the last burn's cut-off given twice
-  EXPECT_NE(input_error_of([&] { spec.validate(); }).find("burn_min_s"), std::string::npos);
-  spec.last_burn_min_s = 0.0;
-  spec.burn_stage = {1, 1, 2};  // stage 1 burns in two phases
-  for (const std::vector<double>& mins : {std::vector<double>{0.0, 20.0, 0.0}, std::vector<double>{20.0, 0.0, 0.0}}) {
-    spec.burn_min_s = mins;
-    EXPECT_NE(input_error_of([&] { spec.validate(); }).find("burns in one phase"), std::string::npos);
-  }
-  // Stage 1 of the Andøya vehicle burns beside strap-on boosters.
+  ProgramOptions o;
+  o.cutoff_min_s = {0.0, 20.0, 0.0};
+  EXPECT_NO_THROW(o.validate(c.mission));
+  o.cutoff_min_s = {0.0, 20.0, 10.0};  // several stages may cut off
+  EXPECT_NO_THROW(o.validate(c.mission));
+  o.cutoff_min_s = {0.0, 20.0};  // one value per stage
+  EXPECT_NE(input_error_of([&] { o.validate(c.mission); }).find("cutoff_min_s: one value per stage"),
+            std::string::npos);
+  o.cutoff_min_s = {0.0, 0.0, c.mission.vehicle.stages[2].burn_time_s};  // not within the burn
+  EXPECT_NE(input_error_of([&] { o.validate(c.mission); }).find("cutoff_min_s[2]"), std::string::npos);
+  o.cutoff_min_s = {0.0, -1.0, 0.0};
+  EXPECT_NE(input_error_of([&] { o.validate(c.mission); }).find("cutoff_min_s[1]"), std::string::npos);
+  // Stage 1's shortest burn counts from lift-off: 10 s ends before the kick (15 s).
+  o.cutoff_min_s = {10.0, 0.0, 0.0};
+  EXPECT_NO_THROW(o.validate(c.mission));
+  const double t_kick = c.mission.pitch.rise_duration_s + c.mission.pitch.kick_duration_s;
+  EXPECT_NE(input_error_of([&] { program_burns(c.mission, o, t_kick); }).find("cutoff_min_s[0]"),
+            std::string::npos);
+  EXPECT_NO_THROW(program_burns(c.mission, o, 0.0));  // from lift-off it is a burn of 10 s
+  // A coast before stage 1 does not exist.
+  o.cutoff_min_s.clear();
+  o.coast_max_s = {10.0, 0.0, 0.0};
+  EXPECT_NE(input_error_of([&] { o.validate(c.mission); }).find("coast_max_s[0]"), std::string::npos);
+  o.coast_max_s = {0.0, 0.0};
+  EXPECT_NE(input_error_of([&] { o.validate(c.mission); }).find("coast_max_s: one value per stage"),
+            std::string::npos);
+  // Stage 1 of the Andøya vehicle burns beside strap-on boosters, in three phases.
   const CaseFile b = load_case_file(std::string(ASCENDO_SOURCE_DIR) + "/data/cases/boosters_andoya.toml");
-  const OptimiserModels models = load_optimiser_models(b.mission, fits_dir());
-  OrbitGoal goal;
-  goal.target.circular_altitude_m = 300e3;
-  goal.stage_burn_min_s = {20.0, 0.0, 0.0};
-  const auto solve = [&] { solve_orbit_from_simulation(b.mission, b.sim, models, goal, 4); };
-  EXPECT_NE(input_error_of(solve).find("vehicle.boosters"), std::string::npos);
-  goal.stage_burn_min_s = {0.0, 20.0};  // one value per stage
-  EXPECT_NE(input_error_of(solve).find("stage_burn_min_s: one value per stage"), std::string::npos);
-  // Through orbit_spec, the spec of its three phases of stage 1.
-  goal.stage_burn_min_s = {100.0, 0.0, 0.0};
-  const AscentSpec bs = ascent_setup_from_simulation(b.mission, b.sim, AscentTarget{}, 4).spec;
-  EXPECT_NE(input_error_of([&] { orbit_spec(bs, goal); }).find("several phases"), std::string::npos);
+  ASSERT_GT(b.mission.vehicle.burn_phases().size(), b.mission.vehicle.stages.size());
+  OptimizeRequest rq = circular_request(b, 300e3, AscentObjective::kMinimumSteering);
+  rq.program.cutoff_min_s = {20.0, 0.0, 0.0};
+  EXPECT_NE(input_error_of([&] { rq.program.validate(b.mission); }).find("vehicle.boosters"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { rq.validate(b.mission); }).find("vehicle.boosters"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { optimize(b.mission, rq); }).find("vehicle.boosters"), std::string::npos);
+  rq.program.cutoff_min_s = {100.0, 0.0, 0.0};  // within stage 1's burn, still refused
+  EXPECT_NE(input_error_of([&] { rq.validate(b.mission); }).find("vehicle.boosters"), std::string::npos);
+  rq.program.cutoff_min_s = {0.0, 20.0, 0.0};  // stage 2 burns alone
+  EXPECT_NO_THROW(rq.validate(b.mission));
+  rq.program.cutoff_min_s = {0.0, 20.0};
+  EXPECT_NE(input_error_of([&] { rq.validate(b.mission); }).find("cutoff_min_s: one value per stage"),
+            std::string::npos);
 }
 
 // An orbit beyond the vehicle's energy ends with Ipopt's infeasibility status, and
@@ -497,11 +513,13 @@ TEST(OrbitTarget, CutOffNeedsAStageBurningAlone) {
 TEST(OrbitTarget, UnreachableOrbitIsReportedInfeasible) {
   // Even without payload the vehicle tops out near 750 km (docs/reproduction.md).
   const Capability c = max_payload(1000.0, 20);
-  const SolveResult& r = c.run.solution.result;
+  const SolveResult& r = c.run.result;
   std::printf("%s\n", r.brief_report().c_str());
   EXPECT_FALSE(r.solved());
   EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.ipopt_status;
   EXPECT_FALSE(c.run.resimulated.has_value());
+  EXPECT_FALSE(c.run.verification.has_value());
+  EXPECT_EQ(c.run.status, to_string(SolveStatus::kInfeasible));
 }
 
 }  // namespace
