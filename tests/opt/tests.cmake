@@ -7,3 +7,4 @@ ascendo_test(test_opt_hermite_simpson SOURCES opt/test_hermite_simpson.cpp LIBS 
 ascendo_test(test_opt_verify SOURCES opt/test_verify.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_target_validation SOURCES opt/test_target_validation.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_fit_key SOURCES opt/test_fit_key.cpp LIBS ascendo::opt ascendo::io)
+ascendo_test(test_opt_optimize SOURCES opt/test_optimize.cpp LIBS ascendo::opt ascendo::io)
