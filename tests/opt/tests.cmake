@@ -11,3 +11,4 @@ ascendo_test(test_opt_fit_key SOURCES opt/test_fit_key.cpp LIBS ascendo::opt asc
 ascendo_test(test_opt_ascent_dynamics SOURCES opt/test_ascent_dynamics.cpp LIBS ascendo::opt ascendo::io)
 # The worked example of docs/architecture.md: a user's constraint through OptimizeRequest::extend.
 ascendo_test(test_opt_architecture_example SOURCES opt/test_architecture_example.cpp LIBS ascendo::opt ascendo::io)
+ascendo_test(test_opt_optimize SOURCES opt/test_optimize.cpp LIBS ascendo::opt ascendo::io)
