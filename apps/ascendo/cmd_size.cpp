@@ -113,7 +113,7 @@ void print_table(const StagingResult& r, const PropulsionSizing& p) {
     const auto& q = p.stages[k];
     std::printf("%-5zu %8.2f %6.4f %14.2f %13.2f %14.2f %10.2f %5.2f %12.1f %10.3f %9.2f\n", k + 1,
                 s.exhaust_velocity_mps, s.structural_ratio, s.propellant_kg, s.structure_kg, s.total_kg, s.delta_v_mps,
-                q.thrust_to_weight, q.thrust_n, q.mdot_kgps, q.burn_time_s);
+                q.thrust_to_weight, q.thrust_N, q.mdot_kgps, q.burn_time_s);
   }
   std::printf("%-5s %8s %6s %14.2f %13.2f %14.2f\n", "pay", "", "", 0.0, r.payload_kg, r.payload_kg);
   std::printf("\nlift-off mass            %.3f kg\n", r.liftoff_mass_kg);

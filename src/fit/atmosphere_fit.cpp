@@ -33,7 +33,7 @@ void AtmosphereFitOptions::validate(const std::string& context) const {
       throw InputError(context, "smoothing", "penalties must be finite and >= 0");
     }
   }
-  if (loss.kind != LossKind::none && !(std::isfinite(loss.scale) && loss.scale > 0.0)) {
+  if (loss.kind != LossKind::kNone && !(std::isfinite(loss.scale) && loss.scale > 0.0)) {
     throw InputError(context, "loss.scale", "must be positive and finite");
   }
   if (!(std::isfinite(check_spacing_m) && check_spacing_m > 0.0)) {

@@ -31,7 +31,7 @@ void CdFitOptions::validate(const std::string& context) const {
   if (!(std::isfinite(smoothing) && smoothing >= 0.0)) {
     throw InputError(context, "smoothing", "must be finite and >= 0");
   }
-  if (loss.kind != LossKind::none && !(std::isfinite(loss.scale) && loss.scale > 0.0)) {
+  if (loss.kind != LossKind::kNone && !(std::isfinite(loss.scale) && loss.scale > 0.0)) {
     throw InputError(context, "loss.scale", "must be positive and finite");
   }
 }

@@ -36,7 +36,7 @@ json summary_json(const SplineFitSummary& s) {
 
 json loss_json(const RobustLoss& l) {
   return json{{"kind", loss_kind_name(l.kind)},
-              {"scale", l.kind == LossKind::none ? json(nullptr) : json(l.scale)}};
+              {"scale", l.kind == LossKind::kNone ? json(nullptr) : json(l.scale)}};
 }
 
 json abs_stats(const ErrorStats& e, const char* at_key) {

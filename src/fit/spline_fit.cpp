@@ -14,20 +14,20 @@
 namespace ascendo {
 
 LossKind loss_kind_from_name(const std::string& name) {
-  if (name == "none") return LossKind::none;
-  if (name == "huber") return LossKind::huber;
-  if (name == "cauchy") return LossKind::cauchy;
-  if (name == "soft_l1") return LossKind::soft_l1;
+  if (name == "none") return LossKind::kNone;
+  if (name == "huber") return LossKind::kHuber;
+  if (name == "cauchy") return LossKind::kCauchy;
+  if (name == "soft_l1") return LossKind::kSoftL1;
   throw InputError("", "loss",
                    "unknown robust loss '" + name + "' (none, huber, cauchy, soft_l1)");
 }
 
 std::string loss_kind_name(LossKind kind) {
   switch (kind) {
-    case LossKind::none: return "none";
-    case LossKind::huber: return "huber";
-    case LossKind::cauchy: return "cauchy";
-    case LossKind::soft_l1: return "soft_l1";
+    case LossKind::kNone: return "none";
+    case LossKind::kHuber: return "huber";
+    case LossKind::kCauchy: return "cauchy";
+    case LossKind::kSoftL1: return "soft_l1";
   }
   return "none";
 }
@@ -53,7 +53,7 @@ void SplineFitOptions::validate(const std::string& context) const {
   if (!(std::isfinite(smoothing) && smoothing >= 0.0)) {
     throw InputError(context, "smoothing", "must be finite and >= 0");
   }
-  if (loss.kind != LossKind::none && !(std::isfinite(loss.scale) && loss.scale > 0.0)) {
+  if (loss.kind != LossKind::kNone && !(std::isfinite(loss.scale) && loss.scale > 0.0)) {
     throw InputError(context, "loss.scale", "must be positive and finite");
   }
   if (max_iterations < 1) throw InputError(context, "max_iterations", "must be >= 1");
@@ -193,10 +193,10 @@ class RowResidual final : public ceres::CostFunction {
 
 ceres::LossFunction* make_loss(const RobustLoss& loss) {
   switch (loss.kind) {
-    case LossKind::none: return nullptr;
-    case LossKind::huber: return new ceres::HuberLoss(loss.scale);
-    case LossKind::cauchy: return new ceres::CauchyLoss(loss.scale);
-    case LossKind::soft_l1: return new ceres::SoftLOneLoss(loss.scale);
+    case LossKind::kNone: return nullptr;
+    case LossKind::kHuber: return new ceres::HuberLoss(loss.scale);
+    case LossKind::kCauchy: return new ceres::CauchyLoss(loss.scale);
+    case LossKind::kSoftL1: return new ceres::SoftLOneLoss(loss.scale);
   }
   return nullptr;
 }

@@ -31,7 +31,7 @@ nlohmann::json sizing_json(const StagingResult& r, const PropulsionSizing& p, do
                       {"payload_ratio", s.payload_ratio},
                       {"delta_v_mps", s.delta_v_mps},
                       {"thrust_to_weight", q.thrust_to_weight},
-                      {"thrust_n", q.thrust_n},
+                      {"thrust_n", q.thrust_N},
                       {"mdot_kgps", q.mdot_kgps},
                       {"burn_time_s", q.burn_time_s}});
   }

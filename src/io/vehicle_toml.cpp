@@ -52,7 +52,7 @@ std::string vehicle_toml(const StagingResult& r, const PropulsionSizing& p, doub
     out += "exhaust_velocity_mps = " + round_trip_text(s.exhaust_velocity_mps) + "\n";
     out += "burn_time_s = " + round_trip_text(q.burn_time_s) + "  # thrust = ve * propellant / burn_time\n";
     append(out, "# thrust_n = %.1f, mdot_kgps = %.3f (T/W %s at ignition mass %.2f kg), ideal dV %.1f m/s\n",
-           q.thrust_n, q.mdot_kgps, round_trip_text(q.thrust_to_weight).c_str(), q.ignition_mass_kg, s.delta_v_mps);
+           q.thrust_N, q.mdot_kgps, round_trip_text(q.thrust_to_weight).c_str(), q.ignition_mass_kg, s.delta_v_mps);
   }
   return out;
 }

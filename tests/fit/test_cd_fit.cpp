@@ -183,7 +183,7 @@ TEST(CdFit, RejectsBadOptionsAndTables) {
   o.knots_per_interval = 0;
   EXPECT_THROW(fit_cd(table, o), InputError);
   o = {};
-  o.loss = {LossKind::huber, -1.0};
+  o.loss = {LossKind::kHuber, -1.0};
   EXPECT_THROW(fit_cd(table, o), InputError);
   // A non-monotone table never reaches the fit: CdTable rejects it with file and row.
   const std::string path = ::testing::TempDir() + "ascendo_cd_nonmono.csv";

@@ -100,9 +100,9 @@ TEST(SplineFit, RobustLossAndWeightsSuppressAnOutlier) {
     return m;
   };
   const double plain = max_err_off_outlier(fit_spline(x, y, {}, o).spline);
-  o.loss = {LossKind::huber, 0.01};
+  o.loss = {LossKind::kHuber, 0.01};
   const double huber = max_err_off_outlier(fit_spline(x, y, {}, o).spline);
-  o.loss = {LossKind::cauchy, 0.01};
+  o.loss = {LossKind::kCauchy, 0.01};
   const double cauchy = max_err_off_outlier(fit_spline(x, y, {}, o).spline);
   o.loss = {};
   std::vector<double> w(x.size(), 1.0);
@@ -136,7 +136,7 @@ TEST(SplineFit, RejectsBadInputs) {
     EXPECT_NE(std::string(e.what()).find("my fit: breakpoints[2]"), std::string::npos) << e.what();
   }
   EXPECT_THROW(loss_kind_from_name("tukey"), InputError);
-  EXPECT_EQ(loss_kind_from_name("soft_l1"), LossKind::soft_l1);
+  EXPECT_EQ(loss_kind_from_name("soft_l1"), LossKind::kSoftL1);
 }
 
 }  // namespace

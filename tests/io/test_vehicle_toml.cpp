@@ -67,7 +67,7 @@ TEST(VehicleToml, ReadsBackAsTheSizedVehicleExactly) {
     EXPECT_EQ(v.stages[k].structure_kg, m.structure_kg);
     EXPECT_EQ(v.stages[k].exhaust_velocity_mps, m.exhaust_velocity_mps);
     EXPECT_EQ(v.stages[k].burn_time_s, q.burn_time_s);
-    EXPECT_NEAR(v.stages[k].thrust_N(), q.thrust_n, 1e-12 * q.thrust_n);
+    EXPECT_NEAR(v.stages[k].thrust_N(), q.thrust_N, 1e-12 * q.thrust_N);
   }
   EXPECT_NEAR(v.liftoff_mass_kg(), s.masses.liftoff_mass_kg, 1e-9 * s.masses.liftoff_mass_kg);
   // The aerodynamics are not sized: they stay the case's.

@@ -33,7 +33,7 @@ TEST(Liftoff, FirstStageMustOutweighTheVehicle) {
   EXPECT_EQ(problem({1.001, 0.5}), "");  // an upper stage may be below 1
   // The thrust is T/W times the lift-off weight: 1.2 g0 (11100 kg).
   const ascendo::PropulsionSizing p = ascendo::size_propulsion(two_stages(), {1.2, 0.5});
-  EXPECT_NEAR(p.stages[0].thrust_n, 1.2 * ascendo::kG0_mps2 * 11100.0, 1e-6);
+  EXPECT_NEAR(p.stages[0].thrust_N, 1.2 * ascendo::kG0_mps2 * 11100.0, 1e-6);
 }
 
 TEST(Liftoff, OverflowingMotorIsRefused) {

@@ -185,15 +185,15 @@ TEST(Staging, DeltaVOfGivenMasses) {
 TEST(Staging, MotorSizingFromThrustToWeight) {
   const StagedVehicle v{100.0, {{8000.0, 1900.0, 2500.0}, {800.0, 200.0, 3000.0}}};
   const ascendo::PropulsionSizing p = ascendo::size_propulsion(v, {1.4, 0.8}, 9.81);
-  EXPECT_NEAR(p.stages[0].thrust_n, 1.4 * 9.81 * 11000.0, 1e-8);
-  EXPECT_NEAR(p.stages[1].thrust_n, 0.8 * 9.81 * 1100.0, 1e-9);
+  EXPECT_NEAR(p.stages[0].thrust_N, 1.4 * 9.81 * 11000.0, 1e-8);
+  EXPECT_NEAR(p.stages[1].thrust_N, 0.8 * 9.81 * 1100.0, 1e-9);
   EXPECT_NEAR(p.stages[0].mdot_kgps, 1.4 * 9.81 * 11000.0 / 2500.0, 1e-11);
   EXPECT_NEAR(p.stages[1].burn_time_s, 800.0 / (0.8 * 9.81 * 1100.0 / 3000.0), 1e-10);
   // Total impulse of a constant-flow motor: T t_b = ve m_prop.
-  EXPECT_NEAR(p.stages[0].thrust_n * p.stages[0].burn_time_s, 2500.0 * 8000.0, 1e-6);
+  EXPECT_NEAR(p.stages[0].thrust_N * p.stages[0].burn_time_s, 2500.0 * 8000.0, 1e-6);
   // The default g0 is standard gravity.
   const ascendo::PropulsionSizing q = ascendo::size_propulsion(v, {1.4, 0.8});
-  EXPECT_NEAR(q.stages[0].thrust_n, 1.4 * 9.80665 * 11000.0, 1e-8);
+  EXPECT_NEAR(q.stages[0].thrust_N, 1.4 * 9.80665 * 11000.0, 1e-8);
 }
 
 // ---- the paper's Tables 1 and 2 -----------------------------------------------
@@ -231,18 +231,18 @@ TEST(StagingPaper, Table1IsTheOptimumFor9500MpsWithIsp220sTimes981) {
 
 TEST(StagingPaper, Table2ThrustsOfStagesOneAndTwoUseG0Of9p8) {
   const ascendo::PropulsionSizing p = ascendo::size_propulsion(kTable1, {1.3, 0.9, 1.1}, 9.8);
-  EXPECT_NEAR(p.stages[0].thrust_n, 834761.0, 1.0);
-  EXPECT_NEAR(p.stages[1].thrust_n, 83831.0, 1.0);
+  EXPECT_NEAR(p.stages[0].thrust_N, 834761.0, 1.0);
+  EXPECT_NEAR(p.stages[1].thrust_N, 83831.0, 1.0);
   EXPECT_NEAR(p.stages[0].mdot_kgps, 386.46, 0.01);  // printed 386.4 (truncated)
   EXPECT_NEAR(p.stages[1].mdot_kgps, 38.81, 0.01);   // printed 38.8
   EXPECT_NEAR(p.stages[0].burn_time_s, 130.46, 0.01);  // printed 130.4 (truncated)
   EXPECT_NEAR(p.stages[1].burn_time_s, 188.44, 0.01);  // printed 188.4
   // With standard gravity the stage-1 thrust would be 566 N higher.
   const ascendo::PropulsionSizing q = ascendo::size_propulsion(kTable1, {1.3, 0.9, 1.1});
-  EXPECT_GT(q.stages[0].thrust_n - 834761.0, 500.0);
+  EXPECT_GT(q.stages[0].thrust_N - 834761.0, 500.0);
   // Stage 3 at T/W 1.1 gets 14863 N, not the printed 15271 N: that thrust is
   // 2160 m/s x 7.07 kg/s, the flow that burns 1060.87 kg in 150 s (T/W 1.13).
-  EXPECT_NEAR(p.stages[2].thrust_n, 14862.6, 0.1);
+  EXPECT_NEAR(p.stages[2].thrust_N, 14862.6, 0.1);
   EXPECT_NEAR(2160.0 * kTable1.stages[2].propellant_kg / 150.0, 15271.0, 6.0);
 }
 

@@ -29,7 +29,7 @@ struct CdFitOptions {
   double infill_weight = 0.5;    ///< weight of an infill sample (a node weighs 1)
   std::vector<double> node_weights;  ///< per-row weights (empty: all 1)
   double smoothing = 1e-7;       ///< lambda, Mach units: integral of (d2Cd/dM2)^2 dM
-  RobustLoss loss{LossKind::huber, 0.01};  ///< the table is read off a figure
+  RobustLoss loss{LossKind::kHuber, 0.01};  ///< the table is read off a figure
   void validate(const std::string& context) const;  ///< throws InputError
 };
 

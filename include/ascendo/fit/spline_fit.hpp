@@ -35,14 +35,14 @@ namespace ascendo {
 
 /// Robust loss applied to each weighted data residual r = sqrt(w) (s - y).
 enum class LossKind {
-  none,    ///< plain least squares
-  huber,   ///< quadratic for |r| <= scale, linear beyond
-  cauchy,  ///< scale^2 log(1 + (r/scale)^2)
-  soft_l1  ///< 2 scale^2 (sqrt(1 + (r/scale)^2) - 1)
+  kNone,    ///< plain least squares
+  kHuber,   ///< quadratic for |r| <= scale, linear beyond
+  kCauchy,  ///< scale^2 log(1 + (r/scale)^2)
+  kSoftL1   ///< 2 scale^2 (sqrt(1 + (r/scale)^2) - 1)
 };
 
 struct RobustLoss {
-  LossKind kind = LossKind::none;
+  LossKind kind = LossKind::kNone;
   double scale = 1.0;  ///< residual size where the loss stops being quadratic
 };
 

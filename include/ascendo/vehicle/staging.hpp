@@ -349,7 +349,7 @@ struct PropulsionSizing {
   struct Stage {
     double thrust_to_weight = 0.0;
     double ignition_mass_kg = 0.0;
-    double thrust_n = 0.0;     ///< T = (T/W) g0 m0_k
+    double thrust_N = 0.0;     ///< T = (T/W) g0 m0_k
     double mdot_kgps = 0.0;    ///< T / ve_k (constant mass flow, no pressure thrust)
     double burn_time_s = 0.0;  ///< m_prop_k / mdot
   };
@@ -387,13 +387,13 @@ inline PropulsionSizing size_propulsion(const StagedVehicle& vehicle,
     PropulsionSizing::Stage& o = out.stages[k];
     o.thrust_to_weight = thrust_to_weight[k];
     o.ignition_mass_kg = vehicle.ignition_mass_kg(k);
-    o.thrust_n = o.thrust_to_weight * g0_mps2 * o.ignition_mass_kg;
-    o.mdot_kgps = o.thrust_n / vehicle.stages[k].exhaust_velocity_mps;
+    o.thrust_N = o.thrust_to_weight * g0_mps2 * o.ignition_mass_kg;
+    o.mdot_kgps = o.thrust_N / vehicle.stages[k].exhaust_velocity_mps;
     o.burn_time_s = vehicle.stages[k].propellant_kg / o.mdot_kgps;
-    if (!(staging_detail::positive_finite(o.thrust_n) && staging_detail::positive_finite(o.mdot_kgps) &&
+    if (!(staging_detail::positive_finite(o.thrust_N) && staging_detail::positive_finite(o.mdot_kgps) &&
           staging_detail::positive_finite(o.burn_time_s)))
       throw InputError(where, key,
-                       "gives a thrust of " + number_text(o.thrust_n, staging_detail::kMessageDigits) + " N, a mass flow of " +
+                       "gives a thrust of " + number_text(o.thrust_N, staging_detail::kMessageDigits) + " N, a mass flow of " +
                            number_text(o.mdot_kgps, staging_detail::kMessageDigits) + " kg/s and a burn of " +
                            number_text(o.burn_time_s, staging_detail::kMessageDigits) + " s: not all positive and finite");
   }

@@ -240,10 +240,10 @@ struct Vehicle {
 
   /// Thrust is derived (ve * propellant / burn time): checked finite and at most
   /// kMaxThrustN where it is derived, naming the keys it came from.
-  static void derived_thrust(const std::string& file, double thrust_n, const std::string& prefix) {
-    if (!(std::isfinite(thrust_n) && thrust_n <= kMaxThrustN)) {
+  static void derived_thrust(const std::string& file, double thrust_N, const std::string& prefix) {
+    if (!(std::isfinite(thrust_N) && thrust_N <= kMaxThrustN)) {
       throw InputError(file, prefix + "burn_time_s",
-                       "gives a thrust (exhaust_velocity_mps x propellant_kg / burn_time_s) of " + number_text(thrust_n) +
+                       "gives a thrust (exhaust_velocity_mps x propellant_kg / burn_time_s) of " + number_text(thrust_N) +
                            " N, more than the limit of " + number_text(kMaxThrustN) + " N");
     }
   }
