@@ -1,35 +1,26 @@
-// The paper's optimal ascent: solves from the gravity-turn guess, meets the Table 3
-// injection state, and an independent RK4 re-integration of the optimal control
-// lands on the same state; the problem accepts user path constraints.
+// The paper's optimal ascent as an AscentProgram built from the embedded case:
+// solves from the gravity-turn guess, meets the Table 3 injection state, and an
+// independent RK4 re-integration of the optimal control (tests/opt/rk4_reference.hpp)
+// lands on the same state; the program accepts user path constraints.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <type_traits>
 #include <vector>
-#include <algorithm>
 
 #include "ascendo/opt/nlp.hpp"
 #include "ascent_fixture.hpp"
+#include "rk4_reference.hpp"
 
 namespace {
 
 using namespace ascendo::opt;
 using ascendo::ExponentialAtmosphere;
 using ascent_fixture::BumpCd;
-
-struct Case {
-  AscentSpec spec;
-  AscentGuess guess;
-};
-
-Case make_case(int segments) {
-  const ExponentialAtmosphere atm;
-  Case c;
-  c.spec = ascent_fixture::paper_spec(atm, segments);
-  c.guess = ascent_fixture::paper_guess(c.spec, atm);
-  return c;
-}
+using ascent_fixture::PaperSetup;
+using ascent_fixture::Program;
 
 void print_injection(const char* what, const InjectionState& s) {
   std::printf("%-22s r = %.4f km, V = %.4f m/s, flight angle = %.5f deg\n", what,
@@ -37,18 +28,19 @@ void print_injection(const char* what, const InjectionState& s) {
 }
 
 TEST(OptAscent, GuessIsAGravityTurnNearTheTarget) {
-  const Case c = make_case(20);
+  const PaperSetup c = ascent_fixture::paper_setup(20);
+  ASSERT_EQ(c.guess.phases.size(), 3u);
   const auto& last = c.guess.phases.back();
   const InjectionState s =
-      injection_state(c.spec.earth, last.state.back(), VelocityFrameKind::kInertial);
+      injection_state(c.mission.earth, last.state.back(), VelocityFrameKind::kInertial);
   print_injection("gravity-turn guess:", s);
-  EXPECT_GT(s.radius_m, c.spec.earth.radius_m + 100e3);
+  EXPECT_GT(s.radius_m, c.mission.earth.radius_m + 100e3);
   // A gravity turn: the thrust follows the Earth-relative velocity at every sample.
   for (const auto& ph : c.guess.phases)
     for (std::size_t k = 0; k < ph.time_s.size(); ++k) {
       const ascendo::Vec3<double> r = ph.state[k].head<3>(), v = ph.state[k].segment<3>(3);
       const ascendo::Vec3<double> u = ph.control[k];
-      EXPECT_LT(angle_squared(u, ascendo::relative_velocity(c.spec.earth, r, v)), 1e-20);
+      EXPECT_LT(angle_squared(u, ascendo::relative_velocity(c.mission.earth, r, v)), 1e-20);
     }
   // The mass at injection is the payload plus the third-stage structure.
   EXPECT_NEAR(last.state.back()(6), 200.0 + 117.85, 1e-6);
@@ -57,12 +49,8 @@ TEST(OptAscent, GuessIsAGravityTurnNearTheTarget) {
 /// The paper problem on the fixture's models and the guess perturbed by up to 0.1 %
 /// per variable (canonical units), so that no derivative sits at a special point.
 struct PerturbedProblem {
-  AscentProblem ap;
-  explicit PerturbedProblem(int segments) {
-    const ExponentialAtmosphere atm;
-    const Case c = make_case(segments);
-    ap = build_ascent_problem(c.spec, atm, BumpCd{}, c.guess);
-  }
+  Program ap;
+  explicit PerturbedProblem(int segments) : ap(ascent_fixture::paper_program(ascent_fixture::paper_setup(segments))) {}
   std::vector<double> point(const Nlp& nlp) const {
     std::vector<double> z(nlp.num_variables());
     nlp.starting_point(z.data());
@@ -76,7 +64,7 @@ struct PerturbedProblem {
 // constraints at a perturbed guess.
 TEST(OptAscent, JacobianMatchesCentralDifferences) {
   const PerturbedProblem pp(20);
-  Nlp nlp(pp.ap.problem);
+  Nlp nlp(pp.ap.problem());
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   std::vector<double> z = pp.point(nlp);
   std::vector<double> jv(nlp.jacobian_rows().size());
@@ -109,7 +97,7 @@ TEST(OptAscent, JacobianMatchesCentralDifferences) {
 // σ∇f + Jᵀλ, at a perturbed guess with multipliers of both signs.
 TEST(OptAscent, LagrangianHessianMatchesCentralDifferences) {
   const PerturbedProblem pp(6);
-  Nlp nlp(pp.ap.problem);
+  Nlp nlp(pp.ap.problem());
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   std::vector<double> z = pp.point(nlp), lambda(m);
   for (int r = 0; r < m; ++r) lambda[r] = std::cos(0.7 * r + 0.2);
@@ -155,21 +143,20 @@ TEST(OptAscent, LagrangianHessianMatchesCentralDifferences) {
 }
 
 TEST(OptAscent, SolvesAndResimulationMatches) {
-  const ExponentialAtmosphere atm;
+  const InjectionTarget target = ascent_fixture::paper_target();
   double prev_dr = 0.0;
   for (int segments : {10, 20}) {
-    const Case c = make_case(segments);
-    AscentProblem ap = build_ascent_problem(c.spec, atm, BumpCd{}, c.guess);
-    const SolveResult r = solve(ap.problem);
+    const PaperSetup c = ascent_fixture::paper_setup(segments);
+    Program ap = ascent_fixture::paper_program(c, target);
+    const SolveResult r = solve(ap.problem());
     std::printf("segments %d: %s\n", segments, r.brief_report().c_str());
     ASSERT_EQ(r.status, SolveStatus::kSolved) << r.brief_report() << " " << r.worst_constraint;
-    const InjectionState col =
-        injection_state(c.spec.earth, r.phases.back().state.back(), c.spec.target.frame);
-    EXPECT_NEAR(col.radius_m, c.spec.target.radius_m, 1e-3);
-    EXPECT_NEAR(col.speed_mps, c.spec.target.speed_mps, 1e-5);
-    EXPECT_NEAR(col.flight_angle_deg, c.spec.target.flight_angle_deg, 1e-6);
-    const Eigen::VectorXd xs = resimulate_rk4(c.spec, atm, BumpCd{}, r, 0.05);
-    const InjectionState sim = injection_state(c.spec.earth, xs, c.spec.target.frame);
+    const InjectionState col = injection_state(c.mission.earth, r.phases.back().state.back(), target.frame);
+    EXPECT_NEAR(col.radius_m, target.radius_m, 1e-3);
+    EXPECT_NEAR(col.speed_mps, target.speed_mps, 1e-5);
+    EXPECT_NEAR(col.flight_angle_deg, target.flight_angle_deg, 1e-6);
+    const Eigen::VectorXd xs = rk4_reference::resimulate_rk4(c.mission, c.atmosphere, BumpCd{}, ap.burn_data(), r, 0.05);
+    const InjectionState sim = injection_state(c.mission.earth, xs, target.frame);
     print_injection("collocation:", col);
     print_injection("RK4 re-simulation:", sim);
     const double dr = std::fabs(sim.radius_m - col.radius_m);
@@ -201,19 +188,20 @@ double max_dynamic_pressure(const SolveResult& r, const ExponentialAtmosphere& a
 }
 
 TEST(OptAscent, UserDynamicPressureLimitIsHonoured) {
-  const ExponentialAtmosphere atm;
-  const Case c = make_case(12);
-  AscentProblem free_ap = build_ascent_problem(c.spec, atm, BumpCd{}, c.guess);
-  const SolveResult free_r = solve(free_ap.problem);
+  const PaperSetup c = ascent_fixture::paper_setup(12);
+  const ExponentialAtmosphere atm = c.atmosphere;
+  Program free_ap = ascent_fixture::paper_program(c);
+  const SolveResult free_r = solve(free_ap.problem());
   ASSERT_TRUE(free_r.solved()) << free_r.brief_report();
-  const double q_free = max_dynamic_pressure(free_r, atm, c.spec.earth);
+  const double q_free = max_dynamic_pressure(free_r, atm, c.mission.earth);
 
-  // The user's extension: q = ½ ρ |v_rel|² <= 0.95 q_free on the first burn.
+  // The user's extension, added to the program's problem through its burn handles:
+  // q = ½ ρ |v_rel|² <= 0.95 q_free on the first burn.
   const double q_limit = 0.95 * q_free;
-  AscentProblem ap = build_ascent_problem(c.spec, atm, BumpCd{}, c.guess);
-  const ascendo::EarthModel earth = c.spec.earth;
-  ap.problem.add_path_constraint<7, 3, 0, 1>(
-      ap.burns.front(), "dynamic pressure limit",
+  Program ap = ascent_fixture::paper_program(c);
+  const ascendo::EarthModel earth = c.mission.earth;
+  ap.problem().add_path_constraint<7, 3, 0, 1>(
+      ap.burns().front(), "dynamic pressure limit",
       [atm, earth](const auto&, const auto* x, const auto*, const auto*, auto* g) {
         using T = std::decay_t<decltype(x[0])>;
         using std::sqrt;
@@ -222,40 +210,59 @@ TEST(OptAscent, UserDynamicPressureLimitIsHonoured) {
         g[0] = 0.5 * atm.at(h).density_kgpm3 * ascendo::relative_velocity(earth, r, v).squaredNorm();
       },
       {-kInf}, {q_limit}, {1e4});
-  const SolveResult r = solve(ap.problem);
+  const SolveResult r = solve(ap.problem());
   std::printf("q_max free %.0f Pa, limited to %.0f Pa: %s\n", q_free, q_limit,
               r.brief_report().c_str());
   ASSERT_EQ(r.status, SolveStatus::kSolved) << r.brief_report();
-  EXPECT_LT(max_dynamic_pressure(r, atm, c.spec.earth), q_limit * (1.0 + 1e-6));
+  EXPECT_LT(max_dynamic_pressure(r, atm, c.mission.earth), q_limit * (1.0 + 1e-6));
   EXPECT_GT(r.objective, free_r.objective);  // the limit costs steering
 }
 
 TEST(OptAscent, EarthRelativeTargetFrameIsSupported) {
-  const ExponentialAtmosphere atm;
-  Case c = make_case(12);
-  c.spec.target.frame = VelocityFrameKind::kEarthRelative;
-  c.spec.target.speed_mps = 7700.0;  // relative speed is ~340 m/s lower at this azimuth
-  AscentProblem ap = build_ascent_problem(c.spec, atm, BumpCd{}, c.guess);
-  const SolveResult r = solve(ap.problem);
+  const PaperSetup c = ascent_fixture::paper_setup(12);
+  InjectionTarget target = ascent_fixture::paper_target();
+  target.frame = VelocityFrameKind::kEarthRelative;
+  target.speed_mps = 7700.0;  // relative speed is ~340 m/s lower at this azimuth
+  Program ap = ascent_fixture::paper_program(c, target);
+  const SolveResult r = solve(ap.problem());
   ASSERT_EQ(r.status, SolveStatus::kSolved) << r.brief_report();
+  const ascendo::EarthModel& earth = c.mission.earth;
   const Eigen::VectorXd xf = r.phases.back().state.back();
-  const InjectionState rel = injection_state(c.spec.earth, xf, VelocityFrameKind::kEarthRelative);
-  const InjectionState ine = injection_state(c.spec.earth, xf, VelocityFrameKind::kInertial);
+  const InjectionState rel = injection_state(earth, xf, VelocityFrameKind::kEarthRelative);
+  const InjectionState ine = injection_state(earth, xf, VelocityFrameKind::kInertial);
   EXPECT_NEAR(rel.speed_mps, 7700.0, 1e-5);
-  EXPECT_NEAR(rel.flight_angle_deg, c.spec.target.flight_angle_deg, 1e-6);
+  EXPECT_NEAR(rel.flight_angle_deg, target.flight_angle_deg, 1e-6);
   // Independent check of the frame: |v_i|² = |v_rel|² + 2 v_rel·(ω×r) + |ω×r|².
   const ascendo::Vec3<double> rr = xf.head<3>();
-  const ascendo::Vec3<double> wxr(-c.spec.earth.omega_radps * rr(1), c.spec.earth.omega_radps * rr(0), 0.0);
-  const ascendo::Vec3<double> vrel = ascendo::relative_velocity(c.spec.earth, rr, ascendo::Vec3<double>(xf.segment<3>(3)));
+  const ascendo::Vec3<double> wxr(-earth.omega_radps * rr(1), earth.omega_radps * rr(0), 0.0);
+  const ascendo::Vec3<double> vrel = ascendo::relative_velocity(earth, rr, ascendo::Vec3<double>(xf.segment<3>(3)));
   EXPECT_NEAR(ine.speed_mps, (vrel + wxr).norm(), 1e-9);
   EXPECT_GT(ine.speed_mps, rel.speed_mps + 200.0);
 }
 
-TEST(OptAscent, InvalidSpecThrowsInputError) {
-  const ExponentialAtmosphere atm;
-  Case c = make_case(4);
-  c.spec.stages[1].burn_time_s = -1.0;
-  EXPECT_THROW(build_ascent_problem(c.spec, atm, BumpCd{}, c.guess), ascendo::InputError);
+// A vehicle the mission cannot fly is refused when the program is built, naming the
+// case file and the key.
+TEST(OptAscent, InvalidMissionThrowsInputError) {
+  PaperSetup c = ascent_fixture::paper_setup(4);
+  c.mission.vehicle.stages[1].burn_time_s = -1.0;
+  try {
+    ascent_fixture::bare_program(c);
+    ADD_FAILURE() << "a negative burn time was accepted";
+  } catch (const ascendo::InputError& e) {
+    EXPECT_EQ(e.file(), c.mission.source) << e.what();
+    EXPECT_EQ(e.key(), "vehicle.stages[1].burn_time_s") << e.what();
+  }
+}
+
+// A target is always stated and checked: an injection below the surface or with a
+// flight angle outside (0°, 180°) is refused before anything is added.
+TEST(OptAscent, InvalidInjectionTargetThrowsInputError) {
+  const PaperSetup c = ascent_fixture::paper_setup(4);
+  for (const auto& bad : {InjectionTarget{}, InjectionTarget{6000e3, 8000.0, 90.0},
+                          InjectionTarget{6649.7e3, 8000.0, 180.0}}) {
+    Program p = ascent_fixture::bare_program(c);
+    EXPECT_THROW(p.add_injection_target(bad), ascendo::InputError);
+  }
 }
 
 }  // namespace

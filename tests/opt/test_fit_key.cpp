@@ -9,10 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <variant>
 
 #include "ascendo/fit/fit_key.hpp"
 #include "ascendo/io/case_file.hpp"
-#include "ascendo/opt/from_simulation.hpp"
+#include "ascendo/opt/optimiser_models.hpp"
 
 namespace {
 
@@ -145,8 +146,10 @@ TEST(FitKey, TheCasesOwnSmoothModelsAreFlown) {
   EXPECT_NE(m.atmosphere_file.find("atmosphere_ardc1959.json"), std::string::npos);
   EXPECT_NE(m.cd_file.find("cd_paper.json"), std::string::npos);
   const auto& own = std::get<SmoothAtmosphere>(c.mission.atmosphere);
+  ASSERT_TRUE(std::holds_alternative<SmoothAtmosphere>(m.atmosphere));
+  const auto& flown = std::get<SmoothAtmosphere>(m.atmosphere);
   for (const double h : {0.0, 11e3, 50e3, 90e3})
-    EXPECT_EQ(m.atmosphere.at(h).density_kgpm3, own.at(h).density_kgpm3);
+    EXPECT_EQ(flown.at(h).density_kgpm3, own.at(h).density_kgpm3);
 }
 
 TEST(FitKey, NegativeConstantCdNamesFileAndKeyOnce) {
