@@ -218,6 +218,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
                                    const ProgramStart& start, const AscentGuess& guess)
     : mission_(mission), atmosphere_(std::move(atmosphere)), cd_(std::move(cd)), options_(options), start_(start) {
   const std::string& f = mission_.source;
+  mission_.vehicle.validate(f);
   options_.validate(mission_);
   const EarthModel& earth = mission_.earth;
   burns_data_ = program_burns(mission_, options_, start_.time_s);
