@@ -1,6 +1,8 @@
-// Solve time of the paper's optimal ascent (tests/opt/ascent_fixture.hpp) from the
-// gravity-turn guess, exact Hessian vs L-BFGS, per mesh. Each repetition builds the
-// problem and solves it; counters report Ipopt iterations. Results are recorded in
+// Solve time of the paper's optimal ascent (tests/opt/ascent_fixture.hpp: the
+// embedded case's mission with the fixture's models, the RK4 start at t = 15 s and
+// the RK4 gravity-turn guess) from that guess, exact Hessian vs L-BFGS, per mesh.
+// Each repetition builds the AscentProgram (steering cost, Table 3 target) and
+// solves it; counters report Ipopt iterations. Results are recorded in
 // docs/performance.md; run with --benchmark_repetitions=7 for medians.
 // BM_RateHessian*: the second derivatives of one collocation point (the
 // multiplier-weighted ascent dynamics over its 11 inputs) by the two AD types,
@@ -11,25 +13,25 @@
 #include <cmath>
 
 #include "ascent_fixture.hpp"
+#include "rk4_reference.hpp"
 
 namespace {
 
 using namespace ascendo::opt;
 
 void solve_paper(benchmark::State& state, HessianMode mode) {
-  const ascendo::ExponentialAtmosphere atm;
   const int segments = static_cast<int>(state.range(0));
-  const AscentSpec spec = ascent_fixture::paper_spec(atm, segments);
-  const AscentGuess guess = ascent_fixture::paper_guess(spec, atm);
+  const ascent_fixture::PaperSetup setup = ascent_fixture::paper_setup(segments);
   SolverOptions o;
   o.hessian = mode;
   int iterations = 0;
   bool ok = true;
   for (auto _ : state) {
-    AscentSolution s = solve_ascent(spec, atm, ascent_fixture::BumpCd{}, guess, o);
-    iterations = s.result.iterations;
-    ok = ok && s.result.solved();
-    benchmark::DoNotOptimize(s);
+    ascent_fixture::Program program = ascent_fixture::paper_program(setup);
+    SolveResult r = solve(program.problem(), o);
+    iterations = r.iterations;
+    ok = ok && r.solved();
+    benchmark::DoNotOptimize(r);
   }
   state.counters["iterations"] = iterations;
   state.counters["solved"] = ok ? 1 : 0;
@@ -37,14 +39,13 @@ void solve_paper(benchmark::State& state, HessianMode mode) {
 
 // A point of the first burn: 20 km up, 600 m/s, thrust 30° off the vertical.
 struct RatePoint {
-  AscentDynamics<ascendo::ExponentialAtmosphere, ascent_fixture::BumpCd> dyn;
+  ascent_fixture::Program::Burn dyn;
   double y[11];
   double w[7] = {0.3, -1.1, 0.7, 2.0, -0.4, 1.3, 0.9};
   RatePoint() {
-    const ascendo::ExponentialAtmosphere atm;
-    const AscentSpec spec = ascent_fixture::paper_spec(atm, 20);
-    dyn = ascent_dynamics(spec, 0, atm, ascent_fixture::BumpCd{});
-    const double R = spec.earth.radius_m + 20e3;
+    const ascent_fixture::PaperSetup setup = ascent_fixture::paper_setup(20);
+    dyn = rk4_reference::burn_dynamics(setup.mission, setup.atmosphere, ascent_fixture::BumpCd{}, setup.burns.front());
+    const double R = setup.mission.earth.radius_m + 20e3;
     const double in[11] = {60.0, R, 1e3, 2e3, 300.0, 500.0, 150.0, 40e3,
                            std::cos(0.5), std::sin(0.5), 0.0};
     for (int k = 0; k < 11; ++k) y[k] = in[k];
