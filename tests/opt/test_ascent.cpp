@@ -187,21 +187,13 @@ double max_dynamic_pressure(const SolveResult& r, const ExponentialAtmosphere& a
   return q;
 }
 
-TEST(OptAscent, UserDynamicPressureLimitIsHonoured) {
-  const PaperSetup c = ascent_fixture::paper_setup(12);
-  const ExponentialAtmosphere atm = c.atmosphere;
-  Program free_ap = ascent_fixture::paper_program(c);
-  const SolveResult free_r = solve(free_ap.problem());
-  ASSERT_TRUE(free_r.solved()) << free_r.brief_report();
-  const double q_free = max_dynamic_pressure(free_r, atm, c.mission.earth);
-
-  // The user's extension, added to the program's problem through its burn handles:
-  // q = ½ ρ |v_rel|² <= 0.95 q_free on the first burn.
-  const double q_limit = 0.95 * q_free;
-  Program ap = ascent_fixture::paper_program(c);
-  const ascendo::EarthModel earth = c.mission.earth;
-  ap.problem().add_path_constraint<7, 3, 0, 1>(
-      ap.burns().front(), "dynamic pressure limit",
+// The user's extension, added to the program's problem through its burn handles:
+// q = ½ ρ |v_rel|² <= q_limit on the first burn.
+void add_user_q_limit(Program& program, double q_limit) {
+  const ascendo::EarthModel earth = program.earth();
+  const ExponentialAtmosphere atm = program.atmosphere();
+  program.problem().add_path_constraint<7, 3, 0, 1>(
+      program.burns().front(), "dynamic pressure limit",
       [atm, earth](const auto&, const auto* x, const auto*, const auto*, auto* g) {
         using T = std::decay_t<decltype(x[0])>;
         using std::sqrt;
@@ -210,12 +202,87 @@ TEST(OptAscent, UserDynamicPressureLimitIsHonoured) {
         g[0] = 0.5 * atm.at(h).density_kgpm3 * ascendo::relative_velocity(earth, r, v).squaredNorm();
       },
       {-kInf}, {q_limit}, {1e4});
+}
+
+TEST(OptAscent, UserDynamicPressureLimitIsHonoured) {
+  const PaperSetup c = ascent_fixture::paper_setup(12);
+  const ExponentialAtmosphere atm = c.atmosphere;
+  Program free_ap = ascent_fixture::paper_program(c);
+  const SolveResult free_r = solve(free_ap.problem());
+  ASSERT_TRUE(free_r.solved()) << free_r.brief_report();
+  const double q_free = max_dynamic_pressure(free_r, atm, c.mission.earth);
+
+  // The user's limit: 95 % of the free ascent's maximum.
+  const double q_limit = 0.95 * q_free;
+  Program ap = ascent_fixture::paper_program(c);
+  add_user_q_limit(ap, q_limit);
   const SolveResult r = solve(ap.problem());
   std::printf("q_max free %.0f Pa, limited to %.0f Pa: %s\n", q_free, q_limit,
               r.brief_report().c_str());
   ASSERT_EQ(r.status, SolveStatus::kSolved) << r.brief_report();
   EXPECT_LT(max_dynamic_pressure(r, atm, c.mission.earth), q_limit * (1.0 + 1e-6));
   EXPECT_GT(r.objective, free_r.objective);  // the limit costs steering
+}
+
+// The program's own q limit (add_path_limits, on every burn) is the user's
+// constraint above: the same optimum, and path_extremes() reports the maximum q of
+// the collocation points as computed here from the states.
+TEST(OptAscent, ProgramDynamicPressureLimitMatchesTheUsersConstraint) {
+  const PaperSetup c = ascent_fixture::paper_setup(12);
+  Program free_ap = ascent_fixture::paper_program(c);
+  const SolveResult free_r = solve(free_ap.problem());
+  ASSERT_TRUE(free_r.solved()) << free_r.brief_report();
+  const double q_free = max_dynamic_pressure(free_r, c.atmosphere, c.mission.earth);
+  EXPECT_NEAR(free_ap.path_extremes(free_r).max_dynamic_pressure_pa, q_free, 1e-9 * q_free);
+  const double q_limit = 0.95 * q_free;
+
+  Program user = ascent_fixture::paper_program(c);
+  add_user_q_limit(user, q_limit);
+  const SolveResult ru = solve(user.problem());
+  ASSERT_EQ(ru.status, SolveStatus::kSolved) << ru.brief_report();
+
+  Program own = ascent_fixture::paper_program(c);
+  AscentPathLimits limits;
+  limits.max_dynamic_pressure_pa = q_limit;
+  own.add_path_limits(limits);
+  const SolveResult ro = solve(own.problem());
+  ASSERT_EQ(ro.status, SolveStatus::kSolved) << ro.brief_report();
+  std::printf("q limit %.0f Pa: user constraint cost %.9f, add_path_limits cost %.9f\n", q_limit, ru.objective,
+              ro.objective);
+  EXPECT_NEAR(ro.objective, ru.objective, 1e-6 * ru.objective);
+  const double q_own = max_dynamic_pressure(ro, c.atmosphere, c.mission.earth);
+  EXPECT_LT(q_own, q_limit * (1.0 + 1e-6));
+  EXPECT_NEAR(own.path_extremes(ro).max_dynamic_pressure_pa, q_own, 1e-9 * q_own);
+}
+
+// read() states the solution in the mission's terms: the fixed payload, the final
+// mass of a full burn (payload + third-stage structure), each stage's burn from its
+// ignition (stage 1 from lift-off, although the program starts at 15 s), no coasts,
+// and the osculating orbit of the final state.
+TEST(OptAscent, ReadStatesTheSolutionInTheMissionsTerms) {
+  const PaperSetup c = ascent_fixture::paper_setup(10);
+  Program ap = ascent_fixture::paper_program(c);
+  const SolveResult r = solve(ap.problem());
+  ASSERT_TRUE(r.solved()) << r.brief_report();
+  const ProgramSolution s = ap.read(r);
+  EXPECT_DOUBLE_EQ(s.payload_kg, 200.0);
+  EXPECT_NEAR(s.final_mass_kg, 200.0 + 117.85, 1e-6);
+  ASSERT_EQ(s.stage_burn_s.size(), 3u);
+  EXPECT_NEAR(s.stage_burn_s[0], 130.4, 1e-9);
+  EXPECT_NEAR(s.stage_burn_s[1], 188.4, 1e-9);
+  EXPECT_NEAR(s.stage_burn_s[2], 150.0, 1e-9);
+  EXPECT_EQ(s.last_burn_s, s.stage_burn_s[2]);
+  for (double coast : s.coast_s) EXPECT_EQ(coast, 0.0);
+  // Vis-viva at the injection radius and speed fixes the semi-major axis, the
+  // angular momentum r V sin(gamma) the semi-latus rectum a (1 - e^2).
+  const InjectionTarget t = ascent_fixture::paper_target();
+  const double mu = c.mission.earth.mu_m3ps2;
+  const double a = 1.0 / (2.0 / t.radius_m - t.speed_mps * t.speed_mps / mu);
+  const double h = t.radius_m * t.speed_mps * std::sin(t.flight_angle_deg * ascendo::kRadPerDeg);
+  const double e = std::sqrt(1.0 - h * h / (mu * a));
+  std::printf("orbit: a = %.3f km (vis-viva %.3f km), e = %.7f (%.7f)\n", s.orbit.a_m / 1e3, a / 1e3, s.orbit.e, e);
+  EXPECT_NEAR(s.orbit.a_m, a, 1e-6 * a);
+  EXPECT_NEAR(s.orbit.e, e, 1e-6);
 }
 
 TEST(OptAscent, EarthRelativeTargetFrameIsSupported) {
