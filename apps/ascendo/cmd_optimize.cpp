@@ -20,10 +20,6 @@
 namespace ascendo::cli {
 namespace {
 
-// Collocation segments per burn accepted: the NLP and its Hessian grow with them,
-// and 20 already reproduce the paper's injection (docs/reproduction.md).
-constexpr int kMaxSegments = 400;
-
 struct OptimizeArgs {
   std::string case_path, hessian = "exact", csv_dir, fits_dir = "data/fits", export_guess, maximize;
   std::string steer_from = "kick";
@@ -79,10 +75,6 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
   else if (!a.maximize.empty()) throw InputError("command line", "--maximize", "expected payload or final-mass, got '" + a.maximize + "'");
   if (a.hessian == "lbfgs") rq.solver.hessian = opt::HessianMode::kLimitedMemory;
   else if (a.hessian != "exact") throw InputError("command line", "--hessian", "expected exact or lbfgs, got '" + a.hessian + "'");
-  if (a.segments < 2) throw InputError("command line", "--segments", "must be at least 2, got " + std::to_string(a.segments));
-  if (a.segments > kMaxSegments)
-    throw InputError("command line", "--segments", "must be at most " + std::to_string(kMaxSegments) + " (the NLP grows "
-                     "with the segments; 20 reproduce the paper), got " + std::to_string(a.segments));
   rq.solver.max_iterations = a.max_iterations;
   rq.program.steer_from = opt::steer_from_string(a.steer_from, "command line", "--steer-from");
   rq.program.segments_per_burn = a.segments;
@@ -116,7 +108,7 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
     for (const opt::OrbitTargetKey& k : opt::kOrbitTargetKeys)
       if (const std::size_t at = key.find(k.field); at != std::string::npos) key.replace(at, std::string(k.field).size(), k.key);
     static const std::pair<const char*, const char*> kOptions[] = {
-        {"coast_max_s", "--coast-max"}, {"max_dynamic_pressure_pa", "--max-q-kpa"},
+        {"coast_max_s", "--coast-max"}, {"segments_per_burn", "--segments"}, {"max_dynamic_pressure_pa", "--max-q-kpa"},
         {"max_q_alpha_pa_rad", "--max-q-alpha"}, {"max_angle_of_attack_deg", "--max-aoa-deg"}};
     for (const auto& [field, option] : kOptions)
       if (key.rfind(field, 0) == 0) key = option;
@@ -161,7 +153,7 @@ void add_optimize_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("optimize", "Optimal ascent by direct collocation (Ipopt), verified by a CVODE re-flight");
   cmd->add_option("case", a->case_path, "Case file (TOML); default: the embedded paper case");
   cmd->add_option("--segments", a->segments, "Collocation segments per burn (default 20, at least 2, at most " +
-                                                 std::to_string(kMaxSegments) + ")")->check(integer_in(-1000000000, 1000000000));
+                                                 std::to_string(opt::ProgramOptions::kMaxSegmentsPerBurn) + ")")->check(integer_in(-1000000000, 1000000000));
   cmd->add_option("--hessian", a->hessian, "exact | lbfgs (default exact)");
   cmd->add_flag("--json", a->json, "Print one JSON document on stdout");
   cmd->add_option("--csv", a->csv_dir, "Write the pitch program, the state history and the re-flown trajectory here");

@@ -38,7 +38,13 @@ void ProgramOptions::validate(const Mission& mission) const {
   const char* f = "program options";
   const Vehicle& veh = mission.vehicle;
   const std::size_t n = veh.stages.size();
-  if (segments_per_burn < 1) throw InputError(f, "segments_per_burn", "at least one segment per burn phase");
+  if (segments_per_burn < kMinSegmentsPerBurn)
+    throw InputError(f, "segments_per_burn", "must be at least " + std::to_string(kMinSegmentsPerBurn) + ", got " +
+                                                 std::to_string(segments_per_burn));
+  if (segments_per_burn > kMaxSegmentsPerBurn)
+    throw InputError(f, "segments_per_burn", "must be at most " + std::to_string(kMaxSegmentsPerBurn) +
+                                                 " (the NLP grows with the segments; 20 reproduce the paper), got " +
+                                                 std::to_string(segments_per_burn));
   if (coast_segments < 1) throw InputError(f, "coast_segments", "at least one segment per coast");
   if (!(std::isfinite(payload_lower_kg) && std::isfinite(payload_upper_kg) && payload_lower_kg >= 0.0 &&
         payload_upper_kg >= payload_lower_kg))

@@ -88,6 +88,12 @@ struct ProgramOptions {
   /// v_ref of the lift-off start (see the file comment).
   double liftoff_reference_speed_mps = 1.0;
 
+  /// Segments per burn accepted: one Hermite–Simpson segment cannot follow a burn
+  /// (the re-flight misses by tens of km), and the NLP and its Hessian grow with
+  /// them; 20 reproduce the paper's injection (docs/reproduction.md).
+  static constexpr int kMinSegmentsPerBurn = 2;
+  static constexpr int kMaxSegmentsPerBurn = 400;
+
   double coast_max_of(std::size_t stage_index) const {
     return stage_index < coast_max_s.size() ? coast_max_s[stage_index] : 0.0;
   }
