@@ -1,2 +1,5 @@
 ascendo_test(test_dynamics_equations SOURCES dynamics/test_equations.cpp)
 ascendo_test(test_dynamics_jacobian SOURCES dynamics/test_jacobian.cpp)
+# The shared force model (include/ascendo/dynamics/ascent.hpp): local axes, air state,
+# the pad at rest and its Jacobian against finite differences.
+ascendo_test(test_dynamics_ascent SOURCES dynamics/test_ascent.cpp)

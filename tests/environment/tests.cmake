@@ -4,3 +4,6 @@ ascendo_test(test_environment_atmosphere SOURCES environment/test_atmosphere.cpp
   LABELS atmosphere)
 ascendo_test(test_environment_atmosphere_jet SOURCES environment/test_atmosphere_jet.cpp
   LIBS Ceres::ceres LABELS atmosphere)
+# Smooth atmosphere from splines of known value: include/ascendo/environment/smooth_atmosphere.hpp
+ascendo_test(test_environment_smooth_atmosphere SOURCES environment/test_smooth_atmosphere.cpp
+  LABELS atmosphere)

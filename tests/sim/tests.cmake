@@ -34,3 +34,5 @@ ascendo_test(test_sim_serial_fallback
     SUNDIALS::sunnonlinsolfixedpoint_shared)
 target_include_directories(test_sim_serial_fallback PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_sim_serial_fallback PRIVATE ASCENDO_FIXED_NVECTOR=0)
+# The tests' reference integrator against closed forms: include/ascendo/sim/runge_kutta.hpp
+ascendo_test(test_sim_runge_kutta SOURCES sim/test_runge_kutta.cpp)

@@ -5,3 +5,5 @@ ascendo_test(test_vehicle_aero SOURCES vehicle/test_aero.cpp fit/allocation_coun
 ascendo_test(test_vehicle_liftoff SOURCES vehicle/test_liftoff.cpp)
 # PCHIP node slopes on unequal intervals, worked by hand: include/ascendo/vehicle/aero.hpp
 ascendo_test(test_vehicle_pchip SOURCES vehicle/test_pchip_slopes.cpp)
+# Smooth Cd(Mach): flat, C2 ends and refusals: include/ascendo/vehicle/smooth_cd.hpp
+ascendo_test(test_vehicle_smooth_cd SOURCES vehicle/test_smooth_cd.cpp)
