@@ -30,3 +30,11 @@ include(plot/tests.cmake OPTIONAL)
 include(golden/tests.cmake)
 include(reference/tests.cmake OPTIONAL)
 include(fuzz/tests.cmake OPTIONAL)
+
+# Every public header maps to the tests that check it (tests/README.md).
+find_program(ASCENDO_PYTHON NAMES python3 REQUIRED)
+add_test(NAME check_test_map
+  COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_test_map.py ${PROJECT_SOURCE_DIR})
+add_test(NAME check_test_map_self_test
+  COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/test_check_test_map.py)
+set_tests_properties(check_test_map check_test_map_self_test PROPERTIES LABELS layers)
