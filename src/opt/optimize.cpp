@@ -85,6 +85,10 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
     const SimulatedStart s = start_from_simulation(m, rq.sim, from, rq.guess_sample_step_s);
     rep.guess_injection = s.guess_injection;
     solve_once(m, atm, models, rq, s.start, warm ? *warm : s.guess, rep);
+    // The previous payload's solution usually starts the next solve close to its answer;
+    // where Ipopt does not converge from it, the simulated gravity turn of this payload
+    // is the independent second start.
+    if (!rep.result.solved() && warm) solve_once(m, atm, models, rq, s.start, s.guess, rep);
     if (!rep.result.solved()) {
       rep.mission = m;
       return;

@@ -100,10 +100,32 @@ def shown_pattern(shown):
     return re.compile(r"(?<![\d.])" + body + r"(?![\d]|\.\d)")
 
 
+# A CVODE re-flight's numbers are known to its integration error only: any change of the
+# flown program in its last bits (another machine's BLAS kernels in the collocation solve)
+# moves them within it. Twice the error of the paper case's flight at the cases' rtol 1e-9,
+# measured against rtol 1e-12 (docs/reproduction.md, the tolerance study: r 1.31 m,
+# V 3.9 mm/s, flight angle 4.7e-5 deg, a 5.4 m, i 1.9e-6 deg; e from a over r ~ 6650 km),
+# is the slack of a plain `resimulated.` path unless the entry states its own.
+REFLIGHT_SLACK = {
+    "r_km": 0.0026, "inertial_speed_mps": 0.0078, "speed_mps": 0.0078,
+    "inertial_flight_angle_deg": 9.4e-5, "flight_angle_deg": 9.4e-5,
+    "a_km": 0.0108, "perigee_alt_km": 0.0108, "apogee_alt_km": 0.0108, "e": 1.6e-6,
+    "inclination_deg": 3.8e-6,
+}
+
+
+def default_slack(expr):
+    cmd, _, path = expr.rpartition(":")
+    if "{" in expr or not path.startswith("resimulated."):
+        return 0.0
+    return REFLIGHT_SLACK.get(path.rsplit(".", 1)[-1], 0.0)
+
+
 class Entry:
-    def __init__(self, doc, line, command, expr, shown, slack=0.0):
+    def __init__(self, doc, line, command, expr, shown, slack=None):
         self.doc, self.line, self.command, self.expr, self.shown = doc, line, command, expr, shown
-        self.slack = slack  # the value's own numerical uncertainty, when stated
+        # the value's own numerical uncertainty, when stated
+        self.slack = default_slack(expr) if slack is None else slack
         self.paths = []  # (command, path) pairs the expression reads
         if "{" in expr:
             for ref in re.findall(r"\{([^}]+)\}", expr):
@@ -139,7 +161,7 @@ def parse_check_body(doc, line, body):
             shown, _, slack = shown.partition("~")
             if command is None and ":" not in expr.split("{")[0]:
                 raise ValueError(f"{doc}:{line + offset}: no command named before '{token}'")
-            entries.append(Entry(doc, line + offset, command, expr, shown, float(slack or 0.0)))
+            entries.append(Entry(doc, line + offset, command, expr, shown, float(slack) if slack else None))
     return entries
 
 
