@@ -24,8 +24,7 @@ constexpr const char* kFormat = "ascendo-fit/1";
 // The message of a parse error names the line and column only: nlohmann's own
 // text quotes the bytes last read, and a fit path may come from someone else's
 // case file and point at any readable file.
-json read_json(const std::string& path) {
-  const std::string text = read_user_file(path, "fit file");
+json parse_json(const std::string& text, const std::string& path) {
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
@@ -39,6 +38,8 @@ json read_json(const std::string& path) {
                      "not valid JSON (expected an ascendo fit file written by `ascendo fit`)");
   }
 }
+
+json read_json(const std::string& path) { return parse_json(read_user_file(path, "fit file"), path); }
 
 const json& member(const json& j, const std::string& key, const std::string& path,
                    const std::string& where) {
@@ -84,10 +85,7 @@ CubicBSpline read_spline(const json& model, const std::string& name, const std::
                       path + ": " + where);
 }
 
-}  // namespace
-
-FitSource read_fit_source(const std::string& path) {
-  const json j = read_json(path);
+FitSource fit_source_of(const json& j, const std::string& path) {
   const json& f = member(j, "format", path, "");
   if (!f.is_string() || f.get<std::string>() != kFormat)
     throw InputError(path, "format", std::string("expected \"") + kFormat + "\"");
@@ -108,15 +106,13 @@ FitSource read_fit_source(const std::string& path) {
   return out;
 }
 
-SmoothCd SmoothCd::from_json(const std::string& path) {
-  const json j = read_json(path);
+SmoothCd cd_of(const json& j, const std::string& path) {
   check_header(j, path, "cd_mach");
   const json& model = member(j, "model", path, "");
   return SmoothCd(read_spline(model, "cd", path), path);
 }
 
-SmoothAtmosphere SmoothAtmosphere::from_json(const std::string& path) {
-  const json j = read_json(path);
+SmoothAtmosphere atmosphere_of(const json& j, const std::string& path) {
   check_header(j, path, "atmosphere");
   const json& model = member(j, "model", path, "");
   // One after the other, so that the first missing spline is the one reported.
@@ -126,6 +122,23 @@ SmoothAtmosphere SmoothAtmosphere::from_json(const std::string& path) {
   CubicBSpline speed_of_sound = read_spline(model, "speed_of_sound", path);
   return SmoothAtmosphere(std::move(log_density), std::move(log_pressure),
                           std::move(temperature), std::move(speed_of_sound), path);
+}
+
+}  // namespace
+
+FitSource read_fit_source(const std::string& path) { return fit_source_of(read_json(path), path); }
+FitSource read_fit_source_text(const std::string& text, const std::string& name) {
+  return fit_source_of(parse_json(text, name), name);
+}
+
+SmoothCd SmoothCd::from_json(const std::string& path) { return cd_of(read_json(path), path); }
+SmoothCd SmoothCd::from_json_text(const std::string& text, const std::string& name) {
+  return cd_of(parse_json(text, name), name);
+}
+
+SmoothAtmosphere SmoothAtmosphere::from_json(const std::string& path) { return atmosphere_of(read_json(path), path); }
+SmoothAtmosphere SmoothAtmosphere::from_json_text(const std::string& text, const std::string& name) {
+  return atmosphere_of(parse_json(text, name), name);
 }
 
 }  // namespace ascendo

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
 #include "ascendo/fit/fit_json.hpp"
 #include "ascendo/fit/fit_key.hpp"
 
@@ -22,24 +23,71 @@ SmoothCd constant_cd(double cd, const std::string& source) {
   return SmoothCd(CubicBSpline({0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}, std::vector<double>(6, cd), source), source);
 }
 
-// The fit in `dir` whose recorded content hash is `hash` and whose kind is `kind`:
-// `preferred` (the name `ascendo fit` gives it) first, then every other *.json file
-// of the directory in name order. Empty when none matches; `seen` collects what the
-// preferred file was fitted to, for the message.
-std::string find_fit(const std::filesystem::path& dir, const std::string& preferred, const std::string& kind,
-                     const std::string& hash, std::string& seen) {
+// The Cd table of the mission when it needs a fit (not constant), else null.
+const CdTable* cd_table_needing_fit(const Mission& mission) {
+  const auto* table = std::get_if<CdTable>(&mission.vehicle.aero.cd_model);
+  if (!table) return nullptr;
+  const std::vector<double>& cd = table->cd();
+  return std::all_of(cd.begin(), cd.end(), [&](double c) { return c == cd.front(); }) ? nullptr : table;
+}
+
+// The fit `found` of `need`, after checking that it is what the finder says it is.
+FitSource checked_source(const FitText& found, const FitNeed& need) {
+  const FitSource src = read_fit_source_text(found.text, found.name);
+  if (src.kind != need.kind || src.content_hash != need.content_hash)
+    throw InputError(found.name, "source.content_hash",
+                     "offered as the fit of " + need.name + " (" + need.content_hash + ") but fitted to " + src.source +
+                         " (" + (src.content_hash.empty() ? std::string("no content hash recorded") : src.content_hash) +
+                         ")");
+  return src;
+}
+
+}  // namespace
+
+std::vector<FitNeed> fit_needs(const Mission& mission) {
   namespace fs = std::filesystem;
+  std::vector<FitNeed> needs;
+  if (!std::holds_alternative<SmoothAtmosphere>(mission.atmosphere) &&
+      !std::holds_alternative<ExponentialAtmosphere>(mission.atmosphere)) {
+    FitNeed n;
+    n.kind = "atmosphere";
+    n.case_key = "models.atmosphere";
+    n.name = atmosphere_name(mission.atmosphere);
+    n.file_name = "atmosphere_" + n.name + ".json";
+    n.content_hash = atmosphere_content_hash(mission.atmosphere);
+    n.atmosphere = &mission.atmosphere;
+    needs.push_back(std::move(n));
+  }
+  if (const CdTable* table = cd_table_needing_fit(mission)) {
+    FitNeed n;
+    n.kind = "cd_mach";
+    n.case_key = "vehicle.cd_table";
+    n.name = table->source();
+    // `ascendo fit` names the fit of TABLE.csv TABLE.json; any fit of the same nodes will do.
+    n.file_name = fs::path(table->source()).stem().string() + ".json";
+    n.content_hash = cd_table_content_hash(*table);
+    n.cd_table = table;
+    needs.push_back(std::move(n));
+  }
+  return needs;
+}
+
+std::optional<FitText> find_fit_in_dir(const std::string& dir_name, const FitNeed& need, std::string* why_not) {
+  namespace fs = std::filesystem;
+  const fs::path dir(dir_name);
+  const std::string preferred = (dir / need.file_name).string();
   std::error_code ec;
   // A preferred file that exists is read whatever it is: the reader refuses a FIFO,
   // a directory or a device by name, without blocking.
   if (fs::exists(preferred, ec)) {
     try {
-      const FitSource src = read_fit_source(preferred);
-      if (src.kind == kind && src.content_hash == hash) return preferred;
-      seen = preferred + " was fitted to " + src.source + " (" +
-             (src.content_hash.empty() ? std::string("no content hash recorded") : src.content_hash) + ")";
+      std::string text = read_user_file(preferred, "fit file");
+      const FitSource src = read_fit_source_text(text, preferred);
+      if (src.kind == need.kind && src.content_hash == need.content_hash) return FitText{preferred, std::move(text)};
+      *why_not = preferred + " was fitted to " + src.source + " (" +
+                 (src.content_hash.empty() ? std::string("no content hash recorded") : src.content_hash) + ")";
     } catch (const InputError& e) {
-      seen = e.what();  // not a usable fit file: say why, and look at the others
+      *why_not = e.what();  // not a usable fit file: say why, and look at the others
     }
   }
   std::vector<std::string> others;
@@ -51,28 +99,40 @@ std::string find_fit(const std::filesystem::path& dir, const std::string& prefer
   std::sort(others.begin(), others.end());
   for (const std::string& f : others) {
     try {
-      const FitSource src = read_fit_source(f);
-      if (src.kind == kind && src.content_hash == hash) return f;
+      std::string text = read_user_file(f, "fit file");
+      const FitSource src = read_fit_source_text(text, f);
+      if (src.kind == need.kind && src.content_hash == need.content_hash) return FitText{f, std::move(text)};
     } catch (const InputError&) {
       // not a fit file: not a candidate
     }
   }
-  return {};
+  return std::nullopt;
 }
 
-}  // namespace
-
-OptimiserModels load_optimiser_models(const Mission& mission, const std::string& fits_dir) {
-  namespace fs = std::filesystem;
-
+OptimiserModels load_optimiser_models(const Mission& mission, const FitFinder& find, const std::string& searched,
+                                      const std::function<std::string(const FitNeed&)>& refit_hint) {
   OptimiserModels m;
-  const fs::path dir(fits_dir);
-  const auto refit = [&](const std::string& key, const std::string& what, const std::string& hash,
-                         const std::string& seen, const std::string& command) {
-    throw InputError(mission.source, key,
-                     "no fit in " + fits_dir + " was made from " + what + " (content hash " + hash + ")" +
-                         (seen.empty() ? "" : "; " + seen) + ": the optimiser uses a fit only of the model it "
-                         "replaces; run `" + command + " --out " + fits_dir + "` (or pass --fits DIR)");
+  // The fit of `need` from the finder, or the refusal naming the case's key.
+  const auto fit_of = [&](const FitNeed& need) {
+    std::string why_not;
+    std::optional<FitText> found = find(need, &why_not);
+    if (!found) {
+      const std::string hint = refit_hint ? refit_hint(need) : std::string();
+      throw InputError(mission.source, need.case_key,
+                       "no fit " + searched + " was made from " +
+                           (need.kind == "atmosphere" ? "the case's atmosphere '" + need.name + "'"
+                                                      : "the Cd table " + need.name) +
+                           " (content hash " + need.content_hash + ")" + (why_not.empty() ? "" : "; " + why_not) +
+                           ": the optimiser uses a fit only of the model it replaces" + (hint.empty() ? "" : "; " + hint));
+    }
+    checked_source(*found, need);
+    return *found;
+  };
+  const std::vector<FitNeed> needs = fit_needs(mission);
+  const auto need_of = [&](const char* kind) -> const FitNeed* {
+    for (const FitNeed& n : needs)
+      if (n.kind == kind) return &n;
+    return nullptr;
   };
 
   if (const auto* smooth = std::get_if<SmoothAtmosphere>(&mission.atmosphere)) {
@@ -87,13 +147,9 @@ OptimiserModels load_optimiser_models(const Mission& mission, const std::string&
                   expo->rho0_kgpm3(), expo->scale_height_m(), expo->temperature_K());
     m.atmosphere_file = buf;
   } else {
-    const std::string name = atmosphere_name(mission.atmosphere);
-    const std::string hash = atmosphere_content_hash(mission.atmosphere);
-    std::string seen;
-    m.atmosphere_file = find_fit(dir, (dir / ("atmosphere_" + name + ".json")).string(), "atmosphere", hash, seen);
-    if (m.atmosphere_file.empty())
-      refit("models.atmosphere", "the case's atmosphere '" + name + "'", hash, seen, "ascendo fit --density " + name);
-    m.atmosphere = SmoothAtmosphere::from_json(m.atmosphere_file);
+    const FitText f = fit_of(*need_of("atmosphere"));
+    m.atmosphere = SmoothAtmosphere::from_json_text(f.text, f.name);
+    m.atmosphere_file = f.name;
   }
 
   const AeroModel& aero = mission.vehicle.aero;
@@ -107,22 +163,27 @@ OptimiserModels load_optimiser_models(const Mission& mission, const std::string&
   if (!table)
     throw InputError(mission.source, "vehicle.cd_table",
                      "the optimiser needs a Cd table with a smooth fit, or a smooth Cd");
-  const std::vector<double>& cd = table->cd();
-  if (std::all_of(cd.begin(), cd.end(), [&](double c) { return c == cd.front(); })) {
-    // A constant Cd (vehicle.cd_constant, or a table of one value) needs no fit.
-    m.cd_file = "constant Cd " + std::to_string(cd.front()) + " (" + table->source() + ")";
-    m.cd = constant_cd(cd.front(), m.cd_file);
+  if (const FitNeed* need = need_of("cd_mach")) {
+    const FitText f = fit_of(*need);
+    m.cd = SmoothCd::from_json_text(f.text, f.name);
+    m.cd_file = f.name;
     return m;
   }
-  // `ascendo fit` names the fit of TABLE.csv TABLE.json; any fit of the same nodes will do.
-  const std::string hash = cd_table_content_hash(*table);
-  std::string seen;
-  m.cd_file = find_fit(dir, (dir / (fs::path(table->source()).stem().string() + ".json")).string(), "cd_mach",
-                       hash, seen);
-  if (m.cd_file.empty())
-    refit("vehicle.cd_table", "the Cd table " + table->source(), hash, seen, "ascendo fit --cd " + table->source());
-  m.cd = SmoothCd::from_json(m.cd_file);
+  // A constant Cd (vehicle.cd_constant, or a table of one value) needs no fit.
+  m.cd_file = "constant Cd " + std::to_string(table->cd().front()) + " (" + table->source() + ")";
+  m.cd = constant_cd(table->cd().front(), m.cd_file);
   return m;
+}
+
+OptimiserModels load_optimiser_models(const Mission& mission, const std::string& fits_dir) {
+  return load_optimiser_models(
+      mission, [&](const FitNeed& need, std::string* why_not) { return find_fit_in_dir(fits_dir, need, why_not); },
+      "in " + fits_dir,
+      [&](const FitNeed& need) {
+        return "run `ascendo fit " +
+               (need.kind == "atmosphere" ? "--density " + need.name : "--cd " + need.name) + " --out " + fits_dir +
+               "` (or pass --fits DIR)";
+      });
 }
 
 }  // namespace ascendo::opt

@@ -58,6 +58,8 @@ class SmoothAtmosphere {
   /// Reads a fit file written by `ascendo fit` (data/fits/atmosphere_*.json).
   /// Defined in ascendo::fit_models. Throws InputError naming the file and key.
   static SmoothAtmosphere from_json(const std::string& path);
+  /// The same from the file's text; `name` stands for the file in messages.
+  static SmoothAtmosphere from_json_text(const std::string& text, const std::string& name);
 
   template <class T>
   AtmosphereState<T> at(const T& altitude_m) const {

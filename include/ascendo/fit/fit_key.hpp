@@ -66,5 +66,7 @@ struct FitSource {
 /// Reads the header of the fit file `path` (defined in ascendo::fit_models).
 /// Throws InputError naming the file for an unreadable or malformed file.
 FitSource read_fit_source(const std::string& path);
+/// The same from the file's text; `name` stands for the file in messages.
+FitSource read_fit_source_text(const std::string& text, const std::string& name);
 
 }  // namespace ascendo

@@ -33,6 +33,9 @@ class SmoothCd {
   /// Reads a fit file written by `ascendo fit` (data/fits/cd_*.json).
   /// Defined in ascendo::fit_models. Throws InputError naming the file and key.
   static SmoothCd from_json(const std::string& path);
+  /// The same from the file's text; `name` stands for the file in messages (a
+  /// path, or "<embedded>/data/fits/..." for a fit built into the library).
+  static SmoothCd from_json_text(const std::string& text, const std::string& name);
 
   template <class T>
   T operator()(const T& mach) const {
