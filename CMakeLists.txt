@@ -121,15 +121,19 @@ install(TARGETS ${ASCENDO_EXPORTED_TARGETS} ascendo_core
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT ascendoTargets NAMESPACE ascendo::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ascendo)
+# ascendo_DATA_DIR: the installed data (share/ascendo), relative to the package's
+# location so that the installation can be moved.
+set(ASCENDO_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ascendo)
 configure_package_config_file(cmake/ascendoConfig.cmake.in
   ${PROJECT_BINARY_DIR}/ascendoConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ascendo)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ascendo
+  PATH_VARS ASCENDO_INSTALL_DATADIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/ascendoConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/ascendoConfig.cmake
   ${PROJECT_BINARY_DIR}/ascendoConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ascendo)
-install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ascendo)
+install(DIRECTORY data/ DESTINATION ${ASCENDO_INSTALL_DATADIR})
 
 if(ASCENDO_BUILD_APPS)
   add_subdirectory(apps)

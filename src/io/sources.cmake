@@ -1,7 +1,9 @@
 # ascendo::io: case files (toml++), the data embedded in the library, and the CSV,
 # JSON and TOML documents of results (nlohmann_json, public: its json type is in
-# the headers).
-set(ASCENDO_EMBEDDED_FILES data/cases/paper_guajira.toml data/aero/cd_paper.csv)
+# the headers). The data search path and the optimiser's fits found or made (Ceres,
+# private: ascendo::fit).
+set(ASCENDO_EMBEDDED_FILES data/cases/paper_guajira.toml data/aero/cd_paper.csv
+  data/fits/atmosphere_ardc1959.json data/fits/atmosphere_us1976.json data/fits/cd_paper.json)
 set(ASCENDO_EMBEDDED_DEPENDS "")
 foreach(f IN LISTS ASCENDO_EMBEDDED_FILES)
   list(APPEND ASCENDO_EMBEDDED_DEPENDS ${PROJECT_SOURCE_DIR}/${f})
@@ -17,6 +19,8 @@ add_custom_command(
 ascendo_library(ascendo_io io
   SOURCES
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/data_path.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/optimiser_fits.cpp
     ${PROJECT_SOURCE_DIR}/src/io/optimize_report.cpp
     ${PROJECT_SOURCE_DIR}/src/io/trajectory_csv.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
@@ -25,5 +29,12 @@ ascendo_library(ascendo_io io
     ${PROJECT_SOURCE_DIR}/src/io/vehicle_toml.cpp
     ${PROJECT_BINARY_DIR}/generated/embedded_data.cpp
   PUBLIC ascendo::sim ascendo::fit_models ascendo::opt nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus)
+  PRIVATE tomlplusplus::tomlplusplus ascendo::fit ${CMAKE_DL_LIBS})
+# The installed data relative to the installed bin/ and lib/ (so that an installed
+# tree can be moved), and the build tree's library directory and source data, for
+# runs from the build tree (src/io/data_path.cpp).
+file(RELATIVE_PATH _ascendo_bin_to_data ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/ascendo)
+file(RELATIVE_PATH _ascendo_lib_to_data ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/ascendo)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/data_path.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ASCENDO_BINDIR_TO_DATADIR=\"${_ascendo_bin_to_data}\";ASCENDO_LIBDIR_TO_DATADIR=\"${_ascendo_lib_to_data}\";ASCENDO_BUILD_LIBRARY_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\";ASCENDO_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\"")
 target_link_libraries(ascendo_all INTERFACE ascendo::io)

@@ -9,3 +9,6 @@ ascendo_test(test_io_vehicle_toml SOURCES io/test_vehicle_toml.cpp LIBS ascendo:
 # The exponential atmosphere's reference density, scale height and temperature as
 # [models] keys: the density law flown, refusal with other models, ranges.
 ascendo_test(test_io_case_exponential_atmosphere SOURCES io/test_case_exponential_atmosphere.cpp LIBS ascendo::io)
+# Data and fits found wherever the program runs (include/ascendo/io/data_path.hpp,
+# optimiser_fits.hpp): the search order, the user cache, fits made on first use.
+ascendo_test(test_io_optimiser_fits SOURCES io/test_optimiser_fits.cpp LIBS ascendo::io ascendo::fit)

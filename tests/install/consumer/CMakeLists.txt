@@ -3,3 +3,8 @@ project(ascendo_consumer LANGUAGES CXX)
 find_package(ascendo REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE ascendo::ascendo)
+# The package names its installed data.
+if(NOT EXISTS "${ascendo_DATA_DIR}/cases/paper_guajira.toml" OR NOT EXISTS "${ascendo_DATA_DIR}/fits/cd_paper.json")
+  message(FATAL_ERROR "ascendo_DATA_DIR (${ascendo_DATA_DIR}) does not hold the installed data")
+endif()
+target_compile_definitions(consumer PRIVATE "ASCENDO_DATA_DIR=\"${ascendo_DATA_DIR}\"")
