@@ -11,6 +11,7 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/core/files.hpp"
 #include "ascendo/core/numbers.hpp"
+#include "ascendo/io/optimiser_fits.hpp"
 #include "ascendo/io/optimize_report.hpp"
 #include "ascendo/opt/optimize.hpp"
 #include "cli_input.hpp"
@@ -21,7 +22,7 @@ namespace ascendo::cli {
 namespace {
 
 struct OptimizeArgs {
-  std::string case_path, hessian = "exact", csv_dir, fits_dir = "data/fits", export_guess, maximize;
+  std::string case_path, hessian = "exact", csv_dir, fits_dir, export_guess, maximize;
   std::string steer_from = "kick";
   int segments = 20, max_iterations = 500;
   bool json = false, allow_yaw = false;
@@ -97,7 +98,6 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
     }
   }
   rq.sim = c.sim;
-  rq.fits_dir = a.fits_dir;
   // Validated here so that the errors name the command line's keys: "--target
   // apogee_km and e" for the target's "apogee_altitude and eccentricity".
   try {
@@ -124,7 +124,12 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
 
 void run(const OptimizeArgs& a) {
   const CaseFile c = load_case_or_default(a.case_path);
-  const opt::OptimizeRequest rq = make_request(a, c);
+  opt::OptimizeRequest rq = make_request(a, c);
+  // The fits: --fits DIR first, then the data search path, the built-in fits and the
+  // user cache; a missing fit is made and cached (io/optimiser_fits.hpp).
+  FitSearch search;
+  search.fits_dir = a.fits_dir;
+  rq.models = optimiser_models(c.mission, search);
   if (!a.export_guess.empty()) {
     const nlohmann::json j = ascent_problem_json(c.mission, rq, opt::prepare(c.mission, rq));
     // nlohmann_json writes doubles round-trip exact; every write is checked.
@@ -157,7 +162,8 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--hessian", a->hessian, "exact | lbfgs (default exact)");
   cmd->add_flag("--json", a->json, "Print one JSON document on stdout");
   cmd->add_option("--csv", a->csv_dir, "Write the pitch program, the state history and the re-flown trajectory here");
-  cmd->add_option("--fits", a->fits_dir, "Directory of the smooth model fits (default data/fits, as `ascendo fit` writes)");
+  cmd->add_option("--fits", a->fits_dir, "Directory searched first for the smooth model fits (then ASCENDO_DATA, the installed data, the built-in fits "
+                  "and the user cache; a missing fit is made and cached, docs/data-files.md)");
   cmd->add_option("--max-iterations", a->max_iterations, "Ipopt iteration limit (default 500, at most 100000)")
       ->check(integer_in(0, 100000));
   cmd->add_option("--export-guess", a->export_guess,

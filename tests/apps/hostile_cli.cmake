@@ -94,10 +94,11 @@ elseif(MODE STREQUAL "not_regular")
   paper_case_with(fit_dir "cd_table = " "cd_fit = \"${WORK}/dir.toml\"")
   expect(2 "fit_dir.toml: vehicle.cd_fit: .*dir.toml: the fit file is a directory" ARGS simulate ${WORK}/fit_dir.toml)
   expect(2 "the fit file is a character device" ARGS models --table cd --cd-fit /dev/zero)
-  # A fits directory whose atmosphere fit is a FIFO: refused, not a blocked open.
+  # A fits directory whose atmosphere fit is a FIFO: passed over, not a blocked open;
+  # the search goes on to the built-in fit (docs/data-files.md).
   file(MAKE_DIRECTORY ${WORK}/fits_fifo)
   execute_process(COMMAND mkfifo ${WORK}/fits_fifo/atmosphere_ardc1959.json)
-  expect(2 "atmosphere_ardc1959.json: the fit file is a FIFO" ARGS optimize --fits ${WORK}/fits_fifo)
+  expect(0 "^" NOT "error" ARGS optimize --fits ${WORK}/fits_fifo --export-guess ${WORK}/fifo_guess.json)
   # Over the 16 MiB limit (a sparse file).
   file(WRITE ${WORK}/big.toml "")
   execute_process(COMMAND truncate -s 17M ${WORK}/big.toml)

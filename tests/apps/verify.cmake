@@ -76,9 +76,10 @@ if(TARGET ascendo_cli)
     "--target inclination_deg: 5 deg is not reachable by a direct ascent from latitude 12.06 deg"
     optimize --target circular_km=300 --target inclination_deg=5 --fits ${_fits})
 
-  # The Cd fit is chosen by content: another table under the paper's file name is
-  # refused (naming the case file, vehicle.cd_table and the command that fits it); a
-  # zero-Cd table there flies without drag (no fit) and verifies.
+  # The Cd fit is chosen by content: another table under the paper's file name does
+  # not get the paper's fit; its own is made (a one-line note naming the case's key)
+  # and cached, here in a scratch cache; a zero-Cd table there flies without drag (no
+  # fit) and verifies.
   file(READ ${PROJECT_SOURCE_DIR}/data/aero/cd_paper.csv _cd)
   file(READ ${PROJECT_SOURCE_DIR}/data/cases/paper_guajira.toml _paper)
   string(REGEX REPLACE ",0\\." ",1." _heavy "${_cd}")  # Cd + 1 at every node below 1
@@ -87,9 +88,14 @@ if(TARGET ascendo_cli)
     file(WRITE ${_vout}/${_kind}/aero/cd_paper.csv "${_${_kind}}")
     file(WRITE ${_vout}/${_kind}/cases/paper.toml "${_paper}")
   endforeach()
-  ascendo_verify_expect(fit_by_content_refuses_another_table 2
-    "heavy/cases/paper.toml: vehicle.cd_table: no fit in .* was made from the Cd table .*cd_paper.json was fitted to data/aero/cd_paper.csv .*run `ascendo fit --cd "
-    optimize ${_vout}/heavy/cases/paper.toml --fits ${_fits})
+  add_test(NAME cli_verify_fit_cache_cleared COMMAND ${CMAKE_COMMAND} -E rm -rf ${_vout}/heavy/cache)
+  set_tests_properties(cli_verify_fit_cache_cleared PROPERTIES FIXTURES_SETUP verify_heavy_cache)
+  add_test(NAME cli_verify_fit_by_content_fits_another_table
+    COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${_vout}/heavy/cache
+      ${CMAKE_COMMAND} "-DCMD=${_cli};optimize;${_vout}/heavy/cases/paper.toml;--fits;${_fits};--export-guess;${_vout}/heavy/problem.json"
+      -DRC=0 "-DREGEX=ascendo: note: fitted the Cd table [^\n]*heavy/[^\n]*aero/cd_paper.csv \\(fnv1a64:[0-9a-f]+, vehicle.cd_table\\)[^\n]*; cached in ${_vout}/heavy/cache/ascendo/fits/cd_mach-"
+      -P ${_vdir}/cli_expect.cmake)
+  set_tests_properties(cli_verify_fit_by_content_fits_another_table PROPERTIES FIXTURES_REQUIRED verify_heavy_cache)
   ascendo_verify_json(zero_cd_flies_without_drag 0 solved "r_km:passed:-0.1:0.1;inertial_speed_mps:passed:-0.1:0.1"
     ${_vout}/zero/cases/paper.toml)
   ascendo_verify_expect(zero_cd_model_named 0 "models: .*atmosphere_ardc1959.json, constant Cd 0.000000"
