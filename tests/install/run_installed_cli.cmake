@@ -4,7 +4,8 @@
 # simulate, sweep, calibrate, size, fit and optimize on the embedded case and on a
 # two-stage vehicle of its own. Each must exit 0 (optimize: status solved), the
 # working directory must stay empty, the vehicle's Cd fit must be made once, with a
-# note, into the cache, and the installed data must be found relative to the
+# note, into the cache, a case with its own smooth models (atmosphere_fit,
+# cd_constant) must need no fit, and the installed data must be found relative to the
 # executable, also after the installed tree is moved.
 #   -DPREFIX=<installed prefix> -DCASE=<two-stage case file> -DTABLE=<its Cd table>
 #   [-DSEGMENTS=<optimize --segments>]
@@ -123,6 +124,22 @@ run(vehicle_optimize_again optimize ${vehicle} --json --segments ${SEGMENTS} --t
 expect_solved(vehicle_optimize_again)
 if(vehicle_optimize_again_err MATCHES "fitted")
   message(FATAL_ERROR "the cached fit was made again:\n${vehicle_optimize_again_err}")
+endif()
+
+# The same vehicle with its own smooth models (models.atmosphere_fit, the installed
+# US 1976 fit; vehicle.cd_constant): flown as they are, nothing looked up or made.
+file(READ ${vehicle} text)
+string(REPLACE "atmosphere = \"us1976\"" "atmosphere_fit = \"${PREFIX}/share/ascendo/fits/atmosphere_us1976.json\"" text "${text}")
+string(REGEX REPLACE "\ncd_table = [^\n]*" "\ncd_constant = 0.3" text "${text}")
+file(WRITE ${T}/vehicle/own_models.toml "${text}")
+file(GLOB before ${cache}/*.json)
+run(own_models_optimize optimize ${T}/vehicle/own_models.toml --segments ${SEGMENTS} --target circular_km=300)
+if(NOT own_models_optimize_out MATCHES "models: [^\n]*share/ascendo/fits/atmosphere_us1976.json, constant Cd 0.300000")
+  message(FATAL_ERROR "the case's own smooth models were not flown:\n${own_models_optimize_out}")
+endif()
+file(GLOB after ${cache}/*.json)
+if(NOT "${before}" STREQUAL "${after}" OR own_models_optimize_err MATCHES "fitted")
+  message(FATAL_ERROR "a fit was made for a case with its own smooth models")
 endif()
 
 # A moved installation finds its data relative to its executable.
