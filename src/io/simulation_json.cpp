@@ -116,7 +116,9 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
 
 json calibration_json(const KickCalibration& cal) {
   return {{"kick_angle_deg", cal.kick_angle_deg},
-          {"radius_error_m", cal.radius_error_m},
+          {"target", {{"kind", to_string(cal.target.kind)}, {"value_km", cal.target.value_m / 1e3}}},
+          {"achieved_km", cal.achieved_m / 1e3},
+          {"error_m", cal.error_m},
           {"simulations", cal.simulations},
           {"converged", cal.converged},
           {"failure", cal.failure},

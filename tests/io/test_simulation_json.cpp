@@ -213,15 +213,20 @@ TEST(SimulationJson, WritesNullForWhatTheFlightDidNotReach) {
 TEST(CalibrationJson, CarriesTheCalibrationAndItsInjection) {
   KickCalibration cal;
   cal.kick_angle_deg = 0.5;
-  cal.radius_error_m = -0.25;
+  cal.target = CalibrationTarget::perigee(6.5e6);
+  cal.achieved_m = 6.5e6 - 0.25;
+  cal.error_m = -0.25;
   cal.simulations = 9;
   cal.converged = false;
   cal.failure = "the root find stopped";
   cal.injection.r_m = 6.6497e6;
   const json j = calibration_json(cal);
-  EXPECT_EQ(j.size(), 6u);
+  EXPECT_EQ(j.size(), 8u);
   EXPECT_EQ(j["kick_angle_deg"].get<double>(), 0.5);
-  EXPECT_EQ(j["radius_error_m"].get<double>(), -0.25);
+  EXPECT_EQ(j["target"]["kind"].get<std::string>(), "perigee");
+  EXPECT_EQ(j["target"]["value_km"].get<double>(), 6500.0);
+  EXPECT_NEAR(j["achieved_km"].get<double>(), 6499.99975, 1e-9);
+  EXPECT_EQ(j["error_m"].get<double>(), -0.25);
   EXPECT_EQ(j["simulations"].get<int>(), 9);
   EXPECT_FALSE(j["converged"].get<bool>());
   EXPECT_EQ(j["failure"].get<std::string>(), cal.failure);

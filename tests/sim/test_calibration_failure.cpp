@@ -15,7 +15,7 @@ TEST(CalibrationFailure, AFlightThatFallsBackIsNotACalibration) {
   const double r = c.mission.earth.radius_m + 60.0;
   const ascendo::KickCalibration cal = ascendo::calibrate_kick_angle(c.mission, c.sim, r);
   // The residual is zero (the trajectory does pass the radius) ...
-  EXPECT_LT(std::fabs(cal.radius_error_m), 1.0);
+  EXPECT_LT(std::fabs(cal.error_m), 1.0);
   // ... but on the way down, below orbit.
   EXPECT_FALSE(cal.converged);
   EXPECT_NE(cal.failure.find("does not reach orbit"), std::string::npos) << cal.failure;

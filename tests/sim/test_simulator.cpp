@@ -159,7 +159,7 @@ TEST(Calibration, DefaultCaseCarriesTheCalibratedKick) {
   c.mission.pitch.kick_angle_deg = 2.0;
   const ascendo::KickCalibration cal = ascendo::calibrate_kick_angle(c.mission, c.sim, 6649.7e3);
   EXPECT_TRUE(cal.converged);
-  EXPECT_LT(std::fabs(cal.radius_error_m), 1.0);
+  EXPECT_LT(std::fabs(cal.error_m), 1.0);
   EXPECT_NEAR(cal.kick_angle_deg, in_file, 1e-7);
   // Sensitivity: 0.01 deg more kick lowers the injection by kilometres.
   c.mission.pitch.kick_angle_deg = in_file + 0.01;

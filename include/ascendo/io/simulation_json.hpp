@@ -31,7 +31,8 @@ nlohmann::json orbital_elements_json(const EarthModel& earth, const OrbitalEleme
 /// apogee, impact) and the integrator's counters.
 nlohmann::json simulation_json(const Mission& m, const SimulationResult& r);
 
-/// A kick-angle calibration: kick_angle_deg, radius_error_m, simulations,
+/// A kick-angle calibration: kick_angle_deg, target (kind "radius", "altitude" or
+/// "perigee", value_km), achieved_km, error_m (achieved minus target), simulations,
 /// converged, failure and the injection point of the calibrated flight.
 nlohmann::json calibration_json(const KickCalibration& cal);
 
