@@ -13,3 +13,7 @@ set_target_properties(ascendo_cli PROPERTIES OUTPUT_NAME ascendo
 target_link_libraries(ascendo_cli PRIVATE ascendo_cli_lib)
 target_compile_options(ascendo_cli PRIVATE ${ASCENDO_WARNING_FLAGS})
 install(TARGETS ascendo_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The figure tool beside the executable: bin/ascendo-plot finds bin/ascendo next to
+# itself (its Python packages: scripts/install-python-deps.sh).
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot/ascendo_plot.py DESTINATION ${CMAKE_INSTALL_BINDIR}
+  RENAME ascendo-plot)

@@ -280,3 +280,194 @@ def test_pitch_program_figure_is_the_optimiser_output(out, tmp_path, own_runs):
     v = ap.read_csv(own_runs[45.0] / "vehicle.csv")
     _, y = fig["gravity turn"]
     np.testing.assert_allclose(y, v["flight_angle_deg"], rtol=1e-12)
+
+
+# ---------------------------------------------------------------------------------------
+# Map windows and the 180° meridian (pure functions)
+
+
+def largest_step(x: np.ndarray) -> float:
+    x = x[np.isfinite(x)]
+    return float(np.max(np.abs(np.diff(x)))) if len(x) > 1 else 0.0
+
+
+@pytest.mark.parametrize("direction", [1.0, -1.0])
+def test_split_track_cuts_a_track_across_180(direction):
+    # A great-circle-like track over 20 degrees of longitude through 180°, latitude
+    # rising linearly with longitude; in the usual [-180, 180) window it wraps once.
+    true_lon = 170.0 + np.arange(0.0, 20.5, 0.7)
+    if direction < 0:
+        true_lon = true_lon[::-1]
+    lat = -40.0 + 0.5 * (true_lon - 170.0)
+    t = np.arange(len(true_lon)) * 10.0
+    lon = np.where(true_lon >= 180.0, true_lon - 360.0, true_lon)
+    pieces = ap.split_track(lon, lat, t)
+    assert len(pieces) == 2
+    for x, y, tt in pieces:
+        assert largest_step(x) <= 180.0
+        assert np.all((x >= -180.0) & (x <= 180.0))
+    (x1, y1, t1), (x2, y2, t2) = pieces
+    # The cut: the first piece ends on one edge, the second starts on the other, at the
+    # latitude of the straight track at 180° and at the interpolated time.
+    assert {x1[-1], x2[0]} == {180.0, -180.0}
+    assert y1[-1] == y2[0] and abs(y1[-1] - (-40.0 + 0.5 * 10.0)) < 1e-12
+    k = int(np.argmin(np.abs(true_lon - 180.0)))
+    assert t1[-1] == t2[0] and min(t[k - 1], t[k]) <= t1[-1] <= max(t[k], t[k + 1])
+    # Every sample is kept, once, in order.
+    np.testing.assert_array_equal(np.concatenate([t1[:-1], t2[1:]]), t)
+    # The joined polyline breaks between the pieces (NaN) and never jumps.
+    x, y = ap.joined_track(pieces)
+    assert np.isnan(x).sum() == 1
+    steps = np.abs(np.diff(x))
+    assert np.all(steps[np.isfinite(steps)] <= 180.0)
+
+
+def test_split_track_in_a_window_across_180_is_one_piece():
+    lon = np.array([175.0, 178.0, -179.0, -176.0])
+    pieces = ap.split_track(lon, np.zeros(4), lo=170.0)
+    assert len(pieces) == 1
+    np.testing.assert_allclose(pieces[0][0], [175.0, 178.0, 181.0, 184.0])
+    # A track that does not reach the window's edge is not cut.
+    assert len(ap.split_track(np.array([-75.0, -70.0, -65.0]), np.zeros(3))) == 1
+
+
+def test_map_extent_holds_every_point_with_its_margins():
+    rng = np.random.default_rng(7)
+    lon = rng.uniform(-80.0, -55.0, 200)
+    lat = rng.uniform(5.0, 25.0, 200)
+    lon0, lon1, lat0, lat1 = ap.map_extent(lon, lat, margin_lon=3.0, margin_lat=2.5)
+    assert lon0 == pytest.approx(lon.min() - 3.0) and lon1 == pytest.approx(lon.max() + 3.0)
+    assert lat0 == pytest.approx(lat.min() - 2.5) and lat1 == pytest.approx(lat.max() + 2.5)
+    # A single point gets the minimum span about it.
+    lon0, lon1, lat0, lat1 = ap.map_extent([16.0], [69.0], min_span_deg=8.0)
+    assert (lon0, lon1) == pytest.approx((12.0, 20.0)) and (lat0, lat1) == pytest.approx((65.0, 73.0))
+    # Latitudes stay on the globe.
+    assert ap.map_extent([0.0, 10.0], [80.0, 89.0])[3] == 90.0
+
+
+def test_map_extent_wraps_across_the_date_line():
+    lon = np.array([176.0, 178.5, 179.9, -179.5, -172.0])
+    lat = np.array([-39.0, -38.0, -37.0, -36.0, -33.0])
+    lon0, lon1, lat0, lat1 = ap.map_extent(lon, lat, margin_lon=3.0, margin_lat=2.5)
+    assert (lon0, lon1) == pytest.approx((173.0, 191.0))
+    x = ap.wrap_lon(lon, lon0)
+    assert np.all((x >= lon0 + 3.0 - 1e-9) & (x <= lon1 - 3.0 + 1e-9))
+    # Tracks all round the globe: the whole world.
+    assert ap.map_extent(np.arange(-180.0, 180.0, 5.0), np.zeros(72))[:2] == (-180.0, 180.0)
+    # A margin that reaches over the date line starts the window east of it (lon0 in [-180, 180)).
+    lon0, lon1, _, _ = ap.map_extent([-179.0, -170.0], [0.0, 1.0])
+    assert lon0 == pytest.approx(-182.0 + 360.0) and lon1 == pytest.approx(-167.0 + 360.0)
+
+
+# ---------------------------------------------------------------------------------------
+# Any case: strap-on boosters from Andøya, a two-stage vehicle from Mahia across 180°
+
+OTHER_CASES = {
+    "boosters": ROOT / "data" / "cases" / "boosters_andoya.toml",
+    "two_stage": ROOT / "tests" / "data" / "two_stage_calibrate.toml",
+}
+OTHER_AZIMUTHS = (0.0, 45.0, 90.0)
+
+
+@pytest.fixture(scope="module", params=sorted(OTHER_CASES))
+def other_case(request, tmp_path_factory):
+    """(name, figure directory, own `ascendo simulate` CSV directories by azimuth)."""
+    name = request.param
+    case = str(OTHER_CASES[name])
+    d = tmp_path_factory.mktemp(f"figures_{name}")
+    assert ap.main([case, "--out", str(d), "--ascendo", str(BINARY), "--azimuths", "0,45,90",
+                    "--speed-azimuths", "0,90", "--overflight-step", "45", "--no-optimize",
+                    "--formats", "png"]) == 0
+    own = {}
+    for az in OTHER_AZIMUTHS:
+        o = tmp_path_factory.mktemp(f"sim_{name}_{az:g}")
+        subprocess.run([str(BINARY), "simulate", case, "--azimuth", f"{az:g}", "--csv", str(o)], check=True,
+                       capture_output=True)
+        own[az] = o
+    return name, d, own
+
+
+def spent_stems(directory: Path) -> list[str]:
+    return sorted((p.stem for p in directory.glob("*.csv") if p.stem not in ("vehicle", "events")),
+                  key=ap.body_order)
+
+
+def test_other_cases_draw_a_map_per_spent_body(other_case):
+    name, out, own = other_case
+    stems = spent_stems(own[0.0])
+    if name == "boosters":  # three stages, two booster groups
+        assert stems == ["stage_1", "stage_2", "booster_1", "booster_2"]
+        maps = ["fig06_ground_tracks_stage1", "fig07_ground_tracks_stage2", "ground_tracks_booster1",
+                "ground_tracks_booster2"]
+    else:  # two stages: only stage 1 falls back
+        assert stems == ["stage_1"]
+        maps = ["fig06_ground_tracks_stage1"]
+        assert not (out / "fig07_ground_tracks_stage2.png").exists()
+    for fig in ["fig01_density", "fig04_cd_mach", "fig05_dynamic_pressure", "fig08_speed",
+                "fig09_altitude_stages", "fig10_flight_angle"] + maps:
+        png = out / f"{fig}.png"
+        assert png.stat().st_size > 10_000, png
+        w, h = ap.figure_size(fig)
+        assert png_size(png) == (round(w * ap.DPI), round(h * ap.DPI)), fig
+        assert (out / f"{fig}.csv").stat().st_size > 100, fig
+    assert not (out / "fig11_pitch_program.png").exists()
+    # The paper's reference marks belong to the paper's case only.
+    for fig in ("fig05_dynamic_pressure", "fig09_altitude_stages", "fig10_flight_angle"):
+        assert not any(s.startswith("paper") for s in ap.read_figure_csv(out / f"{fig}.csv")), fig
+    # Every body's altitude history is in Fig. 9, as simulated.
+    fig9 = ap.read_figure_csv(out / "fig09_altitude_stages.csv")
+    case_azimuth = {"boosters": 0.0, "two_stage": 90.0}[name]  # [flight] azimuth_deg of each file
+    for stem in ["vehicle"] + stems:
+        d = ap.read_csv(own[case_azimuth] / f"{stem}.csv")
+        x, y = fig9[stem]
+        np.testing.assert_array_equal(x, d["t_s"])
+        np.testing.assert_allclose(y, d["altitude_km"], rtol=1e-12)
+    report = json.loads((out / "overflight.json").read_text())
+    assert [e["azimuth_deg"] for e in report["azimuths"]] == [0.0, 45.0, 90.0]
+    for e in report["azimuths"]:
+        assert set(e["impacts"]) == set(stems), e["azimuth_deg"]
+
+
+def test_other_cases_tracks_are_the_simulated_tracks_on_a_fitted_map(other_case):
+    name, out, own = other_case
+    for stem in spent_stems(own[0.0]):
+        fig_name, _ = ap.ground_track_figure(stem)
+        fig = ap.read_figure_csv(out / f"{fig_name}.csv")
+        for az in OTHER_AZIMUTHS:
+            s = ap.read_csv(own[az] / f"{stem}.csv")
+            x, y = fig[f"az{az:g} {stem}"]
+            keep = np.isfinite(x)
+            # No drawn segment jumps across the map (a cut leaves a NaN break instead).
+            steps = np.abs(np.diff(x))
+            assert np.all(steps[np.isfinite(steps)] <= 180.0), (stem, az)
+            # The drawn points are the simulated ones, longitudes modulo 360, plus the
+            # edge points of any cut.
+            xs, ys = x[keep], y[keep]
+            for lon, lat in zip(s["longitude_deg"], s["latitude_deg"]):
+                d = np.abs((xs - lon + 180.0) % 360.0 - 180.0) + np.abs(ys - lat)
+                assert d.min() < 1e-9, (stem, az, lon, lat)
+            ev = ap.read_csv(own[az] / "events.csv")
+            name_of = ap.csv_comment_name(own[az] / f"{stem}.csv")
+            k = [i for i in range(len(ev["event"])) if ev["event"][i] == "impact" and ev["body"][i] == name_of][0]
+            (xi,), (yi,) = fig[f"az{az:g} {name_of} impact"]
+            assert yi == ev["latitude_deg"][k] and abs((xi - ev["longitude_deg"][k]) % 360.0) < 1e-9
+
+
+def test_two_stage_map_crosses_the_date_line_without_a_cut(other_case):
+    name, out, own = other_case
+    if name != "two_stage":
+        pytest.skip("the Mahia case only")
+    fig = ap.read_figure_csv(out / "fig06_ground_tracks_stage1.csv")
+    v = ap.read_csv(own[90.0] / "vehicle.csv")
+    # Due east from 177.86 E the vehicle crosses 180° on its way to injection: the map
+    # window spans the date line, and that track is drawn in one piece beyond 180°.
+    assert v["longitude_deg"].min() < -170.0 and v["longitude_deg"].max() > 177.0
+    x, _ = fig["az90 vehicle after separation"]
+    assert np.all(np.isfinite(x)) and x.max() > 180.0
+    assert np.max(np.abs(np.diff(x))) < 5.0
+    # New Zealand is on the map: land-coloured pixels as well as sea.
+    import matplotlib.image as mpimg
+    img = mpimg.imread(out / "fig06_ground_tracks_stage1.png")[..., :3]
+    land = np.all(np.abs(img - np.array([0xEF, 0xE6, 0xD2]) / 255.0) < 0.02, axis=-1).mean()
+    sea = np.all(np.abs(img - np.array([0xDB, 0xE9, 0xF6]) / 255.0) < 0.02, axis=-1).mean()
+    assert land > 0.005 and sea > 0.2, (land, sea)

@@ -8,3 +8,16 @@ add_test(NAME plot_figures
 set_tests_properties(plot_figures PROPERTIES
   ENVIRONMENT "ASCENDO=$<TARGET_FILE:ascendo_cli>;MPLBACKEND=Agg"
   LABELS plot TIMEOUT 600)
+# The installed bin/ascendo-plot (apps/CMakeLists.txt), run from a directory outside the
+# source tree: it finds the installed ascendo beside itself and writes the figures.
+if(TEST install_tree)
+  set(_plot_run ${PROJECT_BINARY_DIR}/plot-installed)
+  file(MAKE_DIRECTORY ${_plot_run})
+  add_test(NAME plot_installed
+    COMMAND ${PROJECT_BINARY_DIR}/install-test/bin/ascendo-plot --out ${_plot_run}/figures --no-optimize
+      --azimuths 0,45 --speed-azimuths 45 --overflight-step 45 --formats png
+    WORKING_DIRECTORY ${_plot_run})
+  set_tests_properties(plot_installed PROPERTIES FIXTURES_REQUIRED ascendo_installed
+    ENVIRONMENT "MPLBACKEND=Agg" LABELS plot TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "ascendo_plot: wrote [0-9]+ files into .*figures/ \\(data from [^)]*install-test/bin/ascendo\\)")
+endif()
