@@ -441,7 +441,8 @@ def fig_altitude(run: Run, out_dir: Path, formats: list[str]):
     ax.set_ylim(0, top * 1.15)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("altitude [km]")
-    ax.set_title(f"Fig. 9  Altitude of the vehicle and the spent stages (azimuth {run.azimuth_deg:g}°)")
+    ax.set_title(f"Fig. 9  Altitude of the vehicle and the spent {'stages' if run.is_paper else 'bodies'} "
+                 f"(azimuth {run.azimuth_deg:g}°)")
     ax.grid(True, alpha=0.3)
     if run.is_paper:
         ax.legend(fontsize=8, loc="lower left", bbox_to_anchor=(0.535, 0.12))
@@ -951,13 +952,17 @@ def fig_ground_tracks(runs: dict[float, Run], azimuths: list[float], body: str, 
     name, fig_no = ground_track_figure(body)
     fig, ax = new_figure(name)
     label = runs[azimuths[0]].body_name(body)
+    # The window holds the body's track and the vehicle's: to injection for a core
+    # stage (the paper's maps), to the drop for a booster group (whose impacts lie
+    # near the pad; the vehicle's later track runs off the map).
     lons, lats = [], []
     for a in azimuths:
         run = runs[a]
-        for b in ("vehicle", body):
-            if b in run.bodies:
-                lons.append(run.bodies[b]["longitude_deg"])
-                lats.append(run.bodies[b]["latitude_deg"])
+        t_end = run.separation_t(body) if body.startswith("booster") else None
+        tracks = [track_until(run, "vehicle", t_end)] + ([track_until(run, body)] if body in run.bodies else [])
+        for _, lo, la in tracks:
+            lons.append(lo)
+            lats.append(la)
     x0, x1, y0, y1 = map_extent(np.concatenate(lons), np.concatenate(lats))
 
     def draw(lon, lat, series, **kw):
