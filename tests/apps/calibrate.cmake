@@ -17,6 +17,10 @@ if(TARGET ascendo_cli)
   ascendo_calibrate_check(two_stage_altitude ${_two} --altitude-km 300)
   ascendo_calibrate_check(two_stage_perigee ${_two} --perigee-km 6550)
   ascendo_calibrate_check(two_stage_perigee_depressed ${_two} --perigee-km 6550 --branch depressed)
+  # --vehicle: the two-stage vehicle's stages over the paper's case (La Guajira, the
+  # paper's Cd table and pitch program); the re-flight uses simulate --vehicle.
+  ascendo_calibrate_check(vehicle_file ${PROJECT_SOURCE_DIR}/data/cases/paper_guajira.toml --radius-km 6700
+    --vehicle ${PROJECT_SOURCE_DIR}/tests/data/two_stage_vehicle.toml)
   # The paper's case through its altitude: Table 3's 6649.7 km is 271.56 km above Re.
   ascendo_calibrate_check(paper_altitude ${PROJECT_SOURCE_DIR}/data/cases/paper_guajira.toml --altitude-km 271.56)
 

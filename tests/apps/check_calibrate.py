@@ -6,9 +6,11 @@ calibration's shortened flights), and the injection must meet the target.
 
 Usage: check_calibrate.py ASCENDO CASE --radius-km R | --altitude-km H | --perigee-km P
        [--tol-m M] [--outside-lo DEG --outside-hi DEG] [--branch lofted|depressed]
+       [--vehicle FILE]
 
 --outside-lo/--outside-hi: the kick found must lie outside that range (the fixed
-bracket of earlier versions), so the test shows the automatic bracket at work."""
+bracket of earlier versions), so the test shows the automatic bracket at work.
+--vehicle: passed to both commands (the vehicle file laid over the case)."""
 from __future__ import annotations
 
 import argparse
@@ -36,6 +38,7 @@ def main() -> int:
     g.add_argument("--altitude-km", type=float)
     g.add_argument("--perigee-km", type=float)
     p.add_argument("--branch")
+    p.add_argument("--vehicle")
     p.add_argument("--tol-m", type=float, default=1.0)
     p.add_argument("--outside-lo", type=float)
     p.add_argument("--outside-hi", type=float)
@@ -46,6 +49,8 @@ def main() -> int:
     cmd = [a.ascendo, "calibrate", a.case, f"--{kind}-km", repr(value_km), "--json"]
     if a.branch:
         cmd += ["--branch", a.branch]
+    vehicle = ["--vehicle", a.vehicle] if a.vehicle else []
+    cmd += vehicle
     cal = run(cmd)
     kick = cal["kick_angle_deg"]
     print(f"calibrate: kick {kick!r} deg, {cal['simulations']} simulations, target {cal['target']}")
@@ -70,7 +75,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as d:
         copy = Path(d) / Path(a.case).name
         copy.write_text(text)
-        sim = run([a.ascendo, "simulate", str(copy), "--json"])
+        sim = run([a.ascendo, "simulate", str(copy), "--json", *vehicle])
     if not sim["reached_orbit"]:
         print(f"FAIL: the re-flight does not reach orbit: {sim['termination']}")
         return 1
