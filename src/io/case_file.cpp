@@ -267,8 +267,11 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
   }
   {
     const Table t = root.table("flight");
-    t.allow({"azimuth_deg"});
+    t.allow({"azimuth_deg", "launch_epoch_utc"});
     m.azimuth_deg = t.number("azimuth_deg");
+    if (t.has("launch_epoch_utc")) {
+      c.launch_epoch = parse_utc_epoch(t.string("launch_epoch_utc"), source, t.key("launch_epoch_utc"));
+    }
     if (!(m.azimuth_deg > -360.0 && m.azimuth_deg <= 360.0)) {
       throw InputError(source, "flight.azimuth_deg", "must lie in (-360, 360] deg, got " + number_text(m.azimuth_deg));
     }

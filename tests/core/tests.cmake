@@ -19,3 +19,5 @@ add_test(NAME include_layers
 add_test(NAME include_layers_checker_self_test
   COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/test_check_include_layers.py)
 set_tests_properties(include_layers include_layers_checker_self_test PROPERTIES LABELS layers)
+# The UTC epoch of a launch (flight.launch_epoch_utc, --epoch): include/ascendo/core/epoch.hpp
+ascendo_test(test_core_epoch SOURCES core/test_epoch.cpp)

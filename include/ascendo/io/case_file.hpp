@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 
+#include "ascendo/core/epoch.hpp"
 #include "ascendo/sim/mission.hpp"
 #include "ascendo/sim/simulator.hpp"
 
@@ -35,6 +36,8 @@ struct CaseFile {
   Mission mission;
   SimOptions sim;
   std::optional<InjectionConditions> target;  ///< [target], if the case has one
+  /// flight.launch_epoch_utc, if the case has one: the UTC instant of t = 0 (lift-off).
+  std::optional<UtcEpoch> launch_epoch;
 };
 
 /// Reads and validates a case file from disk. Relative paths inside it (the Cd
