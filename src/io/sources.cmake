@@ -23,7 +23,34 @@ ascendo_library(ascendo_io io
     ${PROJECT_SOURCE_DIR}/src/io/simulation_json.cpp
     ${PROJECT_SOURCE_DIR}/src/io/sizing_json.cpp
     ${PROJECT_SOURCE_DIR}/src/io/vehicle_toml.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/oem.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/kml.cpp
     ${PROJECT_BINARY_DIR}/generated/embedded_data.cpp
   PUBLIC ascendo::sim ascendo::fit_models ascendo::opt nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 target_link_libraries(ascendo_all INTERFACE ascendo::io)
+
+# ERFA (the IAU SOFA routines; Debian liberfa-dev) places the simulator's frame on the
+# sky for the CCSDS OEM export (src/io/oem.cpp). Optional: without it the library
+# builds and `simulate --oem` says what is missing. Private to ascendo::io.
+pkg_check_modules(ERFA QUIET IMPORTED_TARGET erfa)
+if(ERFA_FOUND)
+  target_link_libraries(ascendo_io PRIVATE PkgConfig::ERFA)
+  set(ASCENDO_HAVE_ERFA ON)
+else()
+  find_path(ASCENDO_ERFA_INCLUDE erfa.h)
+  find_library(ASCENDO_ERFA_LIBRARY erfa)
+  if(ASCENDO_ERFA_INCLUDE AND ASCENDO_ERFA_LIBRARY)
+    target_include_directories(ascendo_io PRIVATE ${ASCENDO_ERFA_INCLUDE})
+    target_link_libraries(ascendo_io PRIVATE ${ASCENDO_ERFA_LIBRARY})
+    set(ASCENDO_HAVE_ERFA ON)
+  else()
+    set(ASCENDO_HAVE_ERFA OFF)
+  endif()
+endif()
+if(ASCENDO_HAVE_ERFA)
+  target_compile_definitions(ascendo_io PRIVATE ASCENDO_HAVE_ERFA=1)
+  message(STATUS "ascendo: ERFA found: CCSDS OEM export (simulate --oem) enabled")
+else()
+  message(STATUS "ascendo: ERFA not found (Debian liberfa-dev): simulate --oem disabled")
+endif()
