@@ -13,6 +13,7 @@
 #include "ascendo/io/trajectory_csv.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
+#include "exports.hpp"
 #include "report.hpp"
 
 namespace ascendo::cli {
@@ -100,8 +101,11 @@ void add_simulate_command(CLI::App& app) {
   args->azimuth_opt =
       cmd->add_option("--azimuth", args->azimuth_deg, "Launch azimuth, degrees from north, in (-360, 360] (overrides the case)")
           ->check(decimal_number());
-  cmd->callback([args] {
+  auto exports = std::make_shared<ExportArgs>();
+  add_export_options(cmd, *exports);
+  cmd->callback([args, exports] {
     CaseFile c = prepare(*args);
+    check_exports(*exports, c);
     if (args->azimuth_opt->count() > 0) {
       if (!std::isfinite(args->azimuth_deg)) {
         throw InputError("command line", "--azimuth", "must be a finite number of degrees");
@@ -111,7 +115,9 @@ void add_simulate_command(CLI::App& app) {
     }
     const SimulationResult r = simulate(c.mission, c.sim);
     require_orbit(c.mission, r);
+    const ExportFiles exported = compose_exports(*exports, c, r);
     if (!args->csv_dir.empty()) write_files_atomically(args->csv_dir, simulation_csv_files(r));
+    exported.write();
     if (args->json) {
       std::cout << json_text(simulation_json(c.mission, r)) << "\n";
     } else {

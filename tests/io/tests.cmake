@@ -9,3 +9,18 @@ ascendo_test(test_io_vehicle_toml SOURCES io/test_vehicle_toml.cpp LIBS ascendo:
 # The exponential atmosphere's reference density, scale height and temperature as
 # [models] keys: the density law flown, refusal with other models, ranges.
 ascendo_test(test_io_case_exponential_atmosphere SOURCES io/test_case_exponential_atmosphere.cpp LIBS ascendo::io)
+# Trajectory exports (include/ascendo/io/oem.hpp, kml.hpp) and flight.launch_epoch_utc:
+# UTC through a leap second, the GCRF rotation against the CIP series and the ERA,
+# OEM layout, KML split at the 180° meridian.
+ascendo_test(test_io_oem SOURCES io/test_oem.cpp LIBS ascendo::io)
+# simulate --csv --oem --kml on the paper case: the OEM read by ccsds-ndm and its states
+# checked against the CSV's turned into GCRF independently; the KML read by xml.etree
+# (tools/plot/requirements.txt lists ccsds-ndm and pyerfa).
+if(ASCENDO_HAVE_ERFA)
+  find_program(ASCENDO_PYTHON NAMES python3 REQUIRED)
+  add_test(NAME exports_oem_kml
+    COMMAND ${ASCENDO_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_LIST_DIR}/test_exports.py
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(exports_oem_kml PROPERTIES
+    ENVIRONMENT "ASCENDO=$<TARGET_FILE:ascendo_cli>" LABELS exports TIMEOUT 600)
+endif()
