@@ -21,11 +21,18 @@ void add_export_options(CLI::App* cmd, ExportArgs& a) {
 }
 
 namespace {
+// The refusals write_user_file would make after the flight, made before it: the path
+// is a directory or a device, or its directory does not exist.
 void check_output_path(const std::string& path, const char* option) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
     throw InputError("command line", option, "cannot write '" + path + "': it is " +
                                                  ascendo::detail::file_kind(st.st_mode) + ", not a regular file");
+  }
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+    throw InputError("command line", option, "cannot write '" + path + "': the directory '" + dir + "' does not exist");
   }
 }
 }  // namespace

@@ -33,8 +33,14 @@ target_link_libraries(ascendo_all INTERFACE ascendo::io)
 # ERFA (the IAU SOFA routines; Debian liberfa-dev) places the simulator's frame on the
 # sky for the CCSDS OEM export (src/io/oem.cpp). Optional: without it the library
 # builds and `simulate --oem` says what is missing. Private to ascendo::io.
-pkg_check_modules(ERFA QUIET IMPORTED_TARGET erfa)
-if(ERFA_FOUND)
+# -DASCENDO_USE_ERFA=OFF builds without it even where it is installed.
+option(ASCENDO_USE_ERFA "Use ERFA, when found, for the CCSDS OEM export" ON)
+if(ASCENDO_USE_ERFA)
+  pkg_check_modules(ERFA QUIET IMPORTED_TARGET erfa)
+endif()
+if(NOT ASCENDO_USE_ERFA)
+  set(ASCENDO_HAVE_ERFA OFF)
+elseif(ERFA_FOUND)
   target_link_libraries(ascendo_io PRIVATE PkgConfig::ERFA)
   set(ASCENDO_HAVE_ERFA ON)
 else()
@@ -52,5 +58,5 @@ if(ASCENDO_HAVE_ERFA)
   target_compile_definitions(ascendo_io PRIVATE ASCENDO_HAVE_ERFA=1)
   message(STATUS "ascendo: ERFA found: CCSDS OEM export (simulate --oem) enabled")
 else()
-  message(STATUS "ascendo: ERFA not found (Debian liberfa-dev): simulate --oem disabled")
+  message(STATUS "ascendo: no ERFA (not found, or ASCENDO_USE_ERFA=OFF): simulate --oem disabled")
 endif()

@@ -300,6 +300,8 @@ def test_output_path_that_is_a_directory_is_refused_before_the_flight():
         assert sorted(os.listdir(d)) == ["dir.oem"] and os.listdir(os.path.join(d, "dir.oem")) == []
         p = run("simulate", "--kml", d, check=False)
         assert p.returncode == 2 and "command line: --kml: " in p.stderr, p.stderr
+        p = run("simulate", "--kml", os.path.join(d, "missing", "x.kml"), check=False)
+        assert p.returncode == 2 and "does not exist" in p.stderr, p.stderr
         p = run("simulate", "--epoch", EPOCH, "--oem", kml, "--kml", kml, check=False)
         assert p.returncode == 2 and "same file" in p.stderr, p.stderr
         assert not os.path.exists(kml)

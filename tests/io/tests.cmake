@@ -23,4 +23,11 @@ if(ASCENDO_HAVE_ERFA)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(exports_oem_kml PROPERTIES
     ENVIRONMENT "ASCENDO=$<TARGET_FILE:ascendo_cli>" LABELS exports TIMEOUT 600)
+elseif(TARGET ascendo_cli)
+  # Without ERFA, --oem is refused before the flight, naming what is missing.
+  add_test(NAME exports_oem_without_erfa
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;--epoch;2027-03-21T12:00:00Z;--oem;${PROJECT_BINARY_DIR}/no-erfa/x.oem;--csv;${PROJECT_BINARY_DIR}/no-erfa/csv"
+      -DRC=2 "-DREGEX=command line: --oem: this build of ascendo has no ERFA" -DABSENT=${PROJECT_BINARY_DIR}/no-erfa
+      -P ${PROJECT_SOURCE_DIR}/tests/apps/cli_expect.cmake)
+  set_tests_properties(exports_oem_without_erfa PROPERTIES LABELS exports)
 endif()
