@@ -27,6 +27,8 @@ ascendo_library(ascendo_io io
     ${PROJECT_SOURCE_DIR}/src/io/simulation_json.cpp
     ${PROJECT_SOURCE_DIR}/src/io/sizing_json.cpp
     ${PROJECT_SOURCE_DIR}/src/io/vehicle_toml.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/oem.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/kml.cpp
     ${PROJECT_BINARY_DIR}/generated/embedded_data.cpp
   PUBLIC ascendo::sim ascendo::fit_models ascendo::opt nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus ascendo::fit ${CMAKE_DL_LIBS})
@@ -38,3 +40,34 @@ file(RELATIVE_PATH _ascendo_lib_to_data ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INS
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/data_path.cpp PROPERTIES COMPILE_DEFINITIONS
   "ASCENDO_BINDIR_TO_DATADIR=\"${_ascendo_bin_to_data}\";ASCENDO_LIBDIR_TO_DATADIR=\"${_ascendo_lib_to_data}\";ASCENDO_BUILD_LIBRARY_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\";ASCENDO_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\"")
 target_link_libraries(ascendo_all INTERFACE ascendo::io)
+
+# ERFA (the IAU SOFA routines; Debian liberfa-dev) places the simulator's frame on the
+# sky for the CCSDS OEM export (src/io/oem.cpp). Optional: without it the library
+# builds and `simulate --oem` says what is missing. Private to ascendo::io.
+# -DASCENDO_USE_ERFA=OFF builds without it even where it is installed.
+option(ASCENDO_USE_ERFA "Use ERFA, when found, for the CCSDS OEM export" ON)
+if(ASCENDO_USE_ERFA)
+  pkg_check_modules(ERFA QUIET IMPORTED_TARGET erfa)
+endif()
+if(NOT ASCENDO_USE_ERFA)
+  set(ASCENDO_HAVE_ERFA OFF)
+elseif(ERFA_FOUND)
+  target_link_libraries(ascendo_io PRIVATE PkgConfig::ERFA)
+  set(ASCENDO_HAVE_ERFA ON)
+else()
+  find_path(ASCENDO_ERFA_INCLUDE erfa.h)
+  find_library(ASCENDO_ERFA_LIBRARY erfa)
+  if(ASCENDO_ERFA_INCLUDE AND ASCENDO_ERFA_LIBRARY)
+    target_include_directories(ascendo_io PRIVATE ${ASCENDO_ERFA_INCLUDE})
+    target_link_libraries(ascendo_io PRIVATE ${ASCENDO_ERFA_LIBRARY})
+    set(ASCENDO_HAVE_ERFA ON)
+  else()
+    set(ASCENDO_HAVE_ERFA OFF)
+  endif()
+endif()
+if(ASCENDO_HAVE_ERFA)
+  target_compile_definitions(ascendo_io PRIVATE ASCENDO_HAVE_ERFA=1)
+  message(STATUS "ascendo: ERFA found: CCSDS OEM export (simulate --oem) enabled")
+else()
+  message(STATUS "ascendo: no ERFA (not found, or ASCENDO_USE_ERFA=OFF): simulate --oem disabled")
+endif()

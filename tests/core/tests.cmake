@@ -21,3 +21,5 @@ add_test(NAME include_layers_checker_self_test
 set_tests_properties(include_layers include_layers_checker_self_test PROPERTIES LABELS layers)
 # Error messages, kinds and the internal check: include/ascendo/core/error.hpp
 ascendo_test(test_core_error SOURCES core/test_error.cpp)
+# The UTC epoch of a launch (flight.launch_epoch_utc, --epoch): include/ascendo/core/epoch.hpp
+ascendo_test(test_core_epoch SOURCES core/test_epoch.cpp)

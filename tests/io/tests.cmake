@@ -12,3 +12,25 @@ ascendo_test(test_io_case_exponential_atmosphere SOURCES io/test_case_exponentia
 # Data and fits found wherever the program runs (include/ascendo/io/data_path.hpp,
 # optimiser_fits.hpp): the search order, the user cache, fits made on first use.
 ascendo_test(test_io_optimiser_fits SOURCES io/test_optimiser_fits.cpp LIBS ascendo::io ascendo::fit)
+# Trajectory exports (include/ascendo/io/oem.hpp, kml.hpp) and flight.launch_epoch_utc:
+# UTC through a leap second, the GCRF rotation against the CIP series and the ERA,
+# OEM layout, KML split at the 180° meridian.
+ascendo_test(test_io_oem SOURCES io/test_oem.cpp LIBS ascendo::io)
+# simulate --csv --oem --kml on the paper case: the OEM read by ccsds-ndm and its states
+# checked against the CSV's turned into GCRF independently; the KML read by xml.etree
+# (tools/plot/requirements.txt lists ccsds-ndm and pyerfa).
+if(ASCENDO_HAVE_ERFA)
+  find_program(ASCENDO_PYTHON NAMES python3 REQUIRED)
+  add_test(NAME exports_oem_kml
+    COMMAND ${ASCENDO_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_LIST_DIR}/test_exports.py
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(exports_oem_kml PROPERTIES
+    ENVIRONMENT "ASCENDO=$<TARGET_FILE:ascendo_cli>" LABELS exports TIMEOUT 600)
+elseif(TARGET ascendo_cli)
+  # Without ERFA, --oem is refused before the flight, naming what is missing.
+  add_test(NAME exports_oem_without_erfa
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;--epoch;2027-03-21T12:00:00Z;--oem;${PROJECT_BINARY_DIR}/no-erfa/x.oem;--csv;${PROJECT_BINARY_DIR}/no-erfa/csv"
+      -DRC=2 "-DREGEX=command line: --oem: this build of ascendo has no ERFA" -DABSENT=${PROJECT_BINARY_DIR}/no-erfa
+      -P ${PROJECT_SOURCE_DIR}/tests/apps/cli_expect.cmake)
+  set_tests_properties(exports_oem_without_erfa PROPERTIES LABELS exports)
+endif()
