@@ -352,4 +352,6 @@ void ErrorStats::add(double x, double error) {
 
 void ErrorStats::finish() { rms = samples > 0 ? std::sqrt(sum_sq / samples) : 0.0; }
 
+std::string ceres_version() { return CERES_VERSION_STRING; }
+
 }  // namespace ascendo

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -25,7 +26,8 @@ using Ipopt::Number;
 
 class AscendoTnlp final : public Ipopt::TNLP {
  public:
-  AscendoTnlp(Nlp& nlp, bool exact_hessian) : nlp_(nlp), exact_(exact_hessian) {
+  AscendoTnlp(Nlp& nlp, bool exact_hessian, const SolverOptions& options, double objective_scale)
+      : nlp_(nlp), exact_(exact_hessian), progress_(options.progress), objective_scale_(objective_scale) {
     last_zbar_.resize(nlp.num_variables());
     nlp.starting_point(last_zbar_.data());
     last_g_.assign(nlp.num_constraints(), 0.0);
@@ -84,10 +86,22 @@ class AscendoTnlp final : public Ipopt::TNLP {
     }
     return guard([&] { return nlp_.hessian(x, sigma, lambda, values); });
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
-                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj_value, Number inf_pr,
+                             Number inf_du, Number, Number, Number, Number, Number, Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
+    if (progress_) {
+      IterationProgress p;
+      p.iteration = iter;
+      p.objective = obj_value * objective_scale_;
+      p.constraint_violation = inf_pr;
+      p.dual_infeasibility = inf_du;
+      p.restoration = mode == Ipopt::RestorationPhaseMode;
+      guard([&] {
+        progress_(p);
+        return true;
+      });
+    }
     return true;
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
@@ -119,6 +133,8 @@ class AscendoTnlp final : public Ipopt::TNLP {
   }
   Nlp& nlp_;
   bool exact_;
+  const std::function<void(const IterationProgress&)>& progress_;
+  double objective_scale_;
 };
 
 SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
@@ -198,6 +214,8 @@ const char* to_string(SolveStatus s) {
   return "failure";
 }
 
+std::string ipopt_version() { return IPOPT_VERSION; }
+
 std::string SolveResult::brief_report() const {
   std::ostringstream os;
   os << to_string(status) << " (" << ipopt_status << "), " << iterations << " iterations, objective "
@@ -211,7 +229,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   SolveResult res;
   Nlp nlp(problem);
-  Ipopt::SmartPtr<AscendoTnlp> tnlp = new AscendoTnlp(nlp, options.hessian == HessianMode::kExact);
+  Ipopt::SmartPtr<AscendoTnlp> tnlp = new AscendoTnlp(nlp, options.hessian == HessianMode::kExact, options, problem.objective_scale());
   Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
   try {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -243,7 +261,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options) {
   }
   res.status = map_status(st);
   res.ipopt_status = ipopt_name(st);
-  res.solver = std::string("Ipopt ") + IPOPT_VERSION;
+  res.solver = "Ipopt " + ipopt_version();
   if (!tnlp->finalized_) res.iterations = std::max(res.iterations, tnlp->iterations_);
 
   // Last iterate (or the guess when Ipopt stopped before iterating).

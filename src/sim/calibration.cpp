@@ -10,7 +10,8 @@ namespace ascendo {
 
 KickCalibration calibrate_kick_angle(const Mission& mission, const SimOptions& options,
                                      double target_radius_m, double lo_deg, double hi_deg,
-                                     double tol_deg) {
+                                     double tol_deg,
+                                     const std::function<void(const CalibrationStep&)>& progress) {
   if (!(lo_deg > 0.0 && hi_deg > lo_deg && hi_deg < 90.0)) {
     throw InputError("", "kick angle range", "needs 0 < lo < hi < 90 degrees");
   }
@@ -24,6 +25,7 @@ KickCalibration calibrate_kick_angle(const Mission& mission, const SimOptions& o
     ++cal.simulations;
     const SimulationResult r = simulate(m, o);
     const double radius = r.injection ? r.injection->r_m : m.earth.radius_m;
+    if (progress) progress({cal.simulations, kick_deg, radius - target_radius_m});
     return radius - target_radius_m;
   };
   // Scan upwards for the first sign change (+ too shallow a kick, - too steep).

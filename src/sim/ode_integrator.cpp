@@ -824,3 +824,5 @@ std::unique_ptr<OdeIntegrator> make_integrator(const SimOptions& options) {
 }
 
 }  // namespace ascendo::detail
+
+std::string ascendo::sundials_version() { return SUNDIALS_VERSION; }

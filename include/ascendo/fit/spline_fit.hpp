@@ -105,4 +105,7 @@ SplineFitResult fit_spline(const std::vector<double>& x, const std::vector<doubl
                            const std::vector<double>& w, const SplineFitOptions& options,
                            const std::string& context = "fit_spline");
 
+/// The Ceres release this library was compiled against, e.g. "2.1.0" (ceres/version.h).
+std::string ceres_version();
+
 }  // namespace ascendo

@@ -8,6 +8,7 @@
 /// nodes (it also passes through the midpoint state, by the Hermite defect), and
 /// the control is the quadratic through the node, midpoint and node controls.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,15 @@ enum class HessianMode {
   kLimitedMemory,  ///< Ipopt's L-BFGS approximation
 };
 
+/// The state of the solve after one Ipopt iteration (what Ipopt's iteration log prints).
+struct IterationProgress {
+  int iteration = 0;                ///< 0 for the starting point, then 1, 2, ...
+  double objective = 0.0;           ///< Σ costs at the iterate, SI (as SolveResult::objective)
+  double constraint_violation = 0.0;  ///< Ipopt's inf_pr: max. primal infeasibility, scaled problem
+  double dual_infeasibility = 0.0;  ///< Ipopt's inf_du
+  bool restoration = false;         ///< the iterate belongs to Ipopt's feasibility restoration
+};
+
 struct SolverOptions {
   HessianMode hessian = HessianMode::kExact;  ///< the faster one (docs/performance.md)
   double tolerance = 1e-8;           ///< Ipopt `tol` (scaled problem)
@@ -32,6 +42,9 @@ struct SolverOptions {
   int lbfgs_memory = 12;             ///< history of the L-BFGS approximation
   std::string linear_solver = "mumps";
   bool adaptive_barrier = true;      ///< mu_strategy adaptive (else monotone)
+  /// Called after every iteration when set (a progress display); it must not throw
+  /// (an exception is caught and ignored) and cannot stop the solve.
+  std::function<void(const IterationProgress&)> progress;
 
   bool is_valid() const {
     return tolerance > 0.0 && constraint_tolerance > 0.0 && max_iterations >= 0 &&
@@ -100,6 +113,9 @@ struct SolveResult {
 /// how it ended and `z`/`phases` hold the last iterate. Throws InputError only
 /// for invalid options.
 SolveResult solve(const Problem& problem, const SolverOptions& options = {});
+
+/// The Ipopt release this library was compiled against, e.g. "3.11.9" (IpoptConfig.h).
+std::string ipopt_version();
 
 /// Builds the trajectories of every phase from a decision vector (SI).
 std::vector<PhaseTrajectory> phase_trajectories(const Problem& problem,

@@ -6,6 +6,7 @@
 /// radius (the paper's Table 3: 6649.7 km), by a bracketed root find over whole
 /// simulations.
 
+#include <functional>
 #include <string>
 
 #include "ascendo/sim/mission.hpp"
@@ -24,15 +25,23 @@ struct KickCalibration {
   std::string failure;
 };
 
+/// One simulation of the search, as `calibrate_kick_angle` reports it to `progress`.
+struct CalibrationStep {
+  int simulation = 0;          ///< 1, 2, ... (the scan for a bracket, then the root find)
+  double kick_angle_deg = 0.0;
+  double radius_error_m = 0.0;  ///< injection radius − target (no injection: surface − target)
+};
+
 /// The kick angle in [lo_deg, hi_deg] for which the injection radius equals
 /// `target_radius_m`. A flight that does not reach injection counts as an
 /// injection radius at the surface (too steep a kick). The bracket is found by
 /// scanning from `lo_deg` upwards; throws SolveError if no kick in the range
 /// reaches the target radius. `converged` is true only for a flight that reaches
 /// orbit within 1 m of the radius; otherwise `failure` says why (a caller must not
-/// present the kick as calibrated).
+/// present the kick as calibrated). `progress`, when set, is called after each simulation.
 KickCalibration calibrate_kick_angle(const Mission& mission, const SimOptions& options,
                                      double target_radius_m, double lo_deg = 0.05,
-                                     double hi_deg = 5.0, double tol_deg = 1e-9);
+                                     double hi_deg = 5.0, double tol_deg = 1e-9,
+                                     const std::function<void(const CalibrationStep&)>& progress = {});
 
 }  // namespace ascendo

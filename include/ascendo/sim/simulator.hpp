@@ -182,4 +182,7 @@ class SteeringLaw {
 SimulationResult simulate(const Mission& mission, const SimOptions& options,
                           const SteeringLaw& steering);
 
+/// The SUNDIALS release this library was compiled against, e.g. "6.4.1" (sundials_config.h).
+std::string sundials_version();
+
 }  // namespace ascendo
