@@ -10,6 +10,7 @@
 #include "ascendo/sim/calibration.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 #include "report.hpp"
 
 namespace ascendo::cli {
@@ -19,6 +20,7 @@ void add_calibrate_command(CLI::App& app) {
     std::string case_path;
     double radius_km = 6649.7;
     bool json = false;
+    ProgressChoice progress;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -27,6 +29,7 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--radius-km", a->radius_km, "Target injection radius, km (default: paper Table 3, 6649.7)")
       ->check(decimal_number());
   cmd->add_flag("--json", a->json, "Print one JSON document on stdout");
+  add_progress_options(cmd, a->progress);
   cmd->callback([a] {
     const CaseFile c = load_case_or_default(a->case_path);
     if (!(a->radius_km > c.mission.earth.radius_m / 1e3)) {
@@ -35,7 +38,14 @@ void add_calibrate_command(CLI::App& app) {
     if (!(a->radius_km <= 1e5)) {  // far beyond any injection a pitch kick can reach
       throw InputError("command line", "--radius-km", "must not exceed 100000 km, got " + number_text(a->radius_km));
     }
-    const KickCalibration cal = calibrate_kick_angle(c.mission, c.sim, a->radius_km * 1e3);
+    ProgressLine progress(a->progress, "ascendo calibrate");
+    // The default kick range [0.05, 5] deg and tolerance 1e-9 deg, with a progress line.
+    const KickCalibration cal = calibrate_kick_angle(
+        c.mission, c.sim, a->radius_km * 1e3, 0.05, 5.0, 1e-9, [&progress](const CalibrationStep& s) {
+          progress.show("simulation %d: kick %.9f deg, radius error %.6g m", s.simulation, s.kick_angle_deg,
+                        s.radius_error_m);
+        });
+    progress.finish();
     if (a->json) {
       std::cout << json_text(calibration_json(cal)) << "\n";
     } else if (!cal.converged) {

@@ -15,6 +15,7 @@
 #include "ascendo/opt/optimize.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 #include "report.hpp"
 
 namespace ascendo::cli {
@@ -25,6 +26,7 @@ struct OptimizeArgs {
   std::string steer_from = "kick";
   int segments = 20, max_iterations = 500;
   bool json = false, allow_yaw = false;
+  ProgressChoice progress;
   std::vector<std::string> targets, cutoffs, reflight_tols;  // KEY=VALUE items
   double coast_max_s = 0.0, max_q_kpa = 0.0, max_q_alpha_kpa_deg = 0.0, max_aoa_deg = 0.0, cutoff_min_s = 0.0;
 };
@@ -124,7 +126,7 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
 
 void run(const OptimizeArgs& a) {
   const CaseFile c = load_case_or_default(a.case_path);
-  const opt::OptimizeRequest rq = make_request(a, c);
+  opt::OptimizeRequest rq = make_request(a, c);
   if (!a.export_guess.empty()) {
     const nlohmann::json j = ascent_problem_json(c.mission, rq, opt::prepare(c.mission, rq));
     // nlohmann_json writes doubles round-trip exact; every write is checked.
@@ -132,7 +134,17 @@ void run(const OptimizeArgs& a) {
                     "problem file (--export-guess)");
     return;
   }
+  // One line per Ipopt iteration; a free payload or coast solves again (iteration 0 anew).
+  ProgressLine progress(a.progress, "ascendo optimize");
+  int solve = 0;
+  if (progress.enabled())
+    rq.solver.progress = [&](const opt::IterationProgress& p) {
+      if (p.iteration == 0 && !p.restoration) ++solve;
+      progress.show("solve %d, iteration %d, objective %.9g, violation %.3g%s", solve, p.iteration, p.objective,
+                    p.constraint_violation, p.restoration ? " (restoration)" : "");
+    };
   const opt::OptimizeReport rep = opt::optimize(c.mission, rq);
+  progress.finish();
   // Files only for a verified answer: a failed re-flight must not replace an earlier output.
   if (!a.csv_dir.empty() && rep.verified()) write_files_atomically(a.csv_dir, optimize_csv_files(rep));
   if (a.json) std::cout << json_text(optimize_json(c.mission.name, rq, rep)) << "\n";
@@ -168,6 +180,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--maximize", a->maximize, "payload | final-mass (default: minimum steering)");
   cmd->add_option("--steer-from", a->steer_from, "kick | liftoff: steer after the case's pitch kick (default) or freely "
                   "from lift-off (docs/optimizer.md)");
+  add_progress_options(cmd, a->progress);
   cmd->add_flag("--allow-yaw", a->allow_yaw, "Let the thrust leave the vertical plane (for plane targets)");
   cmd->add_option("--coast-max", a->coast_max_s, "Allow a coast of free duration up to this many seconds before the last "
                   "stage ignites")->check(decimal_number());
@@ -187,6 +200,24 @@ void add_optimize_command(CLI::App& app) {
                   std::string("KEY=VALUE, repeatable: how far the CVODE re-flight may land from the target before the answer "
                               "counts as wrong (status reflight_mismatch, exit 4); keys ") +
                       opt::kReflightToleranceKeys + defaults + " (docs/optimizer.md)");
+  cmd->footer(
+      "Target (one of):\n"
+      "  default         the case's [target] injection state at the end of the last burn: radius, speed and\n"
+      "                  flight angle (inertial or Earth-relative; the embedded paper case holds its Table 3)\n"
+      "  --target K=V    orbit elements at the end of the last burn, any consistent set (perigee at least 80 km);\n"
+      "                  the plane (inclination_deg, raan_deg) follows from the launch azimuth unless --allow-yaw\n"
+      "                  lets the thrust leave the vertical plane (needed for an inclination below the latitude)\n"
+      "Objective: minimum steering, the integral of the squared angle between thrust and velocity (default);\n"
+      "  --maximize payload frees the payload mass (re-solved from the simulated start until it moves by less\n"
+      "  than 0.01 kg); --maximize final-mass maximises the mass at the end of the last burn.\n"
+      "Start: --steer-from kick steers after the case's vertical rise and pitch kick; liftoff steers from the pad.\n"
+      "Free durations: --coast-max S inserts a coast of free length before the last stage; --cutoff STAGE=S\n"
+      "  and --cutoff-min S let a stage (liquid) cut off early, after at least S seconds of burn.\n"
+      "Path limits in every burn: --max-q-kpa, --max-q-alpha; --max-aoa-deg in stage 1's burns.\n"
+      "Output: a summary (default) or --json on stdout; --csv DIR writes the pitch program and trajectories\n"
+      "  (a verified answer only); --export-guess FILE writes the injection-state problem and its guess and stops.\n"
+      "Every answer is re-flown by CVODE with the case's own models and judged against the target\n"
+      "  (--reflight-tol). The smooth models come from --fits DIR (`ascendo fit`). See docs/optimizer.md.");
   cmd->callback([a] { run(*a); });
 }
 

@@ -13,6 +13,7 @@
 #include "ascendo/io/trajectory_csv.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 #include "report.hpp"
 
 namespace ascendo::cli {
@@ -29,6 +30,7 @@ struct SimArgs {
   std::string vehicle_path;
   CLI::Option* rtol_opt = nullptr;     // set when --rtol was given
   CLI::Option* azimuth_opt = nullptr;  // set when --azimuth was given
+  ProgressChoice progress;             // sweep: --progress / --no-progress
 };
 
 void add_common(CLI::App* cmd, SimArgs& a) {
@@ -126,15 +128,18 @@ void add_sweep_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "Simulate the ascent over a range of launch azimuths");
   add_common(cmd, *args);
   cmd->add_option("--azimuths", args->azimuths, "START:STOP:STEP or A,B,C in degrees (default 0:90:15)");
+  add_progress_options(cmd, args->progress);
   cmd->callback([args] {
     const CaseFile c = prepare(*args);
     const std::vector<double> az = parse_range(args->azimuths);
+    ProgressLine progress(args->progress, "ascendo sweep");
     nlohmann::json all = nlohmann::json::array();
     std::vector<CsvFile> files;
     std::vector<std::pair<Mission, SimulationResult>> runs;
     for (double a : az) {
       Mission m = c.mission;
       m.azimuth_deg = a;
+      progress.show("azimuth %zu of %zu (%g deg)", runs.size() + 1, az.size(), a);
       SimulationResult r = simulate(m, c.sim);
       require_orbit(m, r);
       char prefix[32];
@@ -153,6 +158,7 @@ void add_sweep_command(CLI::App& app) {
       }
       runs.emplace_back(std::move(m), std::move(r));
     }
+    progress.finish();
     if (!args->csv_dir.empty()) write_files_atomically(args->csv_dir, files);
     if (args->json) {
       for (const auto& [m, r] : runs) all.push_back(simulation_json(m, r));

@@ -2,6 +2,7 @@
 set(ASCENDO_CLI_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/main.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli_input.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/progress.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_models.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_simulate.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_calibrate.cpp
