@@ -35,7 +35,8 @@ std::string exit_status_text(const std::string& command) {
   if (command == "simulate" || command == "sweep") solver_failure = "the integrator (SUNDIALS) failed";
   if (command == "calibrate") solver_failure = "no kick angle found: no bracket, or the root search did not converge";
   if (command == "fit") solver_failure = "the Ceres fit failed";
-  if (command == "optimize") solver_failure = "Ipopt did not converge (the --json document is still printed)";
+  if (command == "optimize")
+    solver_failure = "Ipopt did not converge (the --json document is still printed), or the integrator failed";
   std::string text =
       "Exit status:\n"
       "  0  success" + std::string(command == "optimize" ? ": solved and verified by the CVODE re-flight" : "") + "\n"

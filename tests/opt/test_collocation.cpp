@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 #include "ascendo/opt/autodiff.hpp"
 #include "ascendo/opt/nlp.hpp"
@@ -277,6 +279,33 @@ TEST(OptFailure, NonFiniteModelDoesNotCrash) {
   std::printf("non-finite model: %s\n", r.brief_report().c_str());
   EXPECT_FALSE(r.solved());
   EXPECT_FALSE(r.ipopt_status.empty());
+}
+
+// The progress callback sees every iteration once, numbered from the starting point,
+// and its last objective (Ipopt's, scaled back to SI) is the one solve() evaluates itself
+// at the final iterate; the callback does not change the solve, nor does one that throws.
+TEST(OptProgress, CalledOncePerIterationWithTheObjectiveInSI) {
+  const Problem p = lt::make_problem(10);
+  ASSERT_NE(p.objective_scale(), 1.0);  // so that a missing rescaling shows
+  std::vector<IterationProgress> seen;
+  SolverOptions o;
+  o.progress = [&](const IterationProgress& s) { seen.push_back(s); };
+  const SolveResult r = solve(p, o);
+  ASSERT_TRUE(r.solved()) << r.brief_report();
+  ASSERT_EQ(seen.size(), static_cast<std::size_t>(r.iterations) + 1);
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    EXPECT_EQ(seen[k].iteration, static_cast<int>(k));
+    EXPECT_TRUE(std::isfinite(seen[k].objective) && std::isfinite(seen[k].constraint_violation));
+  }
+  EXPECT_NEAR(seen.back().objective, r.objective, 1e-9 * std::fabs(r.objective));
+  EXPECT_LT(seen.back().constraint_violation, o.constraint_tolerance);
+  const SolveResult plain = solve(p, SolverOptions{});
+  EXPECT_EQ(plain.iterations, r.iterations);
+  EXPECT_EQ(plain.objective, r.objective);
+  o.progress = [](const IterationProgress&) { throw std::runtime_error("display failed"); };
+  const SolveResult thrown = solve(p, o);
+  EXPECT_TRUE(thrown.solved());
+  EXPECT_EQ(thrown.iterations, r.iterations);
 }
 
 TEST(OptOptions, InvalidOptionsThrowInputError) {
