@@ -129,6 +129,8 @@ void add_sweep_command(CLI::App& app) {
   add_common(cmd, *args);
   cmd->add_option("--azimuths", args->azimuths, "START:STOP:STEP or A,B,C in degrees (default 0:90:15)");
   add_progress_options(cmd, args->progress);
+  cmd->footer("One flight per azimuth, the case otherwise unchanged: a table row each, or with --json a list of "
+              "simulate's documents; --csv DIR gets each flight's files prefixed by its azimuth (az045.0_...).");
   cmd->callback([args] {
     const CaseFile c = prepare(*args);
     const std::vector<double> az = parse_range(args->azimuths);

@@ -31,9 +31,9 @@ std::string version_text() {
 
 // What exit status 3 means for each command (the others mean the same everywhere).
 std::string exit_status_text(const std::string& command) {
-  std::string solver_failure = "a solver failed: the integrator (SUNDIALS), Ipopt, a root search or a Ceres fit";
+  std::string solver_failure = "the integrator (SUNDIALS), Ipopt, a root search or a Ceres fit failed";
   if (command == "simulate" || command == "sweep") solver_failure = "the integrator (SUNDIALS) failed";
-  if (command == "calibrate") solver_failure = "no kick angle found: no bracket, or the root search did not converge";
+  if (command == "calibrate") solver_failure = "no kick angle found (no bracket, or the root search did not converge)";
   if (command == "fit") solver_failure = "the Ceres fit failed";
   if (command == "optimize")
     solver_failure = "Ipopt did not converge (the --json document is still printed), or the integrator failed";
@@ -42,7 +42,7 @@ std::string exit_status_text(const std::string& command) {
       "  0  success" + std::string(command == "optimize" ? ": solved and verified by the CVODE re-flight" : "") + "\n"
       "  1  unexpected error (a broken internal invariant aborts instead)\n"
       "  2  bad input: a case file, table, fit file, option or command (the message names the file and key)\n"
-      "  3  " + solver_failure;
+      "  3  solver failure: " + solver_failure;
   if (command.empty() || command == "optimize")
     text += "\n  4  verification failure: optimize's re-flight misses the target (status reflight_mismatch)";
   return text;
