@@ -12,6 +12,7 @@
 #include "ascendo/sim/calibration.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 #include "report.hpp"
 
 namespace ascendo::cli {
@@ -23,6 +24,7 @@ void add_calibrate_command(CLI::App& app) {
     double radius_km = NAN, altitude_km = NAN, perigee_km = NAN;
     std::string branch = "lofted";
     bool json = false;
+    ProgressChoice progress;
     CLI::Option* radius = nullptr;
     CLI::Option* altitude = nullptr;
     CLI::Option* perigee = nullptr;
@@ -47,6 +49,7 @@ void add_calibrate_command(CLI::App& app) {
                   "lofted | depressed: the smallest or the largest kick where several reach the target "
                   "(a perigee usually has two; default lofted)");
   cmd->add_flag("--json", a->json, "Print one JSON document on stdout");
+  add_progress_options(cmd, a->progress);
   cmd->callback([a] {
     const CaseFile c = a->vehicle_path.empty() ? load_case_or_default(a->case_path)
                                                 : load_case_with_vehicle(a->case_path, a->vehicle_path);
@@ -81,7 +84,13 @@ void add_calibrate_command(CLI::App& app) {
     } else {
       throw InputError("command line", "--branch", "expected lofted or depressed, got '" + a->branch + "'");
     }
+    ProgressLine progress(a->progress, "ascendo calibrate");
+    options.progress = [&progress](const CalibrationStep& s) {
+      progress.show("simulation %d: kick %.9f deg, %s error %.6g m", s.simulation, s.kick_angle_deg, to_string(s.kind),
+                    s.residual_m);
+    };
     const KickCalibration cal = calibrate_kick(c.mission, c.sim, target, options);
+    progress.finish();
     if (a->json) {
       std::cout << json_text(calibration_json(cal)) << "\n";
     } else if (!cal.converged) {

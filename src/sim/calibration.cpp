@@ -86,7 +86,9 @@ KickCalibration calibrate_kick(const Mission& mission, const SimOptions& sim, co
   auto residual = [&](double kick_deg) {
     m.pitch.kick_angle_deg = kick_deg;
     ++cal.simulations;
-    return target.achieved_m(m.earth, simulate(m, o)) - target.value_m;
+    const double res = target.achieved_m(m.earth, simulate(m, o)) - target.value_m;
+    if (options.progress) options.progress({cal.simulations, kick_deg, res, target.kind});
+    return res;
   };
 
   // The scan, from the smallest kick upwards. The lofted branch stops at the first

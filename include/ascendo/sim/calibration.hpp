@@ -16,6 +16,7 @@
 /// before the last burnout (too large a kick: the gravity turn bends it into the
 /// ground) counts as an injection at the surface with its perigee at the centre.
 
+#include <functional>
 #include <string>
 
 #include "ascendo/sim/mission.hpp"
@@ -56,6 +57,14 @@ enum class KickBranch {
 };
 const char* to_string(KickBranch b);  ///< "lofted", "depressed"
 
+/// One simulation of the search, as `calibrate_kick` reports it to a progress callback.
+struct CalibrationStep {
+  int simulation = 0;           ///< 1, 2, ... (the scan for a bracket, then the root find)
+  double kick_angle_deg = 0.0;
+  double residual_m = 0.0;      ///< achieved minus target (see CalibrationTarget::achieved_m)
+  CalibrationTargetKind kind = CalibrationTargetKind::kRadius;
+};
+
 struct CalibrationOptions {
   double min_kick_deg = 0.01;  ///< the scanned range of kick angles
   double max_kick_deg = 45.0;
@@ -63,6 +72,9 @@ struct CalibrationOptions {
   double tol_deg = 1e-9;       ///< Brent's tolerance on the kick angle
   double tol_m = 1.0;          ///< the calibrated flight must be this close to the target
   KickBranch branch = KickBranch::kLofted;
+  /// Called after each simulation of the scan and of the root find, when set (the
+  /// check flight of the calibrated kick is not reported).
+  std::function<void(const CalibrationStep&)> progress;
 
   /// Throws InputError("calibration options", key, ...) unless 0 < min < max < 90,
   /// 2 <= scan_points <= 10000, tol_deg > 0 and tol_m > 0.
