@@ -12,32 +12,53 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/core/numbers.hpp"
 #include "ascendo/core/files.hpp"
+#include "ascendo/io/case_keys.hpp"
 #include "io/toml_limits.hpp"
 #include "io/embedded_data.hpp"
 
 namespace ascendo {
 namespace {
 
-// A view of one TOML table that remembers its dotted path and which keys were read.
+// A view of one TOML table that remembers its dotted path and its section of the
+// key table (case_keys(): "vehicle.stages" for the table at "vehicle.stages[1]").
 class Table {
  public:
   Table(const toml::table& t, std::string path, const std::string& file)
-      : t_(t), path_(std::move(path)), file_(file) {}
+      : t_(t), path_(std::move(path)), section_(path_), file_(file) {}
+  Table(const toml::table& t, std::string path, std::string section, const std::string& file)
+      : t_(t), path_(std::move(path)), section_(std::move(section)), file_(file) {}
 
   std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
 
-  // Rejects every key not in `allowed`.
-  void allow(std::initializer_list<const char*> allowed) const {
-    std::set<std::string> ok(allowed.begin(), allowed.end());
+  // Rejects every key that has no row of this section in the key table.
+  void allow_known_keys() const {
     for (const auto& [k, v] : t_) {
       const std::string name(k.str());
-      if (!ok.count(name)) {
+      if (!find_case_key(section_, name)) {
+        std::set<std::string> ok;
+        for (const CaseKey& row : case_keys())
+          if (row.section == section_) ok.insert(row.name);
         std::string list;
         for (const auto& a : ok) list += (list.empty() ? "" : ", ") + a;
-        throw InputError(file_, key(name), "unknown key (allowed here: " + list + ")");
+        throw InputError(file_, key(name), "unknown key (allowed here: " + list + "; see docs/case-file.md)");
       }
     }
   }
+
+  // The row of `k` in this section (an index suffix, "coast_before_s[2]", is dropped).
+  const CaseKey& row(const std::string& k) const {
+    const CaseKey* r = find_case_key(section_, k.substr(0, k.find('[')));
+    ASCENDO_CHECK(r != nullptr, "a key the reader reads has no row in the key table");
+    return *r;
+  }
+  // The key's default from the key table.
+  double default_number(const char* k) const {
+    const CaseKey& r = row(k);
+    ASCENDO_CHECK(r.default_number.has_value(), "a key read with its default has none in the key table");
+    return *r.default_number;
+  }
+  double number_or(const char* k) const { return number_or(k, default_number(k)); }
+  long integer_or(const char* k) const { return integer_or(k, static_cast<long>(default_number(k))); }
 
   bool has(const char* k) const { return t_.contains(k); }
 
@@ -125,8 +146,25 @@ class Table {
   }
   const toml::table& t_;
   std::string path_;
+  std::string section_;
   const std::string& file_;
 };
+
+// The range of a key as its row in the key table gives it (docs/case-file.md).
+void need_range(const Table& t, const std::string& k, double v) {
+  const CaseKey& r = t.row(k);
+  if (!r.in_range(v)) {
+    throw InputError(t.file(), t.key(k), "must lie in " + r.range_text() + (r.unit.empty() ? "" : " " + r.unit) +
+                                             ", got " + number_text(v));
+  }
+}
+
+// The key's value, or its default when absent, within its range.
+double ranged_number_or(const Table& t, const char* k) {
+  const double v = t.number_or(k);
+  need_range(t, k, v);
+  return v;
+}
 
 void need_positive(const Table& t, const char* k, double v) {
   if (!(v > 0.0)) throw InputError(t.file(), t.key(k), "must be positive, got " + number_text(v));
@@ -151,11 +189,8 @@ void need_duration(const Table& t, const char* k, double v, double hi) {
   }
 }
 
-// Upper limits of the vehicle keys (docs/reliability.md): a hundred times the
-// largest launchers flown, far from where thrust, mass flow or T/W overflow.
-constexpr double kMaxMassKg = 1e9;
-constexpr double kMinMassKg = 1e-2;  // a lighter spent stage stops the integrator (drag/mass)
-constexpr double kMaxExhaustVelocityMps = 1e5;
+// The thrust a motor's keys imply (ve x propellant / burn time) stays below this
+// (docs/reliability.md); the keys' own ranges are in the key table.
 constexpr double kMaxThrustN = Vehicle::kMaxThrustN;
 
 std::string join_path(const std::string& dir, const std::string& rel) {
@@ -231,79 +266,72 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
 CaseFile build(const toml::table& doc, const std::string& source, const std::string& base_dir,
                bool embedded) {
   const Table root(doc, "", source);
-  root.allow({"case", "earth", "site", "flight", "pitch_program", "staging", "models", "vehicle",
-              "simulation", "tolerances", "output", "target"});
+  root.allow_known_keys();
+  if (root.has("format")) {
+    const std::string format = root.string("format");
+    if (format != kCaseFormat) {
+      throw InputError(source, "format", "unsupported case format \"" + format + "\" (this version of ascendo reads \"" +
+                                            kCaseFormat + "\")");
+    }
+  }
   CaseFile c;
   Mission& m = c.mission;
   m.source = source;
 
   if (root.has("case")) {
     const Table t = root.table("case");
-    t.allow({"name", "description"});
+    t.allow_known_keys();
     m.name = t.string_or("name", "");
   }
   if (root.has("earth")) {
     const Table t = root.table("earth");
-    t.allow({"radius_m", "mu_m3ps2", "j2", "omega_radps"});
-    m.earth.radius_m = t.number_or("radius_m", m.earth.radius_m);
-    m.earth.mu_m3ps2 = t.number_or("mu_m3ps2", m.earth.mu_m3ps2);
-    m.earth.j2 = t.number_or("j2", m.earth.j2);
-    m.earth.omega_radps = t.number_or("omega_radps", m.earth.omega_radps);
-    need_range(t, "radius_m", m.earth.radius_m, 1e5, 1e8, "m");
-    need_range(t, "mu_m3ps2", m.earth.mu_m3ps2, 1e9, 1e20, "m^3/s^2");
-    need_range(t, "j2", m.earth.j2, 0.0, 0.01, "");
-    need_range(t, "omega_radps", m.earth.omega_radps, 0.0, 1e-3, "rad/s");
+    t.allow_known_keys();
+    m.earth.radius_m = ranged_number_or(t, "radius_m");
+    m.earth.mu_m3ps2 = ranged_number_or(t, "mu_m3ps2");
+    m.earth.j2 = ranged_number_or(t, "j2");
+    m.earth.omega_radps = ranged_number_or(t, "omega_radps");
     if (!m.earth.is_valid()) throw InputError(source, "earth", "constants out of physical range");
   }
   {
     const Table t = root.table("site");
-    t.allow({"latitude_deg", "longitude_deg", "name"});
+    t.allow_known_keys();
     m.site.latitude_deg = t.number("latitude_deg");
     m.site.longitude_deg = t.number("longitude_deg");
-    if (std::fabs(m.site.latitude_deg) >= 89.9) {
-      throw InputError(source, "site.latitude_deg", "must lie strictly between -89.9 and 89.9, got " + number_text(m.site.latitude_deg));
-    }
-    need_range(t, "longitude_deg", m.site.longitude_deg, -180.0, 360.0, "deg");
+    need_range(t, "latitude_deg", m.site.latitude_deg);
+    need_range(t, "longitude_deg", m.site.longitude_deg);
   }
   {
     const Table t = root.table("flight");
-    t.allow({"azimuth_deg"});
+    t.allow_known_keys();
     m.azimuth_deg = t.number("azimuth_deg");
-    if (!(m.azimuth_deg > -360.0 && m.azimuth_deg <= 360.0)) {
-      throw InputError(source, "flight.azimuth_deg", "must lie in (-360, 360] deg, got " + number_text(m.azimuth_deg));
-    }
+    need_range(t, "azimuth_deg", m.azimuth_deg);
   }
   if (root.has("pitch_program")) {
     const Table t = root.table("pitch_program");
-    t.allow({"rise_duration_s", "kick_angle_deg", "kick_duration_s", "initial_speed_mps",
-             "initial_flight_angle_deg"});
-    m.pitch.initial_speed_mps = t.number_or("initial_speed_mps", 0.0);
-    m.pitch.initial_flight_angle_deg = t.number_or("initial_flight_angle_deg", 0.0);
-    m.pitch.rise_duration_s = t.number_or("rise_duration_s", m.pitch.rise_duration_s);
-    m.pitch.kick_angle_deg = t.number_or("kick_angle_deg", m.pitch.kick_angle_deg);
-    m.pitch.kick_duration_s = t.number_or("kick_duration_s", m.pitch.kick_duration_s);
-    need_range(t, "rise_duration_s", m.pitch.rise_duration_s, 0.0, 1e4, "s");
-    need_range(t, "kick_duration_s", m.pitch.kick_duration_s, 0.0, 1e4, "s");
+    t.allow_known_keys();
+    m.pitch.initial_speed_mps = t.number_or("initial_speed_mps");
+    m.pitch.initial_flight_angle_deg = t.number_or("initial_flight_angle_deg");
+    m.pitch.rise_duration_s = ranged_number_or(t, "rise_duration_s");
+    m.pitch.kick_angle_deg = t.number_or("kick_angle_deg");
+    m.pitch.kick_duration_s = ranged_number_or(t, "kick_duration_s");
     need_duration(t, "rise_duration_s", m.pitch.rise_duration_s, 1e4);
     need_duration(t, "kick_duration_s", m.pitch.kick_duration_s, 1e4);
   }
   if (root.has("staging")) {
     const Table t = root.table("staging");
-    t.allow({"separation_offset_s", "coast_before_s"});
-    m.staging.separation_offset_s = t.number_or("separation_offset_s", 0.0);
-    need_range(t, "separation_offset_s", m.staging.separation_offset_s, -1e4, 1e4, "s");
+    t.allow_known_keys();
+    m.staging.separation_offset_s = ranged_number_or(t, "separation_offset_s");
     need_duration(t, "separation_offset_s", m.staging.separation_offset_s, 1e4);
     if (t.has("coast_before_s")) m.staging.coast_before_s = t.numbers("coast_before_s");
     for (std::size_t k = 0; k < m.staging.coast_before_s.size(); ++k) {
       const std::string key = "coast_before_s[" + std::to_string(k) + "]";
-      need_range(t, key.c_str(), m.staging.coast_before_s[k], 0.0, 1e6, "s");
+      need_range(t, key, m.staging.coast_before_s[k]);
       need_duration(t, key.c_str(), m.staging.coast_before_s[k], 1e6);
     }
   }
   if (root.has("models")) {
     const Table t = root.table("models");
-    t.allow({"atmosphere", "atmosphere_fit", "exponential_rho0_kgpm3", "exponential_scale_height_m",
-             "exponential_temperature_K"});
+    t.allow_known_keys();
     if (t.has("atmosphere") && t.has("atmosphere_fit")) {
       throw InputError(source, "models", "give at most one of atmosphere and atmosphere_fit");
     }
@@ -326,14 +354,12 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     // each within its physical range (docs/reliability.md); the model's defaults
     // where a key is absent.
     const bool exponential = std::holds_alternative<ExponentialAtmosphere>(m.atmosphere);
-    const ExponentialAtmosphere defaults;
     struct Parameter {
       const char* key;
-      double value, lo, hi;
-      const char* unit;
-    } parameters[] = {{"exponential_rho0_kgpm3", defaults.rho0_kgpm3(), 1e-6, 1e3, "kg/m^3"},
-                      {"exponential_scale_height_m", defaults.scale_height_m(), 1e2, 1e6, "m"},
-                      {"exponential_temperature_K", defaults.temperature_K(), 1.0, 1e4, "K"}};
+      double value;
+    } parameters[] = {{"exponential_rho0_kgpm3", t.default_number("exponential_rho0_kgpm3")},
+                      {"exponential_scale_height_m", t.default_number("exponential_scale_height_m")},
+                      {"exponential_temperature_K", t.default_number("exponential_temperature_K")}};
     for (Parameter& p : parameters) {
       if (!t.has(p.key)) continue;
       if (!exponential) {
@@ -342,7 +368,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
         throw InputError(source, t.key(p.key), "only with atmosphere = \"exponential\" (this case's atmosphere is " + what + ")");
       }
       p.value = t.number(p.key);
-      need_range(t, p.key, p.value, p.lo, p.hi, p.unit);
+      need_range(t, p.key, p.value);
     }
     if (exponential) {
       m.atmosphere = ExponentialAtmosphere(parameters[0].value, parameters[1].value, parameters[2].value);
@@ -350,26 +376,24 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
   }
   {
     const Table v = root.table("vehicle");
-    v.allow({"payload_kg", "diameter_m", "reference_area_m2", "cl", "cd_table", "cd_constant", "cd_fit",
-             "stages", "boosters"});
+    v.allow_known_keys();
     m.vehicle.payload_kg = v.number("payload_kg");
     if (m.vehicle.payload_kg < 0.0) throw InputError(source, "vehicle.payload_kg", "must be non-negative, got " + number_text(m.vehicle.payload_kg));
-    need_range(v, "payload_kg", m.vehicle.payload_kg, 0.0, kMaxMassKg, "kg");
+    need_range(v, "payload_kg", m.vehicle.payload_kg);
     if (v.has("diameter_m") == v.has("reference_area_m2")) {
       throw InputError(source, "vehicle", "give exactly one of diameter_m and reference_area_m2");
     }
     if (v.has("diameter_m")) {
       const double d = v.number("diameter_m");
       need_positive(v, "diameter_m", d);
-      need_range(v, "diameter_m", d, 0.0, 1e3, "m");
+      need_range(v, "diameter_m", d);
       m.vehicle.aero.reference_area_m2 = reference_area_from_diameter(d);
     } else {
       m.vehicle.aero.reference_area_m2 = v.number("reference_area_m2");
       need_positive(v, "reference_area_m2", m.vehicle.aero.reference_area_m2);
-      need_range(v, "reference_area_m2", m.vehicle.aero.reference_area_m2, 0.0, 1e6, "m^2");
+      need_range(v, "reference_area_m2", m.vehicle.aero.reference_area_m2);
     }
-    m.vehicle.aero.cl = v.number_or("cl", 0.0);
-    need_range(v, "cl", m.vehicle.aero.cl, -10.0, 10.0, "");
+    m.vehicle.aero.cl = ranged_number_or(v, "cl");
     if (int(v.has("cd_table")) + int(v.has("cd_constant")) + int(v.has("cd_fit")) != 1) {
       throw InputError(source, "vehicle",
                        "give exactly one of cd_table (a CSV file), cd_fit (a fit file) and cd_constant");
@@ -381,7 +405,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
         m.vehicle.aero.cd_model = read_cd_table(v, "cd_table", base_dir, embedded);
       } else {
         const double cd = v.number("cd_constant");
-        need_range(v, "cd_constant", cd, 0.0, 100.0, "");
+        need_range(v, "cd_constant", cd);
         m.vehicle.aero.cd_model = CdTable({0.0, 1.0}, {cd, cd}, source + ": vehicle.cd_constant");
       }
     } catch (const InputError& e) {
@@ -404,11 +428,10 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
       need_positive(s, "structure_kg", structure);
       need_positive(s, ve_key, ve_in);
       need_positive(s, "burn_time_s", burn);
-      need_range(s, "propellant_kg", propellant, kMinMassKg, kMaxMassKg, "kg");
-      need_range(s, "structure_kg", structure, kMinMassKg, kMaxMassKg, "kg");
-      if (s.has("isp_s")) need_range(s, "isp_s", ve_in, 0.0, kMaxExhaustVelocityMps / kG0_mps2, "s");
-      else need_range(s, "exhaust_velocity_mps", ve_in, 0.0, kMaxExhaustVelocityMps, "m/s");
-      need_range(s, "burn_time_s", burn, 1e-3, 1e6, "s");
+      need_range(s, "propellant_kg", propellant);
+      need_range(s, "structure_kg", structure);
+      need_range(s, ve_key, ve_in);
+      need_range(s, "burn_time_s", burn);
       ve = s.has("isp_s") ? ve_in * kG0_mps2 : ve_in;
       // Thrust = ve * propellant / burn time, derived here: name the key it came from.
       const double thrust = ve * propellant / burn;
@@ -421,8 +444,8 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     const toml::array* stages = v.array_of_tables("stages");
     if (stages->empty()) throw InputError(source, "vehicle.stages", "at least one stage is required");
     for (std::size_t i = 0; i < stages->size(); ++i) {
-      const Table s(*stages->get(i)->as_table(), "vehicle.stages[" + std::to_string(i) + "]", source);
-      s.allow({"name", "propellant_kg", "structure_kg", "exhaust_velocity_mps", "isp_s", "burn_time_s"});
+      const Table s(*stages->get(i)->as_table(), "vehicle.stages[" + std::to_string(i) + "]", "vehicle.stages", source);
+      s.allow_known_keys();
       Stage st;
       st.name = s.string_or("name", std::to_string(i + 1));
       read_motor(s, st.propellant_kg, st.structure_kg, st.exhaust_velocity_mps, st.burn_time_s);
@@ -431,22 +454,20 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     if (v.has("boosters")) {
       const toml::array* boosters = v.array_of_tables("boosters");
       for (std::size_t i = 0; i < boosters->size(); ++i) {
-        const Table s(*boosters->get(i)->as_table(), "vehicle.boosters[" + std::to_string(i) + "]", source);
-        s.allow({"name", "count", "propellant_kg", "structure_kg", "exhaust_velocity_mps", "isp_s",
-                 "burn_time_s", "stage", "ignition_delay_s"});
+        const Table s(*boosters->get(i)->as_table(), "vehicle.boosters[" + std::to_string(i) + "]", "vehicle.boosters", source);
+        s.allow_known_keys();
         BoosterGroup b;
         b.name = s.string_or("name", std::to_string(i + 1));
-        const long count = s.integer_or("count", 1);
-        if (count < 1 || count > 1000) throw InputError(source, s.key("count"), "must lie in [1, 1000], got " + std::to_string(count));
+        const long count = s.integer_or("count");
+        need_range(s, "count", static_cast<double>(count));
         b.count = static_cast<int>(count);
         read_motor(s, b.propellant_kg, b.structure_kg, b.exhaust_velocity_mps, b.burn_time_s);
-        const long stage = s.integer_or("stage", 1);
+        const long stage = s.integer_or("stage");
         if (stage < 1 || stage > static_cast<long>(m.vehicle.stages.size()))
           throw InputError(source, s.key("stage"), "must name a core stage, 1 to " +
                                                       std::to_string(m.vehicle.stages.size()) + ", got " + std::to_string(stage));
         b.stage = static_cast<int>(stage);
-        b.ignition_delay_s = s.number_or("ignition_delay_s", 0.0);
-        need_range(s, "ignition_delay_s", b.ignition_delay_s, 0.0, 1e6, "s");
+        b.ignition_delay_s = ranged_number_or(s, "ignition_delay_s");
         need_duration(s, "ignition_delay_s", b.ignition_delay_s, 1e6);
         m.vehicle.boosters.push_back(b);
       }
@@ -454,36 +475,36 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
   }
   if (root.has("simulation")) {
     const Table t = root.table("simulation");
-    t.allow({"integrator", "max_coast_s", "max_steps", "propagate_stages"});
+    t.allow_known_keys();
     c.sim.integrator = integrator_from_string(t.string_or("integrator", "adams"), source, "simulation.integrator");
-    c.sim.max_coast_s = t.number_or("max_coast_s", c.sim.max_coast_s);
-    c.sim.max_steps = t.integer_or("max_steps", c.sim.max_steps);
+    c.sim.max_coast_s = t.number_or("max_coast_s");
+    c.sim.max_steps = t.integer_or("max_steps");
     c.sim.propagate_stages = t.boolean_or("propagate_stages", c.sim.propagate_stages);
   }
   if (root.has("tolerances")) {
     const Table t = root.table("tolerances");
-    t.allow({"rtol", "atol_position_m", "atol_velocity_mps", "atol_mass_kg"});
-    c.sim.rtol = t.number_or("rtol", c.sim.rtol);
-    c.sim.atol_position_m = t.number_or("atol_position_m", c.sim.atol_position_m);
-    c.sim.atol_velocity_mps = t.number_or("atol_velocity_mps", c.sim.atol_velocity_mps);
-    c.sim.atol_mass_kg = t.number_or("atol_mass_kg", c.sim.atol_mass_kg);
+    t.allow_known_keys();
+    c.sim.rtol = t.number_or("rtol");
+    c.sim.atol_position_m = t.number_or("atol_position_m");
+    c.sim.atol_velocity_mps = t.number_or("atol_velocity_mps");
+    c.sim.atol_mass_kg = t.number_or("atol_mass_kg");
   }
   if (root.has("output")) {
     const Table t = root.table("output");
-    t.allow({"step_s"});
-    c.sim.output_step_s = t.number_or("step_s", c.sim.output_step_s);
+    t.allow_known_keys();
+    c.sim.output_step_s = t.number_or("step_s");
   }
   if (root.has("target")) {
     // The injection state `ascendo optimize` aims at when no --target is given.
     const Table t = root.table("target");
-    t.allow({"radius_km", "inertial_speed_mps", "inertial_flight_angle_deg"});
+    t.allow_known_keys();
     InjectionConditions tg;
     tg.radius_m = t.number("radius_km") * 1e3;
     tg.inertial_speed_mps = t.number("inertial_speed_mps");
     tg.inertial_flight_angle_deg = t.number("inertial_flight_angle_deg");
     need_range(t, "radius_km", tg.radius_m / 1e3, m.earth.radius_m / 1e3 + 80.0, 1e6, "km");
-    need_range(t, "inertial_speed_mps", tg.inertial_speed_mps, 1.0, 1e5, "m/s");
-    need_range(t, "inertial_flight_angle_deg", tg.inertial_flight_angle_deg, 1e-6, 180.0 - 1e-6, "deg");
+    need_range(t, "inertial_speed_mps", tg.inertial_speed_mps);
+    need_range(t, "inertial_flight_angle_deg", tg.inertial_flight_angle_deg);
     c.target = tg;
   }
   // Whole-mission checks (T/W at lift-off, pitch program against the burn, ...).

@@ -17,6 +17,7 @@ add_custom_command(
 ascendo_library(ascendo_io io
   SOURCES
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/case_keys.cpp
     ${PROJECT_SOURCE_DIR}/src/io/optimize_report.cpp
     ${PROJECT_SOURCE_DIR}/src/io/trajectory_csv.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp

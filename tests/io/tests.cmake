@@ -9,3 +9,15 @@ ascendo_test(test_io_vehicle_toml SOURCES io/test_vehicle_toml.cpp LIBS ascendo:
 # The exponential atmosphere's reference density, scale height and temperature as
 # [models] keys: the density law flown, refusal with other models, ranges.
 ascendo_test(test_io_case_exponential_atmosphere SOURCES io/test_case_exponential_atmosphere.cpp LIBS ascendo::io)
+# The key table of the case format (include/ascendo/io/case_keys.hpp) against the
+# reader: the bounds it enforces, the defaults it flies, the format version.
+ascendo_test(test_io_case_keys SOURCES io/test_case_keys.cpp LIBS ascendo::io)
+# A case for another version of the format: the file, the key, the value and the
+# version read are named, exit status 2, no output.
+if(TARGET ascendo_cli)
+  add_test(NAME cli_simulate_unknown_format
+    COMMAND ${CMAKE_COMMAND}
+      "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;${CMAKE_CURRENT_LIST_DIR}/../data/cases/bad_format.toml;--csv;${PROJECT_BINARY_DIR}/cli-test-out/bad_format"
+      -DRC=2 "-DREGEX=bad_format.toml: format: unsupported case format \"ascendo-case/2\" .this version of ascendo reads \"ascendo-case/1\"."
+      -DABSENT=${PROJECT_BINARY_DIR}/cli-test-out/bad_format -P ${CMAKE_CURRENT_LIST_DIR}/../apps/cli_expect.cmake)
+endif()

@@ -1,9 +1,10 @@
 #pragma once
 /// \file
 /// Case files: TOML documents describing one ascent (site, azimuth, vehicle,
-/// models, pitch program, staging and integrator settings). See
-/// data/cases/paper_guajira.toml, the paper's case and the embedded default, for
-/// every key with its unit.
+/// models, pitch program, staging and integrator settings). The keys, with their
+/// types, units, defaults and ranges, are the rows of case_keys()
+/// (ascendo/io/case_keys.hpp; `ascendo schema`). An optional top-level
+/// `format = "ascendo-case/1"` names the version; any other value is refused.
 ///
 /// Every key is checked: an unknown key, a missing required key, a value of the
 /// wrong type or out of range throws InputError naming the file and the dotted key

@@ -1,0 +1,378 @@
+// The key table of the case format and the JSON Schema made from it.
+#include "ascendo/io/case_keys.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+#include "ascendo/core/constants.hpp"
+#include "ascendo/core/numbers.hpp"
+#include "ascendo/sim/simulator.hpp"
+#include "ascendo/sim/mission.hpp"
+
+namespace ascendo {
+namespace {
+
+using T = CaseKeyType;
+
+// One row, filled by chained setters so that each key reads as one line of the table.
+struct Row {
+  CaseKey k;
+  Row(const char* section, const char* name, CaseKeyType type, std::string description) {
+    k.section = section;
+    k.name = name;
+    k.type = type;
+    k.description = std::move(description);
+  }
+  Row& required() { k.required = true; return *this; }
+  Row& unit(const char* u) { k.unit = u; return *this; }
+  Row& def(double v) {
+    k.default_number = v;
+    k.default_text = k.type == CaseKeyType::kInteger ? std::to_string(static_cast<long long>(v)) : round_trip_text(v);
+    return *this;
+  }
+  Row& def_text(const char* text) { k.default_text = text; return *this; }
+  Row& range(double lo, double hi) { k.minimum = lo; k.maximum = hi; return *this; }
+  Row& min(double lo, bool exclusive = false) { k.minimum = lo; k.minimum_exclusive = exclusive; return *this; }
+  Row& max(double hi, bool exclusive = false) { k.maximum = hi; k.maximum_exclusive = exclusive; return *this; }
+  Row& choices(std::vector<std::string> c) { k.choices = std::move(c); return *this; }
+  Row& note(const char* n) { k.range_note = n; return *this; }
+  operator CaseKey() const { return k; }  // NOLINT: rows convert into the table
+};
+
+constexpr const char* kDurationNote = "0, or at least 0.001 s (a shorter segment stops the integrator)";
+
+// The keys shared by a core stage and a booster group: its motor and masses. The
+// upper limits (docs/reliability.md) are a hundred times the largest launchers
+// flown, far from where thrust, mass flow or T/W overflow; a spent stage lighter
+// than 10 g stops the integrator (drag over mass).
+void add_motor_rows(std::vector<CaseKey>& rows, const char* s) {
+  const double max_ve = 1e5;
+  rows.push_back(Row(s, "propellant_kg", T::kNumber, "propellant mass, all burnt during burn_time_s")
+                     .required().unit("kg").range(1e-2, 1e9));
+  rows.push_back(Row(s, "structure_kg", T::kNumber, "dry mass (tanks, engines, interstage), dropped at separation")
+                     .required().unit("kg").range(1e-2, 1e9));
+  rows.push_back(Row(s, "exhaust_velocity_mps", T::kNumber,
+                     "effective exhaust velocity; give exactly one of this and isp_s")
+                     .unit("m/s").min(0.0, true).max(max_ve));
+  rows.push_back(Row(s, "isp_s", T::kNumber,
+                     "specific impulse, flown as isp_s x 9.80665 m/s^2; give exactly one of this and exhaust_velocity_mps")
+                     .unit("s").min(0.0, true).max(max_ve / kG0_mps2));
+  rows.push_back(Row(s, "burn_time_s", T::kNumber,
+                     "burn duration at constant thrust; thrust = ve x propellant_kg / burn_time_s, at most " +
+                         number_text(Vehicle::kMaxThrustN) + " N")
+                     .required().unit("s").range(1e-3, 1e6));
+}
+
+std::vector<CaseKey> make_rows() {
+  const SimOptions sim;
+  std::vector<CaseKey> r;
+  // The top level: the format version and the sections.
+  r.push_back(Row("", "format", T::kString, "version of the case format; optional, only this value is accepted")
+                  .choices({kCaseFormat}));
+  r.push_back(Row("", "case", T::kTable, "name and description of the case"));
+  r.push_back(Row("", "earth", T::kTable, "constants of the Earth model (gravity with J2, rotation)"));
+  r.push_back(Row("", "site", T::kTable, "the launch site").required());
+  r.push_back(Row("", "flight", T::kTable, "the launch azimuth").required());
+  r.push_back(Row("", "pitch_program", T::kTable, "vertical rise, pitch kick, then gravity turn"));
+  r.push_back(Row("", "staging", T::kTable, "the timeline between the burns"));
+  r.push_back(Row("", "models", T::kTable, "the atmosphere model"));
+  r.push_back(Row("", "vehicle", T::kTable, "payload, aerodynamics, stages and boosters").required());
+  r.push_back(Row("", "simulation", T::kTable, "integrator settings of `ascendo simulate`"));
+  r.push_back(Row("", "tolerances", T::kTable, "integrator tolerances"));
+  r.push_back(Row("", "output", T::kTable, "trajectory sampling"));
+  r.push_back(Row("", "target", T::kTable, "injection state `ascendo optimize` aims at when no --target is given"));
+
+  r.push_back(Row("case", "name", T::kString, "short name, used in messages and output folder names").def_text("\"\""));
+  r.push_back(Row("case", "description", T::kString, "free text, not used by the program"));
+
+  const EarthModel earth = EarthModel::paper();
+  r.push_back(Row("earth", "radius_m", T::kNumber, "equatorial radius; the launch site lies on the sphere of this radius")
+                  .unit("m").def(earth.radius_m).range(1e5, 1e8));
+  r.push_back(Row("earth", "mu_m3ps2", T::kNumber, "gravitational parameter GM")
+                  .unit("m^3/s^2").def(earth.mu_m3ps2).range(1e9, 1e20));
+  r.push_back(Row("earth", "j2", T::kNumber, "second zonal harmonic (0: central gravity)").def(earth.j2).range(0.0, 0.01));
+  r.push_back(Row("earth", "omega_radps", T::kNumber, "rotation rate (0: a non-rotating Earth)")
+                  .unit("rad/s").def(earth.omega_radps).range(0.0, 1e-3));
+
+  r.push_back(Row("site", "latitude_deg", T::kNumber, "geocentric latitude, north positive")
+                  .required().unit("deg").min(-89.9, true).max(89.9, true));
+  r.push_back(Row("site", "longitude_deg", T::kNumber, "longitude, east positive")
+                  .required().unit("deg").range(-180.0, 360.0));
+  r.push_back(Row("site", "name", T::kString, "name of the site, not used by the program"));
+
+  r.push_back(Row("flight", "azimuth_deg", T::kNumber, "launch azimuth from north, clockwise (90: due east)")
+                  .required().unit("deg").min(-360.0, true).max(360.0));
+
+  const PitchProgram pitch;
+  r.push_back(Row("pitch_program", "rise_duration_s", T::kNumber, "vertical rise after lift-off")
+                  .unit("s").def(pitch.rise_duration_s).range(0.0, 1e4).note(kDurationNote));
+  r.push_back(Row("pitch_program", "kick_angle_deg", T::kNumber,
+                  "thrust angle from the vertical, towards the azimuth, held during the kick")
+                  .unit("deg").def(pitch.kick_angle_deg).min(0.0).max(90.0, true));
+  r.push_back(Row("pitch_program", "kick_duration_s", T::kNumber, "duration of the pitch kick; then zero angle of attack")
+                  .unit("s").def(pitch.kick_duration_s).range(0.0, 1e4).note(kDurationNote));
+  r.push_back(Row("pitch_program", "initial_speed_mps", T::kNumber,
+                  "Earth-relative speed at lift-off (the paper's \"small nonzero\" start; 0 on a pad)")
+                  .unit("m/s").def(pitch.initial_speed_mps).min(0.0).max(1000.0, true));
+  r.push_back(Row("pitch_program", "initial_flight_angle_deg", T::kNumber,
+                  "flight angle from the vertical at lift-off, towards the azimuth")
+                  .unit("deg").def(pitch.initial_flight_angle_deg).min(0.0).max(90.0, true));
+
+  r.push_back(Row("staging", "separation_offset_s", T::kNumber,
+                  "stage k+1 ignites at stage k's burnout plus this (negative: before burnout, the rest "
+                  "of the propellant falls with the stage)")
+                  .unit("s").def(0.0).range(-1e4, 1e4)
+                  .note("0, or at least 0.001 s in magnitude; more than minus the shortest burn time"));
+  r.push_back(Row("staging", "coast_before_s", T::kNumberArray,
+                  "coast before each ignition, one entry per stage (entry 0, before lift-off, is 0): stage k+1 "
+                  "ignites coast_before_s[k] s after stage k separates")
+                  .unit("s").def_text("[]").range(0.0, 1e6).note("each entry 0, or at least 0.001 s"));
+
+  r.push_back(Row("models", "atmosphere", T::kString,
+                  "atmosphere model (docs/model-atmosphere.md); give at most one of this and atmosphere_fit")
+                  .def_text("\"ardc1959\"").choices({"ardc1959", "us1976", "exponential"}));
+  r.push_back(Row("models", "atmosphere_fit", T::kString,
+                  "a smooth atmosphere fit written by `ascendo fit` (JSON), relative to the case file"));
+  const ExponentialAtmosphere exp_atm;
+  r.push_back(Row("models", "exponential_rho0_kgpm3", T::kNumber, "sea-level density of rho0 exp(-z/H); only with atmosphere = \"exponential\"")
+                  .unit("kg/m^3").def(exp_atm.rho0_kgpm3()).range(1e-6, 1e3));
+  r.push_back(Row("models", "exponential_scale_height_m", T::kNumber, "scale height H; only with atmosphere = \"exponential\"")
+                  .unit("m").def(exp_atm.scale_height_m()).range(1e2, 1e6));
+  r.push_back(Row("models", "exponential_temperature_K", T::kNumber,
+                  "temperature of the isothermal exponential atmosphere (speed of sound, Mach); only with atmosphere = \"exponential\"")
+                  .unit("K").def(exp_atm.temperature_K()).range(1.0, 1e4));
+
+  r.push_back(Row("vehicle", "payload_kg", T::kNumber, "payload mass, carried to the end of the last burn")
+                  .required().unit("kg").range(0.0, 1e9));
+  r.push_back(Row("vehicle", "diameter_m", T::kNumber,
+                  "body diameter; reference area pi d^2 / 4. Give exactly one of this and reference_area_m2")
+                  .unit("m").min(0.0, true).max(1e3));
+  r.push_back(Row("vehicle", "reference_area_m2", T::kNumber, "aerodynamic reference area; give exactly one of this and diameter_m")
+                  .unit("m^2").min(0.0, true).max(1e6));
+  r.push_back(Row("vehicle", "cl", T::kNumber, "lift coefficient per radian of angle of attack (0: no lift)")
+                  .def(0.0).range(-10.0, 10.0));
+  r.push_back(Row("vehicle", "cd_table", T::kString,
+                  "drag coefficient against Mach, a CSV table (mach,cd) relative to the case file; give exactly one of "
+                  "cd_table, cd_constant and cd_fit"));
+  r.push_back(Row("vehicle", "cd_constant", T::kNumber, "a drag coefficient independent of Mach; give exactly one of cd_table, cd_constant and cd_fit")
+                  .range(0.0, 100.0));
+  r.push_back(Row("vehicle", "cd_fit", T::kString,
+                  "a smooth Cd(Mach) fit written by `ascendo fit` (JSON), relative to the case file; give exactly one "
+                  "of cd_table, cd_constant and cd_fit"));
+  r.push_back(Row("vehicle", "stages", T::kArrayOfTables, "the core stages, first to burn first; at least one").required());
+  r.push_back(Row("vehicle", "boosters", T::kArrayOfTables, "groups of strap-on boosters burning beside a core stage"));
+
+  r.push_back(Row("vehicle.stages", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ..."));
+  add_motor_rows(r, "vehicle.stages");
+
+  r.push_back(Row("vehicle.boosters", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ..."));
+  r.push_back(Row("vehicle.boosters", "count", T::kInteger, "identical boosters in the group").def(1).range(1, 1000));
+  add_motor_rows(r, "vehicle.boosters");
+  r.push_back(Row("vehicle.boosters", "stage", T::kInteger, "the core stage they burn beside (1: the first)")
+                  .def(1).min(1).note("at most the number of stages"));
+  r.push_back(Row("vehicle.boosters", "ignition_delay_s", T::kNumber, "ignition after that stage's ignition (0: lit with it)")
+                  .unit("s").def(0.0).range(0.0, 1e6).note(kDurationNote));
+
+  r.push_back(Row("simulation", "integrator", T::kString, "adams: CVODE Adams; bdf: CVODE BDF; ida: IDA (DAE form)")
+                  .def_text("\"adams\"").choices({"adams", "bdf", "ida"}));
+  r.push_back(Row("simulation", "max_coast_s", T::kNumber, "a spent stage still flying this long after separation is taken to be in orbit")
+                  .unit("s").def(sim.max_coast_s).range(1.0, SimOptions::kMaxCoastS));
+  r.push_back(Row("simulation", "max_steps", T::kInteger, "integrator steps per flight segment before the flight is stopped")
+                  .def(static_cast<double>(sim.max_steps)).range(10, static_cast<double>(SimOptions::kMaxSteps)));
+  r.push_back(Row("simulation", "propagate_stages", T::kBoolean, "follow the spent stages and boosters to impact")
+                  .def_text(sim.propagate_stages ? "true" : "false"));
+
+  r.push_back(Row("tolerances", "rtol", T::kNumber, "relative tolerance of the integrator").def(sim.rtol).range(1e-14, 1e-2));
+  r.push_back(Row("tolerances", "atol_position_m", T::kNumber, "absolute tolerance on each position component")
+                  .unit("m").def(sim.atol_position_m).range(1e-12, 1e6));
+  r.push_back(Row("tolerances", "atol_velocity_mps", T::kNumber, "absolute tolerance on each velocity component")
+                  .unit("m/s").def(sim.atol_velocity_mps).range(1e-12, 1e6));
+  r.push_back(Row("tolerances", "atol_mass_kg", T::kNumber, "absolute tolerance on the mass")
+                  .unit("kg").def(sim.atol_mass_kg).range(1e-12, 1e6));
+
+  r.push_back(Row("output", "step_s", T::kNumber, "spacing of the trajectory samples (0: the events only)")
+                  .unit("s").def(sim.output_step_s).range(0.0, SimOptions::kMaxOutputStepS).note("0, or at least 0.001 s"));
+
+  r.push_back(Row("target", "radius_km", T::kNumber, "radius of the injection point from the Earth's centre")
+                  .required().unit("km").max(1e6).note("at least earth.radius_m / 1000 + 80 km"));
+  r.push_back(Row("target", "inertial_speed_mps", T::kNumber, "inertial speed at injection")
+                  .required().unit("m/s").range(1.0, 1e5));
+  r.push_back(Row("target", "inertial_flight_angle_deg", T::kNumber, "inertial flight angle at injection, from the local vertical (90: horizontal)")
+                  .required().unit("deg").range(1e-6, 180.0 - 1e-6));
+  return r;
+}
+
+std::string bound_text(double v) { return number_text(v); }
+
+nlohmann::json key_schema(const CaseKey& k);
+
+// The schema of one section: an object with a property per row.
+nlohmann::json section_schema(const std::string& section, const std::string& description) {
+  nlohmann::json s = {{"type", "object"}, {"additionalProperties", false}};
+  if (!description.empty()) s["description"] = description;
+  nlohmann::json props = nlohmann::json::object();
+  nlohmann::json required = nlohmann::json::array();
+  for (const CaseKey& k : case_keys()) {
+    if (k.section != section) continue;
+    props[k.name] = key_schema(k);
+    if (k.required) required.push_back(k.name);
+  }
+  s["properties"] = props;
+  if (!required.empty()) s["required"] = required;
+  nlohmann::json all = nlohmann::json::array();
+  for (const CaseKeyGroup& g : case_key_groups()) {
+    if (g.section != section) continue;
+    if (g.exactly_one) {
+      nlohmann::json one = nlohmann::json::array();
+      for (const std::string& key : g.keys) one.push_back({{"required", {key}}});
+      all.push_back({{"oneOf", one}});
+    } else {
+      for (std::size_t i = 0; i < g.keys.size(); ++i)
+        for (std::size_t j = i + 1; j < g.keys.size(); ++j)
+          all.push_back({{"not", {{"required", {g.keys[i], g.keys[j]}}}}});
+    }
+  }
+  if (!all.empty()) s["allOf"] = all;
+  return s;
+}
+
+void add_bounds(nlohmann::json& s, const CaseKey& k) {
+  if (k.minimum) s[k.minimum_exclusive ? "exclusiveMinimum" : "minimum"] = *k.minimum;
+  if (k.maximum) s[k.maximum_exclusive ? "exclusiveMaximum" : "maximum"] = *k.maximum;
+}
+
+nlohmann::json key_schema(const CaseKey& k) {
+  std::string text = k.description;
+  if (!k.unit.empty()) text += " [" + k.unit + "]";
+  if (!k.range_note.empty()) text += "; range: " + k.range_note;
+  const std::string sub = k.dotted();
+  switch (k.type) {
+    case T::kTable: return section_schema(sub, text);
+    case T::kArrayOfTables: {
+      nlohmann::json s = {{"type", "array"}, {"description", text}, {"items", section_schema(sub, "")}};
+      if (k.required) s["minItems"] = 1;
+      return s;
+    }
+    case T::kNumberArray: {
+      nlohmann::json item = {{"type", "number"}};
+      add_bounds(item, k);
+      return {{"type", "array"}, {"description", text}, {"items", item}};
+    }
+    default: break;
+  }
+  nlohmann::json s = {{"description", text}};
+  if (k.type == T::kNumber) s["type"] = "number";
+  if (k.type == T::kInteger) s["type"] = "integer";
+  if (k.type == T::kBoolean) s["type"] = "boolean";
+  if (k.type == T::kString) s["type"] = "string";
+  if (k.type == T::kNumber || k.type == T::kInteger) add_bounds(s, k);
+  if (!k.choices.empty()) s["enum"] = k.choices;
+  if (k.default_number) {
+    s["default"] = *k.default_number;
+  } else if (k.type == T::kBoolean && !k.default_text.empty()) {
+    s["default"] = k.default_text == "true";
+  } else if (k.type == T::kString && k.default_text.size() >= 2 && k.default_text.front() == '"') {
+    s["default"] = k.default_text.substr(1, k.default_text.size() - 2);
+  }
+  if (!k.unit.empty()) s["x-unit"] = k.unit;
+  return s;
+}
+
+}  // namespace
+
+const char* to_string(CaseKeyType type) {
+  switch (type) {
+    case T::kTable: return "table";
+    case T::kArrayOfTables: return "array of tables";
+    case T::kNumber: return "number";
+    case T::kInteger: return "integer";
+    case T::kBoolean: return "boolean";
+    case T::kString: return "string";
+    case T::kNumberArray: return "array of numbers";
+  }
+  return "?";
+}
+
+std::string CaseKey::range_text() const {
+  if (!choices.empty()) {
+    std::string out = "one of ";
+    for (std::size_t i = 0; i < choices.size(); ++i) out += (i ? ", " : "") + ("\"" + choices[i] + "\"");
+    return out;
+  }
+  if (minimum && maximum) {
+    return std::string(minimum_exclusive ? "(" : "[") + bound_text(*minimum) + ", " + bound_text(*maximum) +
+           (maximum_exclusive ? ")" : "]");
+  }
+  if (minimum) return std::string(minimum_exclusive ? "> " : ">= ") + bound_text(*minimum);
+  if (maximum) return std::string(maximum_exclusive ? "< " : "<= ") + bound_text(*maximum);
+  return "";
+}
+
+bool CaseKey::in_range(double v) const {
+  if (minimum && !(minimum_exclusive ? v > *minimum : v >= *minimum)) return false;
+  if (maximum && !(maximum_exclusive ? v < *maximum : v <= *maximum)) return false;
+  return true;
+}
+
+const std::vector<CaseKey>& case_keys() {
+  static const std::vector<CaseKey> rows = make_rows();
+  return rows;
+}
+
+const std::vector<CaseKeyGroup>& case_key_groups() {
+  static const std::vector<CaseKeyGroup> groups = {
+      {"models", {"atmosphere", "atmosphere_fit"}, false},
+      {"vehicle", {"diameter_m", "reference_area_m2"}, true},
+      {"vehicle", {"cd_table", "cd_constant", "cd_fit"}, true},
+      {"vehicle.stages", {"exhaust_velocity_mps", "isp_s"}, true},
+      {"vehicle.boosters", {"exhaust_velocity_mps", "isp_s"}, true},
+  };
+  return groups;
+}
+
+const CaseKey* find_case_key(const std::string& section, const std::string& name) {
+  for (const CaseKey& k : case_keys())
+    if (k.section == section && k.name == name) return &k;
+  return nullptr;
+}
+
+std::vector<std::string> case_sections() {
+  std::vector<std::string> out;
+  for (const CaseKey& k : case_keys()) {
+    bool seen = false;
+    for (const std::string& s : out) seen = seen || s == k.section;
+    if (!seen) out.push_back(k.section);
+  }
+  return out;
+}
+
+std::string case_schema_json(int indent) {
+  nlohmann::json s = section_schema("", "An ascendo case file (TOML): one ascent, its site, vehicle and models. "
+                                        "Units are SI unless a key's name says otherwise. Reference: docs/case-file.md.");
+  nlohmann::json doc;
+  doc["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  doc["$id"] = std::string("https://ascendo.invalid/schema/") + kCaseFormat + ".json";
+  doc["title"] = kCaseFormat;
+  for (auto it = s.begin(); it != s.end(); ++it) doc[it.key()] = it.value();
+  return doc.dump(indent) + "\n";
+}
+
+std::string case_keys_json(int indent) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const CaseKey& k : case_keys()) {
+    std::string range = k.range_text();
+    if (!k.range_note.empty()) range += (range.empty() ? "" : "; ") + k.range_note;
+    rows.push_back({{"section", k.section},
+                    {"key", k.name},
+                    {"type", to_string(k.type)},
+                    {"required", k.required},
+                    {"unit", k.unit},
+                    {"default", k.default_text},
+                    {"range", range},
+                    {"description", k.description}});
+  }
+  return rows.dump(indent) + "\n";
+}
+
+}  // namespace ascendo
