@@ -14,6 +14,7 @@ void add_calibrate_command(CLI::App& app);
 void add_size_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
+void add_schema_command(CLI::App& app);
 
 /// The `ascendo` program: registers every command, parses argv, runs the chosen one and
 /// returns the exit status (0 success, 2 bad input, 3 solver failure, 1 anything else).

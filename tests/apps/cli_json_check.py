@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Run an `ascendo ... --json` command and compare values of its JSON with expected ones.
 
-    cli_json_check.py [--rc N] --expect PATH=VALUE~TOL ... [--expect PATH==TEXT] -- CMD ARG...
+    cli_json_check.py [--rc N] --expect PATH=VALUE~TOL ... [--expect PATH==TEXT] [--expect PATH>VALUE] -- CMD ARG...
 
 PATH is a dotted path into the document, with [i] for list elements
 (`stages[1].impact.t_s`, `stage_burn_s[1]`). `PATH=VALUE~TOL` requires a number within
-TOL of VALUE; `PATH==TEXT` requires that exact string (or true/false/null). Every
+TOL of VALUE; `PATH==TEXT` requires that exact string (or true/false/null); `PATH>VALUE`
+and `PATH<VALUE` a number above or below VALUE. Every
 failed comparison is listed, with the value found; the exit status is 1 if any fails.
 The tolerances are chosen by the caller (tests/apps/tests.cmake says where each comes
 from); this script only compares.
@@ -35,9 +36,12 @@ def parse_expectation(text):
     if "==" in text:
         path, want = text.split("==", 1)
         return path, "text", want, None
+    m = re.fullmatch(r"([^=<>]+)([<>])([-+0-9.eE]+)", text)
+    if m:
+        return m.group(1), m.group(2), float(m.group(3)), None
     m = re.fullmatch(r"([^=]+)=([-+0-9.eE]+)~([0-9.eE+-]+)", text)
     if not m:
-        raise ValueError(f"expected PATH=VALUE~TOL or PATH==TEXT, got '{text}'")
+        raise ValueError(f"expected PATH=VALUE~TOL, PATH==TEXT, PATH>VALUE or PATH<VALUE, got '{text}'")
     return m.group(1), "number", float(m.group(2)), float(m.group(3))
 
 
@@ -56,6 +60,9 @@ def check(doc, expectations):
                 failures.append(f"{path}: expected '{want}', found '{shown}'")
         elif not isinstance(got, (int, float)) or isinstance(got, bool):
             failures.append(f"{path}: expected a number, found {json.dumps(got)}")
+        elif kind in "<>":
+            if not (got > want if kind == ">" else got < want):
+                failures.append(f"{path}: {got!r} is not {kind} {want!r}")
         elif not abs(got - want) <= tol:
             failures.append(f"{path}: {got!r} is {got - want:+.3g} from {want!r} (tolerance {tol:g})")
     return failures
@@ -72,7 +79,7 @@ def report(failures, summary):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rc", type=int, default=0, help="expected exit status")
-    parser.add_argument("--expect", action="append", default=[], help="PATH=VALUE~TOL or PATH==TEXT")
+    parser.add_argument("--expect", action="append", default=[], help="PATH=VALUE~TOL, PATH==TEXT, PATH>VALUE or PATH<VALUE")
     parser.add_argument("cmd", nargs=argparse.REMAINDER)
     args = parser.parse_args()
     cmd = args.cmd[1:] if args.cmd and args.cmd[0] == "--" else args.cmd

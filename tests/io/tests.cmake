@@ -12,6 +12,22 @@ ascendo_test(test_io_case_exponential_atmosphere SOURCES io/test_case_exponentia
 # The key table of the case format (include/ascendo/io/case_keys.hpp) against the
 # reader: the bounds it enforces, the defaults it flies, the format version.
 ascendo_test(test_io_case_keys SOURCES io/test_case_keys.cpp LIBS ascendo::io)
+if(TARGET ascendo_cli)
+  find_program(ASCENDO_PYTHON NAMES python3 REQUIRED)
+  # Every key the reader accepts is in docs/case-file.md and the schema, with the
+  # same type, unit, default, range; neither lists a key the reader refuses.
+  add_test(NAME case_file_doc_matches_reader
+    COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_case_doc.py
+      --ascendo $<TARGET_FILE:ascendo_cli> --doc ${PROJECT_SOURCE_DIR}/docs/case-file.md)
+  # The shipped cases validate against the schema (jsonschema); broken copies are
+  # refused by both the schema and the reader.
+  add_test(NAME case_file_schema_validates_cases
+    COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/validate_cases_schema.py
+      --ascendo $<TARGET_FILE:ascendo_cli>
+      ${PROJECT_SOURCE_DIR}/data/cases/paper_guajira.toml
+      ${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml
+      ${PROJECT_SOURCE_DIR}/data/cases/mahia_two_stage.toml)
+endif()
 # A case for another version of the format: the file, the key, the value and the
 # version read are named, exit status 2, no output.
 if(TARGET ascendo_cli)
