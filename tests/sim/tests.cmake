@@ -26,6 +26,7 @@ ascendo_test(test_sim_serial_fallback
     ${PROJECT_SOURCE_DIR}/src/sim/simulator.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/calibration.cpp
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/case_keys.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
     ${ASCENDO_FALLBACK_EMBEDDED}
   LIBS ascendo::fit_models tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
