@@ -37,6 +37,7 @@ struct Row {
   Row& max(double hi, bool exclusive = false) { k.maximum = hi; k.maximum_exclusive = exclusive; return *this; }
   Row& choices(std::vector<std::string> c) { k.choices = std::move(c); return *this; }
   Row& note(const char* n) { k.range_note = n; return *this; }
+  Row& example(const char* toml) { k.example = toml; return *this; }
   operator CaseKey() const { return k; }  // NOLINT: rows convert into the table
 };
 
@@ -48,20 +49,21 @@ constexpr const char* kDurationNote = "0, or at least 0.001 s (a shorter segment
 // than 10 g stops the integrator (drag over mass).
 void add_motor_rows(std::vector<CaseKey>& rows, const char* s) {
   const double max_ve = 1e5;
+  const bool booster = std::string(s) == "vehicle.boosters";
   rows.push_back(Row(s, "propellant_kg", T::kNumber, "propellant mass, all burnt during burn_time_s")
-                     .required().unit("kg").range(1e-2, 1e9));
+                     .required().unit("kg").range(1e-2, 1e9).example(booster ? "3000.0" : "9200.0"));
   rows.push_back(Row(s, "structure_kg", T::kNumber, "dry mass (tanks, engines, interstage), dropped at separation")
-                     .required().unit("kg").range(1e-2, 1e9));
+                     .required().unit("kg").range(1e-2, 1e9).example(booster ? "400.0" : "850.0"));
   rows.push_back(Row(s, "exhaust_velocity_mps", T::kNumber,
                      "effective exhaust velocity; give exactly one of this and isp_s")
-                     .unit("m/s").min(0.0, true).max(max_ve));
+                     .unit("m/s").min(0.0, true).max(max_ve).example(booster ? "2400.0" : "2991.0"));
   rows.push_back(Row(s, "isp_s", T::kNumber,
                      "specific impulse, flown as isp_s x 9.80665 m/s^2; give exactly one of this and exhaust_velocity_mps")
-                     .unit("s").min(0.0, true).max(max_ve / kG0_mps2));
+                     .unit("s").min(0.0, true).max(max_ve / kG0_mps2).example(booster ? "245.0" : "305.0"));
   rows.push_back(Row(s, "burn_time_s", T::kNumber,
                      "burn duration at constant thrust; thrust = ve x propellant_kg / burn_time_s, at most " +
                          number_text(Vehicle::kMaxThrustN) + " N")
-                     .required().unit("s").range(1e-3, 1e6));
+                     .required().unit("s").range(1e-3, 1e6).example(booster ? "45.0" : "150.0"));
 }
 
 std::vector<CaseKey> make_rows() {
@@ -69,7 +71,8 @@ std::vector<CaseKey> make_rows() {
   std::vector<CaseKey> r;
   // The top level: the format version and the sections.
   r.push_back(Row("", "format", T::kString, "version of the case format; optional, only this value is accepted")
-                  .choices({kCaseFormat}));
+                  .choices({kCaseFormat})
+                  .example("\"ascendo-case/1\""));
   r.push_back(Row("", "case", T::kTable, "name and description of the case"));
   r.push_back(Row("", "earth", T::kTable, "constants of the Earth model (gravity with J2, rotation)"));
   r.push_back(Row("", "site", T::kTable, "the launch site").required());
@@ -83,123 +86,164 @@ std::vector<CaseKey> make_rows() {
   r.push_back(Row("", "output", T::kTable, "trajectory sampling"));
   r.push_back(Row("", "target", T::kTable, "injection state `ascendo optimize` aims at when no --target is given"));
 
-  r.push_back(Row("case", "name", T::kString, "short name, used in messages and output folder names").def_text("\"\""));
-  r.push_back(Row("case", "description", T::kString, "free text, not used by the program"));
+  r.push_back(Row("case", "name", T::kString, "short name, used in messages and output folder names").def_text("\"\"")
+                  .example("\"mahia_two_stage\""));
+  r.push_back(Row("case", "description", T::kString, "free text, not used by the program")
+                  .example("\"two-stage launcher from Mahia\""));
 
   const EarthModel earth = EarthModel::paper();
   r.push_back(Row("earth", "radius_m", T::kNumber, "equatorial radius; the launch site lies on the sphere of this radius")
-                  .unit("m").def(earth.radius_m).range(1e5, 1e8));
+                  .unit("m").def(earth.radius_m).range(1e5, 1e8)
+                  .example("6378137.0"));
   r.push_back(Row("earth", "mu_m3ps2", T::kNumber, "gravitational parameter GM")
-                  .unit("m^3/s^2").def(earth.mu_m3ps2).range(1e9, 1e20));
-  r.push_back(Row("earth", "j2", T::kNumber, "second zonal harmonic (0: central gravity)").def(earth.j2).range(0.0, 0.01));
+                  .unit("m^3/s^2").def(earth.mu_m3ps2).range(1e9, 1e20)
+                  .example("3.986004418e14"));
+  r.push_back(Row("earth", "j2", T::kNumber, "second zonal harmonic (0: central gravity)").def(earth.j2).range(0.0, 0.01)
+                  .example("1.08263e-3"));
   r.push_back(Row("earth", "omega_radps", T::kNumber, "rotation rate (0: a non-rotating Earth)")
-                  .unit("rad/s").def(earth.omega_radps).range(0.0, 1e-3));
+                  .unit("rad/s").def(earth.omega_radps).range(0.0, 1e-3)
+                  .example("7.292115e-5"));
 
   r.push_back(Row("site", "latitude_deg", T::kNumber, "geocentric latitude, north positive")
-                  .required().unit("deg").min(-89.9, true).max(89.9, true));
+                  .required().unit("deg").min(-89.9, true).max(89.9, true)
+                  .example("-39.26"));
   r.push_back(Row("site", "longitude_deg", T::kNumber, "longitude, east positive")
-                  .required().unit("deg").range(-180.0, 360.0));
-  r.push_back(Row("site", "name", T::kString, "name of the site, not used by the program"));
+                  .required().unit("deg").range(-180.0, 360.0)
+                  .example("177.86"));
+  r.push_back(Row("site", "name", T::kString, "name of the site, not used by the program")
+                  .example("\"Mahia\""));
 
   r.push_back(Row("flight", "azimuth_deg", T::kNumber, "launch azimuth from north, clockwise (90: due east)")
-                  .required().unit("deg").min(-360.0, true).max(360.0));
+                  .required().unit("deg").min(-360.0, true).max(360.0)
+                  .example("90.0"));
 
   const PitchProgram pitch;
   r.push_back(Row("pitch_program", "rise_duration_s", T::kNumber, "vertical rise after lift-off")
-                  .unit("s").def(pitch.rise_duration_s).range(0.0, 1e4).note(kDurationNote));
+                  .unit("s").def(pitch.rise_duration_s).range(0.0, 1e4).note(kDurationNote)
+                  .example("8.0"));
   r.push_back(Row("pitch_program", "kick_angle_deg", T::kNumber,
                   "thrust angle from the vertical, towards the azimuth, held during the kick")
-                  .unit("deg").def(pitch.kick_angle_deg).min(0.0).max(90.0, true));
+                  .unit("deg").def(pitch.kick_angle_deg).min(0.0).max(90.0, true)
+                  .example("2.9"));
   r.push_back(Row("pitch_program", "kick_duration_s", T::kNumber, "duration of the pitch kick; then zero angle of attack")
-                  .unit("s").def(pitch.kick_duration_s).range(0.0, 1e4).note(kDurationNote));
+                  .unit("s").def(pitch.kick_duration_s).range(0.0, 1e4).note(kDurationNote)
+                  .example("10.0"));
   r.push_back(Row("pitch_program", "initial_speed_mps", T::kNumber,
                   "Earth-relative speed at lift-off (the paper's \"small nonzero\" start; 0 on a pad)")
-                  .unit("m/s").def(pitch.initial_speed_mps).min(0.0).max(1000.0, true));
+                  .unit("m/s").def(pitch.initial_speed_mps).min(0.0).max(1000.0, true)
+                  .example("1.0"));
   r.push_back(Row("pitch_program", "initial_flight_angle_deg", T::kNumber,
                   "flight angle from the vertical at lift-off, towards the azimuth")
-                  .unit("deg").def(pitch.initial_flight_angle_deg).min(0.0).max(90.0, true));
+                  .unit("deg").def(pitch.initial_flight_angle_deg).min(0.0).max(90.0, true)
+                  .example("0.5"));
 
   r.push_back(Row("staging", "separation_offset_s", T::kNumber,
                   "stage k+1 ignites at stage k's burnout plus this (negative: before burnout, the rest "
                   "of the propellant falls with the stage)")
                   .unit("s").def(0.0).range(-1e4, 1e4)
-                  .note("0, or at least 0.001 s in magnitude; more than minus the shortest burn time"));
+                  .note("0, or at least 0.001 s in magnitude; more than minus the shortest burn time")
+                  .example("2.0"));
   r.push_back(Row("staging", "coast_before_s", T::kNumberArray,
                   "coast before each ignition, one entry per stage (entry 0, before lift-off, is 0): stage k+1 "
                   "ignites coast_before_s[k] s after stage k separates")
-                  .unit("s").def_text("[]").range(0.0, 1e6).note("each entry 0, or at least 0.001 s"));
+                  .unit("s").def_text("[]").range(0.0, 1e6).note("each entry 0, or at least 0.001 s")
+                  .example("[0.0, 30.0]"));
 
   r.push_back(Row("models", "atmosphere", T::kString,
                   "atmosphere model (docs/model-atmosphere.md); give at most one of this and atmosphere_fit")
-                  .def_text("\"ardc1959\"").choices({"ardc1959", "us1976", "exponential"}));
+                  .def_text("\"ardc1959\"").choices({"ardc1959", "us1976", "exponential"})
+                  .example("\"us1976\""));
   r.push_back(Row("models", "atmosphere_fit", T::kString,
-                  "a smooth atmosphere fit written by `ascendo fit` (JSON), relative to the case file"));
+                  "a smooth atmosphere fit written by `ascendo fit` (JSON), relative to the case file")
+                  .example("\"../fits/atmosphere_us1976.json\""));
   const ExponentialAtmosphere exp_atm;
   r.push_back(Row("models", "exponential_rho0_kgpm3", T::kNumber, "sea-level density of rho0 exp(-z/H); only with atmosphere = \"exponential\"")
-                  .unit("kg/m^3").def(exp_atm.rho0_kgpm3()).range(1e-6, 1e3));
+                  .unit("kg/m^3").def(exp_atm.rho0_kgpm3()).range(1e-6, 1e3)
+                  .example("1.225"));
   r.push_back(Row("models", "exponential_scale_height_m", T::kNumber, "scale height H; only with atmosphere = \"exponential\"")
-                  .unit("m").def(exp_atm.scale_height_m()).range(1e2, 1e6));
+                  .unit("m").def(exp_atm.scale_height_m()).range(1e2, 1e6)
+                  .example("7200.0"));
   r.push_back(Row("models", "exponential_temperature_K", T::kNumber,
                   "temperature of the isothermal exponential atmosphere (speed of sound, Mach); only with atmosphere = \"exponential\"")
-                  .unit("K").def(exp_atm.temperature_K()).range(1.0, 1e4));
+                  .unit("K").def(exp_atm.temperature_K()).range(1.0, 1e4)
+                  .example("288.15"));
 
   r.push_back(Row("vehicle", "payload_kg", T::kNumber, "payload mass, carried to the end of the last burn")
-                  .required().unit("kg").range(0.0, 1e9));
+                  .required().unit("kg").range(0.0, 1e9)
+                  .example("300.0"));
   r.push_back(Row("vehicle", "diameter_m", T::kNumber,
                   "body diameter; reference area pi d^2 / 4. Give exactly one of this and reference_area_m2")
-                  .unit("m").min(0.0, true).max(1e3));
+                  .unit("m").min(0.0, true).max(1e3)
+                  .example("1.2"));
   r.push_back(Row("vehicle", "reference_area_m2", T::kNumber, "aerodynamic reference area; give exactly one of this and diameter_m")
-                  .unit("m^2").min(0.0, true).max(1e6));
+                  .unit("m^2").min(0.0, true).max(1e6)
+                  .example("1.131"));
   r.push_back(Row("vehicle", "cl", T::kNumber, "lift coefficient per radian of angle of attack (0: no lift)")
-                  .def(0.0).range(-10.0, 10.0));
+                  .def(0.0).range(-10.0, 10.0)
+                  .example("0.05"));
   r.push_back(Row("vehicle", "cd_table", T::kString,
                   "drag coefficient against Mach, a CSV table (mach,cd) relative to the case file; give exactly one of "
-                  "cd_table, cd_constant and cd_fit"));
+                  "cd_table, cd_constant and cd_fit")
+                  .example("\"../aero/cd_paper.csv\""));
   r.push_back(Row("vehicle", "cd_constant", T::kNumber, "a drag coefficient independent of Mach; give exactly one of cd_table, cd_constant and cd_fit")
-                  .range(0.0, 100.0));
+                  .range(0.0, 100.0)
+                  .example("0.3"));
   r.push_back(Row("vehicle", "cd_fit", T::kString,
                   "a smooth Cd(Mach) fit written by `ascendo fit` (JSON), relative to the case file; give exactly one "
-                  "of cd_table, cd_constant and cd_fit"));
+                  "of cd_table, cd_constant and cd_fit")
+                  .example("\"../fits/cd_paper.json\""));
   r.push_back(Row("vehicle", "stages", T::kArrayOfTables, "the core stages, first to burn first; at least one").required());
   r.push_back(Row("vehicle", "boosters", T::kArrayOfTables, "groups of strap-on boosters burning beside a core stage"));
 
-  r.push_back(Row("vehicle.stages", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ..."));
+  r.push_back(Row("vehicle.stages", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ...").example("\"core-1\""));
   add_motor_rows(r, "vehicle.stages");
 
-  r.push_back(Row("vehicle.boosters", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ..."));
-  r.push_back(Row("vehicle.boosters", "count", T::kInteger, "identical boosters in the group").def(1).range(1, 1000));
+  r.push_back(Row("vehicle.boosters", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ...").example("\"ground-lit\""));
+  r.push_back(Row("vehicle.boosters", "count", T::kInteger, "identical boosters in the group").def(1).range(1, 1000).example("2"));
   add_motor_rows(r, "vehicle.boosters");
   r.push_back(Row("vehicle.boosters", "stage", T::kInteger, "the core stage they burn beside (1: the first)")
-                  .def(1).min(1).note("at most the number of stages"));
+                  .def(1).min(1).note("at most the number of stages").example("1"));
   r.push_back(Row("vehicle.boosters", "ignition_delay_s", T::kNumber, "ignition after that stage's ignition (0: lit with it)")
-                  .unit("s").def(0.0).range(0.0, 1e6).note(kDurationNote));
+                  .unit("s").def(0.0).range(0.0, 1e6).note(kDurationNote).example("45.0"));
 
   r.push_back(Row("simulation", "integrator", T::kString, "adams: CVODE Adams; bdf: CVODE BDF; ida: IDA (DAE form)")
-                  .def_text("\"adams\"").choices({"adams", "bdf", "ida"}));
+                  .def_text("\"adams\"").choices({"adams", "bdf", "ida"})
+                  .example("\"bdf\""));
   r.push_back(Row("simulation", "max_coast_s", T::kNumber, "a spent stage still flying this long after separation is taken to be in orbit")
-                  .unit("s").def(sim.max_coast_s).range(1.0, SimOptions::kMaxCoastS));
+                  .unit("s").def(sim.max_coast_s).range(1.0, SimOptions::kMaxCoastS)
+                  .example("20000.0"));
   r.push_back(Row("simulation", "max_steps", T::kInteger, "integrator steps per flight segment before the flight is stopped")
-                  .def(static_cast<double>(sim.max_steps)).range(10, static_cast<double>(SimOptions::kMaxSteps)));
+                  .def(static_cast<double>(sim.max_steps)).range(10, static_cast<double>(SimOptions::kMaxSteps))
+                  .example("500000"));
   r.push_back(Row("simulation", "propagate_stages", T::kBoolean, "follow the spent stages and boosters to impact")
-                  .def_text(sim.propagate_stages ? "true" : "false"));
+                  .def_text(sim.propagate_stages ? "true" : "false")
+                  .example("false"));
 
-  r.push_back(Row("tolerances", "rtol", T::kNumber, "relative tolerance of the integrator").def(sim.rtol).range(1e-14, 1e-2));
+  r.push_back(Row("tolerances", "rtol", T::kNumber, "relative tolerance of the integrator").def(sim.rtol).range(1e-14, 1e-2)
+                  .example("1e-10"));
   r.push_back(Row("tolerances", "atol_position_m", T::kNumber, "absolute tolerance on each position component")
-                  .unit("m").def(sim.atol_position_m).range(1e-12, 1e6));
+                  .unit("m").def(sim.atol_position_m).range(1e-12, 1e6)
+                  .example("1e-3"));
   r.push_back(Row("tolerances", "atol_velocity_mps", T::kNumber, "absolute tolerance on each velocity component")
-                  .unit("m/s").def(sim.atol_velocity_mps).range(1e-12, 1e6));
+                  .unit("m/s").def(sim.atol_velocity_mps).range(1e-12, 1e6)
+                  .example("1e-6"));
   r.push_back(Row("tolerances", "atol_mass_kg", T::kNumber, "absolute tolerance on the mass")
-                  .unit("kg").def(sim.atol_mass_kg).range(1e-12, 1e6));
+                  .unit("kg").def(sim.atol_mass_kg).range(1e-12, 1e6)
+                  .example("1e-5"));
 
   r.push_back(Row("output", "step_s", T::kNumber, "spacing of the trajectory samples (0: the events only)")
-                  .unit("s").def(sim.output_step_s).range(0.0, SimOptions::kMaxOutputStepS).note("0, or at least 0.001 s"));
+                  .unit("s").def(sim.output_step_s).range(0.0, SimOptions::kMaxOutputStepS).note("0, or at least 0.001 s")
+                  .example("0.5"));
 
   r.push_back(Row("target", "radius_km", T::kNumber, "radius of the injection point from the Earth's centre")
-                  .required().unit("km").max(1e6).note("at least earth.radius_m / 1000 + 80 km"));
+                  .required().unit("km").max(1e6).note("at least earth.radius_m / 1000 + 80 km")
+                  .example("6649.7"));
   r.push_back(Row("target", "inertial_speed_mps", T::kNumber, "inertial speed at injection")
-                  .required().unit("m/s").range(1.0, 1e5));
+                  .required().unit("m/s").range(1.0, 1e5)
+                  .example("8041.57"));
   r.push_back(Row("target", "inertial_flight_angle_deg", T::kNumber, "inertial flight angle at injection, from the local vertical (90: horizontal)")
-                  .required().unit("deg").range(1e-6, 180.0 - 1e-6));
+                  .required().unit("deg").range(1e-6, 180.0 - 1e-6)
+                  .example("90.94"));
   return r;
 }
 
@@ -276,6 +320,7 @@ nlohmann::json key_schema(const CaseKey& k) {
     s["default"] = k.default_text.substr(1, k.default_text.size() - 2);
   }
   if (!k.unit.empty()) s["x-unit"] = k.unit;
+  if (!k.example.empty()) s["examples"] = {nlohmann::json::parse(k.example)};  // these TOML values are JSON too
   return s;
 }
 
@@ -370,6 +415,7 @@ std::string case_keys_json(int indent) {
                     {"unit", k.unit},
                     {"default", k.default_text},
                     {"range", range},
+                    {"example", k.example},
                     {"description", k.description}});
   }
   return rows.dump(indent) + "\n";

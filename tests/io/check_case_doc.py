@@ -7,10 +7,11 @@ key table the case reader uses (`ascendo schema --keys`).
 The document marks each section's table with a line `<!-- keys: SECTION -->` (`-`
 for the top level) followed by a Markdown table. Every row of the reader's table
 must appear in its section's table with the same type, unit, default, required flag,
-range and description, and the document must list no key the reader does not
-accept. --write rewrites the marked tables from the reader's table (the prose around
+range, example and description, and the document must list no key the reader
+does not accept. --write rewrites the marked tables from the reader's table (the prose around
 them stays). The schema is checked to have one property per row, of the row's type,
-with its bounds and required flag, and no other property.
+with its bounds and required flag, whose example (if any) validates against it
+(jsonschema), and no other property.
 """
 import argparse
 import json
@@ -18,8 +19,13 @@ import re
 import subprocess
 import sys
 
+try:
+    import jsonschema
+except ImportError:  # the examples are then checked by test_io_case_keys alone
+    jsonschema = None
+
 MARK = re.compile(r"^<!-- keys: (\S+) -->$")
-HEADER = "| key | type | unit | default | required | range | description |"
+HEADER = "| key | type | unit | default | required | range | example | description |"
 
 
 def cell(text):
@@ -27,11 +33,12 @@ def cell(text):
 
 
 def render(rows):
-    out = [HEADER, "|---|---|---|---|---|---|---|"]
+    out = [HEADER, "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        out.append("| `{}` | {} | {} | {} | {} | {} | {} |".format(
+        out.append("| `{}` | {} | {} | {} | {} | {} | {} | {} |".format(
             r["key"], r["type"], cell(r["unit"]), cell(r["default"] and "`" + r["default"] + "`"),
-            "yes" if r["required"] else "no", cell(r["range"]), cell(r["description"])))
+            "yes" if r["required"] else "no", cell(r["range"]), cell(r["example"] and "`" + r["example"] + "`"),
+            cell(r["description"])))
     return out
 
 
@@ -125,6 +132,11 @@ def check_schema(schema, rows, problems):
         for word in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
             if word in bounds and not isinstance(bounds[word], (int, float)):
                 problems.append(f"schema: {where}: {word} is not a number")
+        for example in prop.get("examples", []):
+            if jsonschema is not None:
+                errors = list(jsonschema.Draft202012Validator(prop).iter_errors(example))
+                if errors:
+                    problems.append(f"schema: {where}: the example {example!r} does not validate: {errors[0].message}")
         has_bounds = any(w in bounds for w in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"))
         if has_bounds != bool(re.match(r"^[\[(<>]", r["range"])):
             problems.append(f"schema: {where}: bounds {bounds} do not match the range '{r['range']}'")

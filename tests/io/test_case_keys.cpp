@@ -20,8 +20,9 @@ namespace {
 using ascendo::CaseKey;
 using ascendo::CaseKeyType;
 
-// A small valid case, section by section (values as TOML text); the sections not
-// listed are absent. vehicle.boosters is added only for booster keys.
+// A small valid two-stage case, section by section (values as TOML text); the
+// sections not listed are absent. vehicle.boosters is added only for booster keys.
+// The second stage is the same every time, after the first.
 using Sections = std::map<std::string, std::map<std::string, std::string>>;
 
 Sections base_case() {
@@ -39,12 +40,17 @@ std::string text_of(const Sections& s) {
     const bool array = section == "vehicle.stages" || section == "vehicle.boosters";
     out += (array ? "[[" : "[") + section + (array ? "]]\n" : "]\n");
     for (const auto& [k, v] : keys) out += k + " = " + v + "\n";
+    if (section == "vehicle.stages") {
+      out += "[[vehicle.stages]]\npropellant_kg = 2000.0\nstructure_kg = 230.0\nexhaust_velocity_mps = 3300.0\n"
+             "burn_time_s = 300.0\n";
+    }
   }
   return out;
 }
 
-// The base case with `key` set to `value`, the other keys of its exclusive group removed.
-std::string case_with(const CaseKey& key, const std::string& value) {
+// The base case with `key` set to `value` (for an array, its second entry), the
+// other keys of its exclusive group removed; `raw`: the value is the whole TOML value.
+std::string case_with(const CaseKey& key, const std::string& value, bool raw = false) {
   Sections s = base_case();
   if (key.section == "vehicle.boosters") {
     s["vehicle.boosters"] = {{"propellant_kg", "100.0"}, {"structure_kg", "20.0"},
@@ -64,7 +70,7 @@ std::string case_with(const CaseKey& key, const std::string& value) {
       key.name == "exponential_temperature_K") {
     s["models"]["atmosphere"] = "\"exponential\"";
   }
-  s[key.section][key.name] = key.type == CaseKeyType::kNumberArray ? "[0.0, " + value + "]" : value;
+  s[key.section][key.name] = key.type == CaseKeyType::kNumberArray && !raw ? "[0.0, " + value + "]" : value;
   return text_of(s);
 }
 
@@ -80,9 +86,9 @@ std::string number_toml(double v, CaseKeyType type) {
 // The InputError a case gives when it is read and its flight started (the flight
 // checks the kick angle and the initial state), or none. A case that loads and
 // starts is flown ten integrator steps per segment only.
-std::optional<ascendo::InputError> error_of(const std::string& text) {
+std::optional<ascendo::InputError> error_of(const std::string& text, const std::string& base_dir = "") {
   try {
-    ascendo::CaseFile c = ascendo::parse_case_text(text, "keys.toml", "");
+    ascendo::CaseFile c = ascendo::parse_case_text(text, "keys.toml", base_dir);
     c.sim.max_steps = 10;  // the flight's own checks come first; then a few steps per segment
     c.sim.propagate_stages = false;
     c.sim.output_step_s = 0.0;
@@ -180,6 +186,26 @@ TEST(CaseKeys, EveryKeyOfTheTableIsAccepted) {
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->key(), "output.step");
   EXPECT_NE(std::string(e->problem()).find("allowed here: step_s"), std::string::npos) << e->what();
+}
+
+// Every key has an example (docs/case-file.md and the schema show it), and the
+// example is a value the reader takes: the base case with it loads and starts its
+// flight, or fails only on a check that names another key. File paths are
+// relative to data/cases, like the shipped cases'.
+TEST(CaseKeys, EveryExampleIsAcceptedByTheReader) {
+  int checked = 0;
+  for (const CaseKey& k : ascendo::case_keys()) {
+    if (k.type == CaseKeyType::kTable || k.type == CaseKeyType::kArrayOfTables) continue;
+    SCOPED_TRACE(where(k) + " = " + k.example);
+    ASSERT_FALSE(k.example.empty());
+    const auto e = error_of(case_with(k, k.example, true), ASCENDO_SOURCE_DIR "/data/cases");
+    const std::string key = k.type == CaseKeyType::kNumberArray ? k.dotted() : where(k);  // the whole array
+    if (e) {
+      EXPECT_NE(e->key().rfind(key, 0), 0u) << e->what();
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 50);
 }
 
 TEST(CaseKeys, FormatVersion) {

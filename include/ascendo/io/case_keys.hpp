@@ -44,6 +44,7 @@ struct CaseKey {
   std::vector<std::string> choices;  ///< the values a string key accepts, when it is a fixed set
   std::string range_note;            ///< a condition the bounds do not express ("0, or at least 0.001 s")
   std::string description;
+  std::string example;  ///< a valid value as TOML text ("1.2", "\"us1976\"", "[0.0, 30.0]"); "" for tables
 
   /// "section.name", or "name" at the top level.
   std::string dotted() const { return section.empty() ? name : section + "." + name; }
@@ -75,7 +76,7 @@ std::vector<std::string> case_sections();
 std::string case_schema_json(int indent = 2);
 
 /// The rows of case_keys() as a JSON array (section, key, type, required, unit,
-/// default, range, description): the source of the key tables of docs/case-file.md.
+/// default, range, example, description): the source of the key tables of docs/case-file.md.
 std::string case_keys_json(int indent = 2);
 
 }  // namespace ascendo
