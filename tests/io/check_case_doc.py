@@ -8,7 +8,7 @@ The document marks each section's table with a line `<!-- keys: SECTION -->` (`-
 for the top level) followed by a Markdown table. Every row of the reader's table
 must appear in its section's table with the same type, unit, default, required flag,
 range, example and description, and the document must list no key the reader
-does not accept. --write rewrites the marked tables from the reader's table (the prose around
+does not accept, in its tables or in its TOML examples. --write rewrites the marked tables from the reader's table (the prose around
 them stays). The schema is checked to have one property per row, of the row's type,
 with its bounds and required flag, whose example (if any) validates against it
 (jsonschema), and no other property.
@@ -18,6 +18,7 @@ import json
 import re
 import subprocess
 import sys
+import tomllib
 
 try:
     import jsonschema
@@ -89,6 +90,29 @@ def rewrite(doc_lines, sections, problems):
         if name not in seen:
             problems.append(f"section {name}: no table in the document (add a line '<!-- keys: {name} -->')")
     return out
+
+
+def check_examples(text, rows, problems):
+    """Every ```toml block of the document parses and uses only keys of the reader."""
+    known = {(r["section"], r["key"]) for r in rows}
+
+    def walk(section, table, block):
+        for name, value in table.items():
+            if (section, name) not in known:
+                problems.append(f"example {block}: key {section + '.' if section else ''}{name} is not a key of the reader")
+                continue
+            sub = name if not section else section + "." + name
+            if isinstance(value, dict):
+                walk(sub, value, block)
+            elif isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+                for v in value:
+                    walk(sub, v, block)
+
+    for n, block in enumerate(re.findall(r"```toml\n(.*?)```", text, re.S), 1):
+        try:
+            walk("", tomllib.loads(block), n)
+        except tomllib.TOMLDecodeError as e:
+            problems.append(f"example {n}: not valid TOML ({e})")
 
 
 SCHEMA_TYPES = {"table": "object", "array of tables": "array", "number": "number", "integer": "integer",
@@ -164,6 +188,7 @@ def main():
         print(f"wrote the key tables of {a.doc} ({len(rows)} keys)")
         return 0
     check_schema(schema, rows, problems)
+    check_examples("\n".join(lines), rows, problems)
     for p in problems:
         print("FAIL:", p)
     if problems:
