@@ -139,7 +139,7 @@ std::vector<CaseKey> make_rows() {
 
   r.push_back(Row("staging", "separation_offset_s", T::kNumber,
                   "stage k+1 ignites at stage k's burnout plus this (negative: before burnout, the rest "
-                  "of the propellant falls with the stage)")
+                  "of the propellant falls with the stage); `ascendo optimize` needs 0")
                   .unit("s").def(0.0).range(-1e4, 1e4)
                   .note("0, or at least 0.001 s in magnitude; more than minus the shortest burn time")
                   .example("2.0"));
