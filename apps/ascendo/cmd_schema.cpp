@@ -16,7 +16,7 @@ void add_schema_command(CLI::App& app) {
       "default and range (docs/case-file.md). Validate a case with it after converting the TOML to JSON");
   cmd->add_flag("--keys", *keys,
                 "Print instead the key table the schema and the case reader are built from, as a JSON array "
-                "(section, key, type, required, unit, default, range, description)");
+                "(section, key, type, required, unit, default, range, example, description)");
   cmd->callback([keys] { std::cout << (*keys ? case_keys_json() : case_schema_json()); });
 }
 
