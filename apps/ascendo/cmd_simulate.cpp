@@ -109,8 +109,7 @@ void add_simulate_command(CLI::App& app) {
       check_azimuth(args->azimuth_deg, "--azimuth");
       c.mission.azimuth_deg = args->azimuth_deg;
     }
-    const SimulationResult r = simulate(c.mission, c.sim);
-    require_orbit(c.mission, r);
+    const SimulationResult r = simulate(c.mission, c.sim);  // any outcome is a result
     if (!args->csv_dir.empty()) write_files_atomically(args->csv_dir, simulation_csv_files(r));
     if (args->json) {
       std::cout << json_text(simulation_json(c.mission, r)) << "\n";
@@ -135,8 +134,7 @@ void add_sweep_command(CLI::App& app) {
     for (double a : az) {
       Mission m = c.mission;
       m.azimuth_deg = a;
-      SimulationResult r = simulate(m, c.sim);
-      require_orbit(m, r);
+      SimulationResult r = simulate(m, c.sim);  // every azimuth keeps its row, whatever its outcome
       char prefix[32];
       std::snprintf(prefix, sizeof prefix, "az%05.1f_", a);
       for (const auto& [prev, unused] : runs) {
@@ -160,26 +158,37 @@ void add_sweep_command(CLI::App& app) {
       return;
     }
     std::printf("ascendo sweep: %s\n\n", c.mission.name.c_str());
-    std::printf("  %7s %10s %10s %10s %10s %9s %9s %9s %9s %9s %9s\n", "az", "V1 [m/s]", "V2 [m/s]",
-                "Vinj", "Vinj_I", "r_inj km", "e", "i [deg]", "imp1 lat", "imp1 lon", "imp2 lon");
+    std::printf("  %7s %-10s %10s %10s %10s %10s %9s %9s %9s %9s %9s %9s %9s %9s\n", "az", "outcome", "V1 [m/s]",
+                "V2 [m/s]", "Vinj", "Vinj_I", "r_inj km", "e", "i [deg]", "imp1 lat", "imp1 lon", "imp2 lon",
+                "imp lat", "imp lon");
     for (const auto& [m, r] : runs) {
       const nlohmann::json j = simulation_json(m, r);
-      // A stage without that entry (a one-stage vehicle, a stage that stays up): "-".
-      auto get = [&](std::size_t k, const char* a, const char* b, int width, int prec) -> std::string {
+      // A value the flight does not have (a one-stage vehicle, a stage that stays up,
+      // no injection, no orbit, no impact of the vehicle): "-".
+      auto cell = [](const nlohmann::json& v, int width, int prec) -> std::string {
         char buf[48];
-        const auto& st = j["stages"];
-        if (k >= st.size() || st[k][a].is_null()) {
-          std::snprintf(buf, sizeof buf, "%*s", width, "-");
-        } else {
-          std::snprintf(buf, sizeof buf, "%*.*f", width, prec, st[k][a][b].get<double>());
-        }
+        if (v.is_number()) std::snprintf(buf, sizeof buf, "%*.*f", width, prec, v.get<double>());
+        else std::snprintf(buf, sizeof buf, "%*s", width, "-");
         return buf;
       };
-      std::printf("  %7.1f %s %s %10.1f %10.1f %9.2f %9.5f %9.3f %s %s %s\n", m.azimuth_deg,
-                  get(0, "burnout", "speed_mps", 10, 1).c_str(), get(1, "burnout", "speed_mps", 10, 1).c_str(),
-                  r.injection->speed_mps, r.injection->inertial_speed_mps, r.injection->r_m / 1e3, r.orbit->e,
-                  j["orbit"]["inclination_deg"].get<double>(), get(0, "impact", "latitude_deg", 9, 3).c_str(),
-                  get(0, "impact", "longitude_deg", 9, 3).c_str(), get(1, "impact", "longitude_deg", 9, 3).c_str());
+      auto at = [&](const nlohmann::json& obj, const char* key) {
+        return obj.is_object() && obj.contains(key) ? obj[key] : nlohmann::json(nullptr);
+      };
+      auto stage = [&](std::size_t k, const char* a) {
+        const auto& st = j["stages"];
+        return k < st.size() ? st[k][a] : nlohmann::json(nullptr);
+      };
+      const nlohmann::json& inj = j["injection"];
+      std::printf("  %7.1f %-10s %s %s %s %s %s %s %s %s %s %s %s %s\n", m.azimuth_deg, to_string(r.outcome),
+                  cell(at(stage(0, "burnout"), "speed_mps"), 10, 1).c_str(),
+                  cell(at(stage(1, "burnout"), "speed_mps"), 10, 1).c_str(), cell(at(inj, "speed_mps"), 10, 1).c_str(),
+                  cell(at(inj, "inertial_speed_mps"), 10, 1).c_str(), cell(at(inj, "r_km"), 9, 2).c_str(),
+                  cell(at(j["orbit"], "e"), 9, 5).c_str(), cell(at(j["orbit"], "inclination_deg"), 9, 3).c_str(),
+                  cell(at(stage(0, "impact"), "latitude_deg"), 9, 3).c_str(),
+                  cell(at(stage(0, "impact"), "longitude_deg"), 9, 3).c_str(),
+                  cell(at(stage(1, "impact"), "longitude_deg"), 9, 3).c_str(),
+                  cell(at(j["impact"], "latitude_deg"), 9, 3).c_str(),
+                  cell(at(j["impact"], "longitude_deg"), 9, 3).c_str());
     }
   });
 }

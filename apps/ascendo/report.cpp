@@ -1,5 +1,6 @@
 #include "report.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ascendo/core/angles.hpp"
@@ -34,12 +35,14 @@ void print_summary(std::FILE* out, const Mission& m, const SimulationResult& r) 
                  r.bodies[e.body].name.c_str(), ev.c_str(), p.t_s, p.altitude_m / 1e3, p.speed_mps,
                  p.inertial_speed_mps, p.latitude_deg, p.longitude_deg, p.downrange_km);
   }
-  if (r.injection && r.orbit) {
+  if (r.injection) {
     const FlightPoint& p = *r.injection;
-    const OrbitalElements& el = *r.orbit;
-    std::fprintf(out, "\n  injection: r = %.2f km, V = %.2f m/s (inertial %.2f), flight angle %.3f deg"
+    std::fprintf(out, "\n  %s: r = %.2f km, V = %.2f m/s (inertial %.2f), flight angle %.3f deg"
                       " (inertial %.3f) from the vertical\n",
-                 p.r_m / 1e3, p.speed_mps, p.inertial_speed_mps, p.flight_angle_deg, p.inertial_flight_angle_deg);
+                 r.reached_orbit() ? "injection" : "last burnout", p.r_m / 1e3, p.speed_mps, p.inertial_speed_mps, p.flight_angle_deg, p.inertial_flight_angle_deg);
+  }
+  if (r.reached_orbit() && r.orbit) {
+    const OrbitalElements& el = *r.orbit;
     std::fprintf(out, "  orbit: a = %.2f km, e = %.5f, perigee %.1f km, apogee %.1f km, period %.2f min,"
                       " i = %.3f deg (paper formula %.3f deg)\n",
                  el.a_m / 1e3, el.e, (el.perigee_radius_m() - m.earth.radius_m) / 1e3,
@@ -47,7 +50,21 @@ void print_summary(std::FILE* out, const Mission& m, const SimulationResult& r) 
                  rad_to_deg(el.i_rad),
                  rad_to_deg(inclination_from_azimuth_rad(deg_to_rad(m.azimuth_deg), deg_to_rad(m.site.latitude_deg))));
   }
-  std::fprintf(out, "  %s\n", r.termination.c_str());
+  if (r.outcome == FlightOutcome::kEscape && r.orbit) {
+    const FlightPoint& p = *r.injection;
+    const double c3 = p.inertial_speed_mps * p.inertial_speed_mps - 2.0 * m.earth.mu_m3ps2 / p.r_m;
+    std::fprintf(out, "  escape: hyperbolic, e = %.5f, perigee %.1f km, v_infinity %.1f m/s\n", r.orbit->e,
+                 (r.orbit->perigee_radius_m() - m.earth.radius_m) / 1e3, std::sqrt(std::max(c3, 0.0)));
+  }
+  if (const FlightPoint* p = r.impact()) {
+    std::fprintf(out, "  impact of the vehicle: t = %.2f s at %.4f N %.4f E, %.1f km downrange\n", p->t_s,
+                 p->latitude_deg, p->longitude_deg, p->downrange_km);
+  } else if (r.outcome == FlightOutcome::kMaxSteps || r.outcome == FlightOutcome::kMaxCoast) {
+    const FlightPoint& p = r.last_state();
+    std::fprintf(out, "  last state: t = %.2f s, h = %.3f km, V = %.2f m/s, %.4f N %.4f E\n", p.t_s,
+                 p.altitude_m / 1e3, p.speed_mps, p.latitude_deg, p.longitude_deg);
+  }
+  std::fprintf(out, "\n  outcome: %s: %s\n", to_string(r.outcome), r.termination.c_str());
 }
 
 std::string json_text(const nlohmann::json& j) {
@@ -60,10 +77,6 @@ std::string json_text(const nlohmann::ordered_json& j) {
 
 CaseFile load_case_or_default(const std::string& path) {
   return path.empty() ? load_default_case() : load_case_file(path);
-}
-
-void require_orbit(const Mission& m, const SimulationResult& r) {
-  if (!r.reached_orbit) throw InputError(m.source, "vehicle", "does not reach orbit: " + r.termination);
 }
 
 }  // namespace ascendo::cli

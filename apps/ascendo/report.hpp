@@ -24,7 +24,4 @@ std::string json_text(const nlohmann::ordered_json& j);
 /// Loads CASE, or the embedded default when `path` is empty.
 CaseFile load_case_or_default(const std::string& path);
 
-/// Throws InputError naming the case file when the vehicle did not reach orbit.
-void require_orbit(const Mission& m, const SimulationResult& r);
-
 }  // namespace ascendo::cli

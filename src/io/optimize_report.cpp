@@ -119,7 +119,8 @@ json optimize_json(const std::string& case_name, const opt::OptimizeRequest& rq,
   if (rep.verification) j["verification"] = verification_json(*rep.verification);
   if (!rep.reflight_error.empty()) j["reflight_error"] = rep.reflight_error;
   if (rep.resimulated)
-    j["resimulated"] = {{"injection", flight_point_json(rep.resimulated->injection)},
+    j["resimulated"] = {{"outcome", to_string(rep.resimulated->simulation.outcome)},
+                        {"injection", flight_point_json(rep.resimulated->injection)},
                         {"orbit", orbital_elements_json(earth, rep.resimulated->orbit)}};
   return j;
 }

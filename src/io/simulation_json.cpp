@@ -1,5 +1,6 @@
 #include "ascendo/io/simulation_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ascendo/core/angles.hpp"
@@ -22,10 +23,25 @@ json apogee_json(const FlightEvent* e) {
   return e ? json{{"t_s", e->at.t_s}, {"altitude_km", e->at.altitude_m / 1e3}} : json(nullptr);
 }
 
-json impact_json(const FlightEvent* e) {
-  return e ? json{{"t_s", e->at.t_s}, {"latitude_deg", e->at.latitude_deg},
-                  {"longitude_deg", e->at.longitude_deg}, {"downrange_km", e->at.downrange_km}}
+json impact_json(const FlightPoint* p) {
+  return p ? json{{"t_s", p->t_s}, {"latitude_deg", p->latitude_deg},
+                  {"longitude_deg", p->longitude_deg}, {"downrange_km", p->downrange_km}}
            : json(nullptr);
+}
+
+json impact_json(const FlightEvent* e) { return impact_json(e ? &e->at : nullptr); }
+
+// The unbound path of an escape: its elements and the speed left at infinity,
+// v_inf^2 = C3 = v^2 - 2 mu / r = -mu / a.
+json escape_json(const EarthModel& earth, const FlightPoint& inj, const OrbitalElements& el) {
+  const double r = inj.x_eci.head<3>().norm(), v = inj.x_eci.segment<3>(3).norm();
+  const double c3 = v * v - 2.0 * earth.mu_m3ps2 / r;
+  return {{"e", el.e},
+          {"a_km", el.a_m / 1e3},
+          {"perigee_alt_km", (el.perigee_radius_m() - earth.radius_m) / 1e3},
+          {"c3_km2ps2", c3 / 1e6},
+          {"v_infinity_mps", std::sqrt(std::max(c3, 0.0))},
+          {"inclination_deg", rad_to_deg(el.i_rad)}};
 }
 
 }  // namespace
@@ -44,11 +60,12 @@ json flight_point_json(const FlightPoint& p) {
 }
 
 json orbital_elements_json(const EarthModel& earth, const OrbitalElements& el) {
+  const bool bound = el.e < 1.0 && el.a_m > 0.0;
   return {{"a_km", el.a_m / 1e3},
           {"e", el.e},
           {"perigee_alt_km", (el.perigee_radius_m() - earth.radius_m) / 1e3},
-          {"apogee_alt_km", (el.apogee_radius_m() - earth.radius_m) / 1e3},
-          {"period_min", el.a_m > 0 ? el.period_s(earth.mu_m3ps2) / 60.0 : 0.0},
+          {"apogee_alt_km", bound ? json((el.apogee_radius_m() - earth.radius_m) / 1e3) : json(nullptr)},
+          {"period_min", bound ? json(el.period_s(earth.mu_m3ps2) / 60.0) : json(nullptr)},
           {"inclination_deg", rad_to_deg(el.i_rad)},
           {"raan_deg", rad_to_deg(el.raan_rad)},
           {"arg_perigee_deg", rad_to_deg(el.arg_perigee_rad)},
@@ -59,7 +76,8 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
   json j;
   j["case"] = m.name;
   j["azimuth_deg"] = m.azimuth_deg;
-  j["reached_orbit"] = r.reached_orbit;
+  j["outcome"] = to_string(r.outcome);
+  j["reached_orbit"] = r.reached_orbit();
   j["termination"] = r.termination;
   if (const FlightEvent* q = r.max_q()) {
     j["max_q"] = {{"t_s", q->at.t_s}, {"q_pa", q->at.dynamic_pressure_pa},
@@ -69,7 +87,13 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
     j["max_q"] = nullptr;
   }
   j["injection"] = r.injection ? flight_point_json(*r.injection) : json(nullptr);
-  if (r.orbit) {
+  j["impact"] = impact_json(r.impact());
+  j["end"] = r.bodies.empty() || r.bodies.front().samples.empty() ? json(nullptr)
+                                                                    : flight_point_json(r.last_state());
+  j["escape"] = r.outcome == FlightOutcome::kEscape && r.injection && r.orbit
+                    ? escape_json(m.earth, *r.injection, *r.orbit)
+                    : json(nullptr);
+  if (r.reached_orbit() && r.orbit) {
     j["orbit"] = orbital_elements_json(m.earth, *r.orbit);
     j["orbit"]["paper_inclination_deg"] = rad_to_deg(inclination_from_azimuth_rad(
         deg_to_rad(m.azimuth_deg), deg_to_rad(m.site.latitude_deg)));
@@ -87,7 +111,8 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
     const int body = r.stage_body(k);
     const FlightEvent* ap = body >= 0 ? r.find(EventKind::kApogee, body) : r.find(EventKind::kApogee, 0, k);
     s["apogee"] = apogee_json(ap);
-    s["impact"] = impact_json(body >= 0 ? r.find(EventKind::kImpact, body) : nullptr);
+    // A stage that never separated falls (or stays up) with the vehicle.
+    s["impact"] = impact_json(body >= 0 ? r.find(EventKind::kImpact, body) : r.find(EventKind::kImpact, 0, k));
     stages.push_back(s);
   }
   j["stages"] = stages;

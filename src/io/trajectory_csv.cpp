@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -80,7 +81,13 @@ std::vector<CsvFile> simulation_csv_files(const SimulationResult& r, const std::
     const std::string name = b.booster > 0 ? "booster_" + std::to_string(b.booster)
                              : b.stage == 0 ? "vehicle"
                                             : "stage_" + std::to_string(b.stage);
-    files.push_back({prefix + name + ".csv", trajectory_csv(b)});
+    std::string text = trajectory_csv(b);
+    if (&b == &r.bodies.front()) {  // the vehicle's file says how its flight ended
+      std::string why = r.termination;
+      std::replace(why.begin(), why.end(), '\n', ' ');
+      text.insert(text.find('\n') + 1, std::string("# outcome: ") + to_string(r.outcome) + ": " + why + "\n");
+    }
+    files.push_back({prefix + name + ".csv", std::move(text)});
   }
   files.push_back({prefix + "events.csv", events_csv(r)});
   return files;

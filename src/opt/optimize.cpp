@@ -118,6 +118,7 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
   }
   rep.verification = rq.injection ? verify_reflight(*rq.injection, rep.resimulated->injection, rq.tolerances)
                                   : verify_reflight(rq.orbit, m.earth, rep.resimulated->orbit, rq.tolerances);
+  if (rq.injection) rep.verification->checks.push_back(reached_orbit_check(rep.resimulated->simulation));
 }
 
 OptimiserModels models_for(const Mission& mission, const OptimizeRequest& rq) {

@@ -99,6 +99,10 @@ ReflightCheck verify_reflight(const InjectionTarget& target, const FlightPoint& 
   return out;
 }
 
+ReflightCheckItem reached_orbit_check(const SimulationResult& reflight) {
+  return item("reached_orbit", 1.0, reflight.reached_orbit() ? 1.0 : 0.0, 0.0);
+}
+
 ReflightCheck verify_reflight(const OrbitTarget& target, const EarthModel& earth,
                               const OrbitalElements& el, const ReflightTolerances& tol) {
   tol.validate();

@@ -55,7 +55,7 @@ KickCalibration calibrate_kick_angle(const Mission& mission, const SimOptions& o
   cal.kick_angle_deg = root.x;
   // Converged only for a flight that reaches orbit at the target radius (Brent's
   // bracket can also close on a jump of the residual, e.g. the edge of a crash).
-  cal.converged = root.converged && r.reached_orbit && r.injection.has_value() &&
+  cal.converged = root.converged && r.reached_orbit() && r.injection.has_value() &&
                   std::fabs(r.injection->r_m - target_radius_m) <= 1.0;
   if (r.injection) {
     cal.injection = *r.injection;
@@ -65,7 +65,7 @@ KickCalibration calibrate_kick_angle(const Mission& mission, const SimOptions& o
   if (!root.converged) {
     std::snprintf(buf, sizeof buf, "the root find stopped after %d simulations without converging", cal.simulations);
     cal.failure = buf;
-  } else if (!r.reached_orbit || !r.injection) {
+  } else if (!r.reached_orbit() || !r.injection) {
     cal.failure = "the calibrated flight does not reach orbit: " + r.termination;
   } else if (!cal.converged) {
     std::snprintf(buf, sizeof buf, "the calibrated flight misses the radius by %.3g m (more than 1 m)",

@@ -49,6 +49,18 @@ const char* to_string(EventKind k) {
     case EventKind::kImpact: return "impact";
     case EventKind::kInjection: return "injection";
     case EventKind::kEndOfCoast: return "end_of_coast";
+    case EventKind::kStepLimit: return "step_limit";
+  }
+  return "?";
+}
+
+const char* to_string(FlightOutcome o) {
+  switch (o) {
+    case FlightOutcome::kOrbit: return "orbit";
+    case FlightOutcome::kSuborbital: return "suborbital";
+    case FlightOutcome::kEscape: return "escape";
+    case FlightOutcome::kMaxSteps: return "max_steps";
+    case FlightOutcome::kMaxCoast: return "max_coast";
   }
   return "?";
 }
@@ -84,6 +96,16 @@ const FlightEvent* SimulationResult::find(EventKind kind, int body, int stage, i
     if (e.kind == kind && e.body == body && (stage == 0 || e.stage == stage) && e.booster == booster) return &e;
   }
   return nullptr;
+}
+
+const FlightPoint* SimulationResult::impact() const {
+  const FlightEvent* e = find(EventKind::kImpact, 0);
+  return e ? &e->at : nullptr;
+}
+
+const FlightPoint& SimulationResult::last_state() const {
+  ASCENDO_CHECK(!bodies.empty() && !bodies.front().samples.empty(), "a simulation result without the vehicle's flight");
+  return bodies.front().samples.back();
 }
 
 int SimulationResult::stage_body(int stage) const {
@@ -274,7 +296,7 @@ class Runner {
     double t;
     Vec7<double> x;
   };
-  enum class SegmentEnd { kReached, kImpact };
+  enum class SegmentEnd { kReached, kImpact, kStepLimit };
 
   void add_event(EventKind k, int body, int stage, double t, const Vec7<double>& x, int booster = 0) {
     FlightEvent e{k, body, stage, describe_state(m_, t, x), booster};
@@ -298,9 +320,8 @@ class Runner {
     long steps = 0;
     while (true) {
       if (++steps > o_.max_steps) {
-        throw SolveError(res_.bodies[body].name + ": more than " + std::to_string(o_.max_steps) +
-                         " integrator steps in one segment (stopped at t = " + number_text(t) +
-                         " s); raise simulation.max_steps or loosen the tolerances");
+        add_event(EventKind::kStepLimit, body, stage, t, x);
+        return SegmentEnd::kStepLimit;
       }
       const AdvanceStatus st = integ_->step(t, x, found);
       if (dt > 0.0) {
@@ -331,9 +352,20 @@ class Runner {
     }
   }
 
-  // Ends the flight of the vehicle on the ground.
-  void crashed(double t, const std::string& when) {
-    res_.termination = "the vehicle hit the ground at t = " + number_text(t) + " s " + when;
+  // True when a segment of the vehicle ran to its end; otherwise its flight is
+  // over (on the ground, or stopped by the step limit) and the outcome is recorded.
+  bool flew_on(SegmentEnd end, double t, const std::string& when) {
+    if (end == SegmentEnd::kReached) return true;
+    if (end == SegmentEnd::kImpact) {
+      res_.outcome = FlightOutcome::kSuborbital;
+      res_.termination = "the vehicle hit the ground at t = " + number_text(t) + " s " + when;
+    } else {
+      res_.outcome = FlightOutcome::kMaxSteps;
+      res_.termination = "the vehicle's flight was stopped at t = " + number_text(t) + " s " + when +
+                         ": more than " + std::to_string(o_.max_steps) +
+                         " integrator steps in one segment (raise simulation.max_steps or loosen the tolerances)";
+    }
+    return false;
   }
 
   void fly_vehicle() {
@@ -356,8 +388,9 @@ class Runner {
       const bool last = k + 1 == n;
       if (k > 0 && m_.staging.coast_before(k) > 0.0) {  // coast after the last separation
         const FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, true);
-        if (segment(0, sn, coast, t, x, t + m_.staging.coast_before(k)) == SegmentEnd::kImpact)
-          return crashed(t, "before igniting stage " + std::to_string(sn));
+        if (!flew_on(segment(0, sn, coast, t, x, t + m_.staging.coast_before(k)), t,
+                     "before igniting stage " + std::to_string(sn)))
+          return;
       }
       const double t_ig = t;
       if (k > 0) add_event(EventKind::kIgnition, 0, sn, t, x);
@@ -387,8 +420,8 @@ class Runner {
             if (t_kick_end <= t1) { t_end = t_kick_end; end = EventKind::kEndOfKick; }
           }
           const FlightSystem sys(m_, s, bp.thrust_N, bp.mdot_kgps, true, law_, pn);
-          if (segment(0, sn, sys, t, x, t_end) == SegmentEnd::kImpact)
-            return crashed(t, "during the burn of stage " + std::to_string(sn));
+          if (!flew_on(segment(0, sn, sys, t, x, t_end), t, "during the burn of stage " + std::to_string(sn)))
+            return;
           t = t_end;
           if (end) add_event(*end, 0, sn, t, x);
         }
@@ -409,8 +442,8 @@ class Runner {
       if (last) break;
       if (t_sep > t_bo) {  // coast with the burnt-out stage still attached
         const FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, true);
-        if (segment(0, sn, coast, t, x, t_sep) == SegmentEnd::kImpact)
-          return crashed(t, "before separating stage " + std::to_string(sn));
+        if (!flew_on(segment(0, sn, coast, t, x, t_sep), t, "before separating stage " + std::to_string(sn)))
+          return;
       }
       // Separation: the spent stage (structure + unburnt propellant) leaves.
       const double unburnt = st.mdot_kgps() * std::max(0.0, t_bo - t_sep);
@@ -425,14 +458,45 @@ class Runner {
     const OrbitalElements el =
         elements_from_state(m_.earth.mu_m3ps2, Vec3<double>(x.head<3>()), Vec3<double>(x.segment<3>(3)));
     res_.orbit = el;
-    res_.reached_orbit = el.e < 1.0 && el.perigee_radius_m() > m_.earth.radius_m;
-    res_.termination = res_.reached_orbit ? "injection at the burnout of the last stage"
-                       : el.e >= 1.0
-                           ? "the last stage burnt out on an escape (hyperbolic) trajectory, e = " + number_text(el.e) +
-                                 ": not a closed orbit"
-                           : "the last stage burnt out on a trajectory whose perigee (" +
-                                 number_text((el.perigee_radius_m() - m_.earth.radius_m) / 1e3) +
-                                 " km altitude) is below the surface";
+    if (el.e >= 1.0) {
+      res_.outcome = FlightOutcome::kEscape;
+      res_.termination = "the last stage burnt out on an escape (hyperbolic) trajectory, e = " + number_text(el.e) +
+                         ": not a closed orbit";
+      return;
+    }
+    if (el.perigee_radius_m() > m_.earth.radius_m) {
+      res_.outcome = FlightOutcome::kOrbit;
+      res_.termination = "injection at the burnout of the last stage";
+      return;
+    }
+    // A bound path through the Earth: the payload and the last stage fall back
+    // together, coasting with drag to impact.
+    const std::string burnout = "the last stage burnt out at t = " + number_text(t) +
+                                " s on a trajectory whose perigee (" +
+                                number_text((el.perigee_radius_m() - m_.earth.radius_m) / 1e3) +
+                                " km altitude) is below the surface";
+    const FlightSystem fall(m_, Steering::kNone, 0.0, 0.0, false);
+    const int last = static_cast<int>(n);
+    const double t_bo = t;
+    switch (segment(0, last, fall, t, x, t_bo + o_.max_coast_s)) {
+      case SegmentEnd::kImpact: {
+        const FlightPoint& p = res_.events.back().at;
+        res_.outcome = FlightOutcome::kSuborbital;
+        res_.termination = burnout + "; the payload hit the ground at t = " + number_text(p.t_s) + " s, " +
+                           number_text(p.latitude_deg) + " deg N " + number_text(p.longitude_deg) + " deg E, " +
+                           number_text(p.downrange_km) + " km from the pad";
+        break;
+      }
+      case SegmentEnd::kReached:
+        add_event(EventKind::kEndOfCoast, 0, last, t, x);
+        res_.outcome = FlightOutcome::kMaxCoast;
+        res_.termination = burnout + "; the payload was still falling at t = " + number_text(t) +
+                           " s, simulation.max_coast_s after the burnout";
+        break;
+      case SegmentEnd::kStepLimit:
+        flew_on(SegmentEnd::kStepLimit, t, "falling after the last burnout");
+        break;
+    }
   }
 
   void fly_spent_stage(const Pending& p) {

@@ -84,11 +84,41 @@ TEST(OrbitalElementsJson, ConvertsRadiansToDegreesAndRadiiToAltitudes) {
   EXPECT_LT(period_min, 98.0);
 }
 
-TEST(OrbitalElementsJson, GivesAnUnboundOrbitNoPeriod) {
+TEST(OrbitalElementsJson, GivesAnUnboundOrbitNoPeriodAndNoApogee) {
   OrbitalElements el;
   el.a_m = -2.0e7;
   el.e = 1.5;
-  EXPECT_EQ(orbital_elements_json(EarthModel::paper(), el)["period_min"].get<double>(), 0.0);
+  const json j = orbital_elements_json(EarthModel::paper(), el);
+  EXPECT_TRUE(j["period_min"].is_null());
+  EXPECT_TRUE(j["apogee_alt_km"].is_null());
+  // The perigee of a hyperbola: a (1 - e) = 1e7 m from the centre.
+  EXPECT_NEAR(j["perigee_alt_km"].get<double>(), 1.0e4 - 6378.14, 1e-9);
+}
+
+// An escape: no orbit in the document, the hyperbola under "escape" with its C3
+// from the injection state (v^2 - 2 mu / r, here 11 km/s at 7000 km).
+TEST(SimulationJson, EscapeHasNoOrbitAndItsHyperbola) {
+  const CaseFile c = load_default_case();
+  const double mu = c.mission.earth.mu_m3ps2;
+  SimulationResult r;
+  r.outcome = FlightOutcome::kEscape;
+  FlightPoint p;
+  p.x_eci << 7.0e6, 0.0, 0.0, 0.0, 11000.0, 0.0, 100.0;
+  p.r_m = 7.0e6;
+  r.injection = p;
+  r.orbit = elements_from_state(mu, Vec3<double>(7.0e6, 0.0, 0.0), Vec3<double>(0.0, 11000.0, 0.0));
+  r.bodies.push_back({"vehicle", 0, {p}});
+  const json j = simulation_json(c.mission, r);
+  EXPECT_EQ(j["outcome"].get<std::string>(), "escape");
+  EXPECT_FALSE(j["reached_orbit"].get<bool>());
+  EXPECT_TRUE(j["orbit"].is_null());
+  EXPECT_TRUE(j["impact"].is_null());
+  const double c3 = 11000.0 * 11000.0 - 2.0 * mu / 7.0e6;
+  EXPECT_LT(rel(j["escape"]["c3_km2ps2"].get<double>(), c3 / 1e6), 1e-14);
+  EXPECT_LT(rel(j["escape"]["v_infinity_mps"].get<double>(), std::sqrt(c3)), 1e-14);
+  EXPECT_LT(rel(j["escape"]["a_km"].get<double>(), -mu / c3 / 1e3), 1e-12);
+  EXPECT_GT(j["escape"]["e"].get<double>(), 1.0);
+  EXPECT_EQ(j["end"]["r_km"].get<double>(), 7000.0);
 }
 
 // The paper's flight: every injection and orbit figure of the document against the
@@ -96,13 +126,17 @@ TEST(OrbitalElementsJson, GivesAnUnboundOrbitNoPeriod) {
 TEST(SimulationJson, PaperFlightAgreesWithTheInjectionState) {
   const CaseFile c = load_default_case();
   const SimulationResult r = simulate(c.mission, c.sim);
-  ASSERT_TRUE(r.reached_orbit) << r.termination;
+  ASSERT_TRUE(r.reached_orbit()) << r.termination;
   ASSERT_TRUE(r.injection.has_value());
   const json j = simulation_json(c.mission, r);
 
   EXPECT_EQ(j["case"].get<std::string>(), c.mission.name);
   EXPECT_EQ(j["azimuth_deg"].get<double>(), c.mission.azimuth_deg);
   EXPECT_TRUE(j["reached_orbit"].get<bool>());
+  EXPECT_EQ(j["outcome"].get<std::string>(), "orbit");
+  EXPECT_TRUE(j["impact"].is_null());
+  EXPECT_TRUE(j["escape"].is_null());
+  EXPECT_EQ(j["end"]["t_s"].get<double>(), r.injection->t_s);
   EXPECT_EQ(j["termination"].get<std::string>(), r.termination);
 
   const auto& x = r.injection->x_eci;
@@ -171,7 +205,7 @@ TEST(SimulationJson, PaperFlightAgreesWithTheInjectionState) {
 TEST(SimulationJson, BoosterGroupsAreTimedByTheCaseFile) {
   const CaseFile c = load_case_file(kCases + "/boosters_andoya.toml");
   const SimulationResult r = simulate(c.mission, c.sim);
-  ASSERT_TRUE(r.reached_orbit) << r.termination;
+  ASSERT_TRUE(r.reached_orbit()) << r.termination;
   const json j = simulation_json(c.mission, r);
   const json& b = j["boosters"];
   ASSERT_EQ(b.size(), c.mission.vehicle.boosters.size());
@@ -195,10 +229,13 @@ TEST(SimulationJson, BoosterGroupsAreTimedByTheCaseFile) {
 TEST(SimulationJson, WritesNullForWhatTheFlightDidNotReach) {
   const CaseFile c = load_default_case();
   SimulationResult r;
-  r.reached_orbit = false;
+  r.outcome = FlightOutcome::kSuborbital;
   r.termination = "crashed";
   const json j = simulation_json(c.mission, r);
   EXPECT_FALSE(j["reached_orbit"].get<bool>());
+  EXPECT_EQ(j["outcome"].get<std::string>(), "suborbital");
+  EXPECT_TRUE(j["end"].is_null());
+  EXPECT_TRUE(j["impact"].is_null());
   EXPECT_TRUE(j["max_q"].is_null());
   EXPECT_TRUE(j["injection"].is_null());
   EXPECT_TRUE(j["orbit"].is_null());

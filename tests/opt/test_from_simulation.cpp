@@ -150,7 +150,7 @@ TEST(OptFromSimulation, SolvedPaperProblemResimulatesWithCvode) {
   EXPECT_NEAR(sim.r_m, col.r_m, 1.5 * 19.9);
   EXPECT_NEAR(sim.inertial_speed_mps, col.inertial_speed_mps, 1.5 * 0.0116);
   EXPECT_NEAR(sim.inertial_flight_angle_deg, col.inertial_flight_angle_deg, 1.5 * 0.00041);
-  EXPECT_TRUE(re.simulation.reached_orbit);
+  EXPECT_TRUE(re.simulation.reached_orbit());
 
   // The gap is the transcription's, not the fits': the smooth Cd in the simulator,
   // and an RK4 re-integration with both smooth models, land within 2 m and 1 cm/s of

@@ -87,7 +87,7 @@ TEST(Optimize, LiftoffStartOnThePaperCaseSteersLessThanTheKickStart) {
   EXPECT_NEAR(re.r_m, 6649.7e3, 500.0);
   EXPECT_NEAR(re.inertial_speed_mps, 8041.57, 0.5);
   EXPECT_NEAR(re.inertial_flight_angle_deg, 90.94, 0.02);
-  EXPECT_TRUE(lift.resimulated->simulation.reached_orbit);
+  EXPECT_TRUE(lift.resimulated->simulation.reached_orbit());
   // The same end mass (fixed burns and payload), a lower steering cost: measured with
   // the CLI 1.7556 (kick) and 1.7471 (lift-off) rad² s.
   EXPECT_NEAR(lift.solution.final_mass_kg, kick.solution.final_mass_kg, 1e-6);

@@ -87,7 +87,7 @@ TEST(TargetValidation, SimulatorNamesAnEscape) {
   const SimulationResult r = simulate(c.mission, c.sim);
   ASSERT_TRUE(r.orbit.has_value());
   ASSERT_GE(r.orbit->e, 1.0);
-  EXPECT_FALSE(r.reached_orbit);
+  EXPECT_FALSE(r.reached_orbit());
   EXPECT_NE(r.termination.find("escape"), std::string::npos) << r.termination;
   EXPECT_EQ(r.termination.find("below the surface"), std::string::npos) << r.termination;
 }

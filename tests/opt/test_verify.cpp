@@ -220,7 +220,7 @@ TEST(Verify, ToleranceKeys) {
 // The paper's problem solved and re-flown: 20 segments per burn land within
 // 1 km / 1 m/s / 0.02 deg of the injection state (about 20 m, 12 mm/s), 2 segments
 // do not (the transcription error of the coarse mesh: about -3.3 km, -40 m/s).
-// The pipeline judges the injection state by its three checks.
+// The pipeline judges the injection state by its three checks and the re-flight's outcome.
 TEST(Verify, PaperSolveVerifiedOnlyOnAFineEnoughMesh) {
   const CaseFile c = load_default_case();
   for (const int segments : {2, 20}) {
@@ -229,10 +229,14 @@ TEST(Verify, PaperSolveVerifiedOnlyOnAFineEnoughMesh) {
     ASSERT_TRUE(rep.resimulated.has_value()) << rep.reflight_error;
     ASSERT_TRUE(rep.verification.has_value());
     const ReflightCheck& check = *rep.verification;
-    ASSERT_EQ(check.checks.size(), 3u);
+    ASSERT_EQ(check.checks.size(), 4u);
     EXPECT_EQ(check.checks[0].name, "r_km");
     EXPECT_EQ(check.checks[1].name, "inertial_speed_mps");
     EXPECT_EQ(check.checks[2].name, "inertial_flight_angle_deg");
+    // The re-flight's outcome (both meshes reach an orbit, about 270 km perigee).
+    EXPECT_EQ(check.checks[3].name, "reached_orbit");
+    EXPECT_EQ(check.checks[3].passed, rep.resimulated->simulation.reached_orbit());
+    EXPECT_TRUE(rep.resimulated->simulation.reached_orbit());
     // The report's check is the re-flight's against the target, recomputed here.
     const ReflightCheck again = verify_reflight(table3(), rep.resimulated->injection);
     EXPECT_EQ(again.passed(), check.passed());

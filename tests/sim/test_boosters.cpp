@@ -110,7 +110,7 @@ TEST(Boosters, SimulatedMassFollowsThePhases) {
   const CaseFile c = booster_case();
   const Vehicle& v = c.mission.vehicle;
   const SimulationResult r = simulate(c.mission, c.sim);
-  ASSERT_TRUE(r.reached_orbit) << r.termination;
+  ASSERT_TRUE(r.reached_orbit()) << r.termination;
   const auto ph = v.burn_phases();
   ASSERT_EQ(r.burns.size(), ph.size());
   double m = v.liftoff_mass_kg();

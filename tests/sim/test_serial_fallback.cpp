@@ -32,7 +32,7 @@ TEST(SerialFallback, ThisBuildIntegratesOnTheSerialVector) {
 TEST(SerialFallback, PaperCaseFliesAsRecorded) {
   const CaseFile c = load_default_case();
   const SimulationResult r = simulate(c.mission, c.sim);
-  ASSERT_TRUE(r.reached_orbit) << r.termination;
+  ASSERT_TRUE(r.reached_orbit()) << r.termination;
   ASSERT_TRUE(r.injection.has_value());
   const nlohmann::json g = golden();
   const FlightPoint& p = *r.injection;

@@ -49,7 +49,7 @@ TEST(Simulator, FieldFreeVerticalFlightFollowsRocketEquationThroughStaging) {
 TEST(Simulator, PaperCaseReachesOrbitWithConsistentEvents) {
   const CaseFile c = paper();
   const SimulationResult r = simulate(c.mission, c.sim);
-  ASSERT_TRUE(r.reached_orbit) << r.termination;
+  ASSERT_TRUE(r.reached_orbit()) << r.termination;
   const Vehicle& v = c.mission.vehicle;
   // Mass bookkeeping: the payload and the last structure reach orbit.
   EXPECT_NEAR(r.injection->mass_kg, v.payload_kg + v.stages.back().structure_kg, 1e-6);
@@ -201,7 +201,7 @@ TEST(Simulator, FittedModelsFlyTheSameAscent) {
   ASSERT_TRUE(std::holds_alternative<ascendo::SmoothCd>(smooth.mission.vehicle.aero.cd_model));
   const auto a = ascendo::simulate(table.mission, table.sim);
   const auto b = ascendo::simulate(smooth.mission, smooth.sim);
-  ASSERT_TRUE(b.reached_orbit);
+  ASSERT_TRUE(b.reached_orbit());
   const double dr = std::fabs(a.injection->r_m - b.injection->r_m);
   const double dv = std::fabs(a.injection->inertial_speed_mps - b.injection->inertial_speed_mps);
   EXPECT_GT(dr + dv, 0.0);  // a different model, not the same one twice
@@ -220,12 +220,7 @@ TEST(Simulator, FittedModelsFlyTheSameAscent) {
 }  // namespace
 
 namespace {
-TEST(Simulator, StepLimitPerSegmentEndsAStalledIntegration) {
-  ascendo::CaseFile c = ascendo::load_default_case();
-  c.sim.max_steps = 10;  // every segment of the paper flight needs more
-  EXPECT_THROW(ascendo::simulate(c.mission, c.sim), ascendo::SolveError);
-}
-
+// The step limit per segment ends the flight as a result: tests/sim/test_flight_outcome.cpp.
 TEST(Simulator, EventSamplesAreMarkedInTheTrajectory) {
   const ascendo::CaseFile c = ascendo::load_default_case();
   const auto r = ascendo::simulate(c.mission, c.sim);

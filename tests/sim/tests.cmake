@@ -7,6 +7,7 @@ if(ASCENDO_FIXED_NVECTOR_ACTIVE)
   target_include_directories(test_sim_fixed_nvector PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()
 ascendo_test(test_sim_calibration_failure SOURCES sim/test_calibration_failure.cpp LIBS ascendo::io ascendo::sim)
+ascendo_test(test_sim_flight_outcome SOURCES sim/test_flight_outcome.cpp LIBS ascendo::io ascendo::sim)
 
 # The fallback of other SUNDIALS releases, in every build: the simulator's and the
 # case reader's translation units compiled a second time, into this test alone, with

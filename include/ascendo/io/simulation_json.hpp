@@ -20,15 +20,21 @@ namespace ascendo {
 nlohmann::json flight_point_json(const FlightPoint& p);
 
 /// Osculating elements seen from `earth`: a_km, e, perigee_alt_km and apogee_alt_km
-/// (above the Earth's radius), period_min (0 for an unbound orbit, a <= 0),
+/// (above the Earth's radius; the apogee null for an unbound path, e >= 1),
+/// period_min (null for an unbound path),
 /// inclination_deg, raan_deg, arg_perigee_deg, true_anomaly_deg.
 nlohmann::json orbital_elements_json(const EarthModel& earth, const OrbitalElements& el);
 
-/// The whole flight: case, azimuth_deg, reached_orbit, termination, max_q,
-/// injection, orbit (with paper_inclination_deg, the paper's formula from the
-/// azimuth and the site latitude), one entry per core stage (burnout, apogee and
-/// impact of its spent body), one per booster group (ignition_t_s, burnout,
-/// apogee, impact) and the integrator's counters.
+/// The whole flight: case, azimuth_deg, outcome (to_string(FlightOutcome)),
+/// reached_orbit, termination, max_q, injection (the last burnout, whatever the
+/// outcome), impact (the vehicle's, for a suborbital flight: t_s, latitude_deg,
+/// longitude_deg, downrange_km), end (the vehicle's last state), escape (for an
+/// escape: e, a_km, perigee_alt_km, c3_km2ps2, v_infinity_mps, inclination_deg),
+/// orbit (only for an orbit; with paper_inclination_deg, the paper's formula from
+/// the azimuth and the site latitude), one entry per core stage (burnout, apogee and
+/// impact of its spent body, or of the vehicle for a stage that never separated),
+/// one per booster group (ignition_t_s, burnout, apogee, impact) and the
+/// integrator's counters.
 nlohmann::json simulation_json(const Mission& m, const SimulationResult& r);
 
 /// A kick-angle calibration: kick_angle_deg, radius_error_m, simulations,

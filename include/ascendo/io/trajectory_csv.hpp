@@ -23,7 +23,9 @@ std::string trajectory_csv(const BodyTrajectory& body);
 std::string events_csv(const SimulationResult& result);
 
 /// The CSV documents of a simulation: "<prefix>vehicle.csv", "<prefix>stage_K.csv",
-/// "<prefix>events.csv".
+/// "<prefix>events.csv". Each trajectory runs as far as its body flew (to the
+/// impact, the step limit or the end of the coast); the vehicle's file carries a
+/// comment line "# outcome: OUTCOME: termination" after its title.
 std::vector<CsvFile> simulation_csv_files(const SimulationResult& result, const std::string& prefix = "");
 
 /// Writes `files` as the directory `dir`, atomically as a whole: they are written

@@ -84,6 +84,13 @@ const char* verified_status(const SolveResult& result, const ReflightCheck& chec
 ReflightCheck verify_reflight(const InjectionTarget& target, const FlightPoint& reflown,
                               const ReflightTolerances& tolerances = {});
 
+/// Whether the re-flight ended in an orbit (FlightOutcome::kOrbit), as the check
+/// "reached_orbit": target 1, re-flown 1 or 0, tolerance 0. An injection state
+/// (radius, speed, flight angle) can be met within its tolerances by a re-flight
+/// that falls back or escapes; `optimize` adds this check to an injection target's
+/// (an orbit target's perigee floor covers it already).
+ReflightCheckItem reached_orbit_check(const SimulationResult& reflight);
+
 /// The re-flown osculating orbit against each requested element (altitudes above
 /// `earth`'s radius). Throws InputError for an empty target.
 ReflightCheck verify_reflight(const OrbitTarget& target, const EarthModel& earth,

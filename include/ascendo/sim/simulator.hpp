@@ -11,6 +11,11 @@
 /// falling). Each separated stage becomes its own body, propagated with drag to
 /// impact (or to `max_coast_s` if it stays in orbit).
 ///
+/// Every flight ends in a FlightOutcome decided from its last state: an orbit, an
+/// escape, a fall back to the ground (the vehicle is followed past the last burnout
+/// to its impact when the burnout state is bound with its perigee below the
+/// surface), or a limit of the integration. Only invalid input throws.
+///
 /// SUNDIALS appears only in the compiled library (src/sim/).
 
 #include <optional>
@@ -44,7 +49,7 @@ struct SimOptions {
   double atol_mass_kg = 1e-5;
   double output_step_s = 1.0;    ///< sample spacing of the trajectories (0: events only)
   double max_coast_s = 20000.0;  ///< a spent stage still flying after this is "in orbit"
-  long max_steps = 200000;       ///< integrator steps per flight segment before giving up
+  long max_steps = 200000;       ///< integrator steps per flight segment before the body's flight is stopped
   bool propagate_stages = true;  ///< follow spent stages to impact
 
   /// Throws InputError naming `file` and the option for any invalid value.
@@ -62,8 +67,25 @@ struct SimOptions {
 };
 
 enum class EventKind { kLiftoff, kEndOfRise, kEndOfKick, kBurnout, kSeparation, kIgnition,
-                       kMaxDynamicPressure, kApogee, kImpact, kInjection, kEndOfCoast };
+                       kMaxDynamicPressure, kApogee, kImpact, kInjection, kEndOfCoast,
+                       kStepLimit };
+/// "liftoff", ..., "end_of_coast"; kStepLimit is "step_limit": the body's flight was
+/// stopped after SimOptions::max_steps integrator steps in one segment.
 const char* to_string(EventKind k);
+
+/// How the vehicle's flight ended. The vehicle is followed from lift-off through
+/// the last burnout ("injection"); the burnout state's osculating orbit decides what
+/// comes next.
+enum class FlightOutcome {
+  kOrbit,       ///< the last stage burnt out on a bound orbit (e < 1) with its perigee above the surface
+  kSuborbital,  ///< the vehicle hit the ground: during the ascent, or after the last burnout (the
+                ///< payload with the last stage, on a bound path whose perigee is below the surface)
+  kEscape,      ///< the last stage burnt out on an unbound path (e >= 1): `orbit` holds its elements
+  kMaxSteps,    ///< the vehicle's flight was stopped by SimOptions::max_steps in one segment
+  kMaxCoast,    ///< after a suborbital burnout the vehicle was still falling SimOptions::max_coast_s later
+};
+/// "orbit", "suborbital", "escape", "max_steps" or "max_coast".
+const char* to_string(FlightOutcome o);
 
 /// Quantities derived from a Cartesian ECI state at time t (SI, angles in degrees).
 struct FlightPoint {
@@ -126,12 +148,23 @@ struct IntegratorStats {
 struct SimulationResult {
   std::vector<BodyTrajectory> bodies;
   std::vector<FlightEvent> events;  ///< in time order per body
-  bool reached_orbit = false;       ///< injection with perigee above the surface
-  std::string termination;          ///< how the vehicle's flight ended, in words
+  FlightOutcome outcome = FlightOutcome::kSuborbital;  ///< how the vehicle's flight ended
+  std::string termination;          ///< the same, in words, with the time and the reason
+  /// The vehicle at the burnout of its last stage (whatever the outcome), if it got there.
   std::optional<FlightPoint> injection;
-  std::optional<OrbitalElements> orbit;  ///< osculating elements at injection
+  /// Osculating elements at injection: an orbit, a hyperbola (kEscape) or the
+  /// ballistic arc of a suborbital burnout.
+  std::optional<OrbitalElements> orbit;
   std::vector<BurnRecord> burns;     ///< the burn phases flown, in order
   IntegratorStats stats;
+
+  /// Injection on a bound orbit with its perigee above the surface.
+  bool reached_orbit() const { return outcome == FlightOutcome::kOrbit; }
+  /// Where the vehicle hit the ground (outcome kSuborbital), or null.
+  const FlightPoint* impact() const;
+  /// The vehicle's last recorded state: the injection for an orbit or an escape, the
+  /// impact, or where the integration stopped.
+  const FlightPoint& last_state() const;
 
   /// The first event of `kind` for `body` (and `stage` if non-zero) of a core stage
   /// (booster 0) or of booster group `booster` (1-based), if any.
@@ -162,8 +195,8 @@ Vec7<double> flight_rate(const Mission& mission, const Vec7<double>& x_eci, cons
                          double thrust_N, double mdot_kgps);
 
 /// Simulates the mission. Throws InputError for an invalid mission or options and
-/// SolveError when the integrator fails; an ascent that does not reach orbit is a
-/// normal result with reached_orbit = false and `termination` saying why.
+/// SolveError when the integrator itself fails (a SUNDIALS error); every flight
+/// of valid input is a result whose `outcome` says how it ended.
 SimulationResult simulate(const Mission& mission, const SimOptions& options = {});
 
 /// A thrust-direction program that replaces the gravity turn after the pitch kick

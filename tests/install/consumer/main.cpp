@@ -14,7 +14,7 @@ int main() {
   if (std::fabs(g.radial_inward_mps2 - expected) > 1e-12) return 1;
   const ascendo::CaseFile c = ascendo::load_default_case();
   const ascendo::SimulationResult r = ascendo::simulate(c.mission, c.sim);
-  if (!r.reached_orbit) return 2;
+  if (!r.reached_orbit()) return 2;
   std::printf("consumer ok: g(equator) = %.6f m/s^2, injection r = %.1f km\n", g.radial_inward_mps2,
               r.injection->r_m / 1e3);
   return 0;
