@@ -42,7 +42,6 @@ if(TARGET ascendo_cli)
   ascendo_cli_case(negative_mass bad_negative_mass.toml "bad_negative_mass.toml: vehicle.stages.1..propellant_kg: must be positive")
   ascendo_cli_case(zero_burn_time bad_zero_burn_time.toml "bad_zero_burn_time.toml: vehicle.stages.2..burn_time_s: must be positive")
   ascendo_cli_case(low_thrust bad_low_thrust.toml "bad_low_thrust.toml: vehicle.stages.0.: lift-off thrust-to-weight ratio is 0.847")
-  ascendo_cli_case(no_orbit bad_no_orbit.toml "bad_no_orbit.toml: vehicle: does not reach orbit")
   ascendo_cli_case(syntax bad_syntax.toml "bad_syntax.toml: line [0-9]+, column [0-9]+: TOML syntax error")
   ascendo_cli_case(missing_file no_such_case.toml "no_such_case.toml: cannot open the case file")
   ascendo_cli_case(booster_timeline bad_booster_timeline.toml
@@ -69,6 +68,21 @@ if(TARGET ascendo_cli)
     "max_q.q_pa=35599.809~0.02"
     "stages[0].impact.latitude_deg=15.1952402~4e-7"
     "stages[1].impact.t_s=785.16819~0.0024")
+  # Flights that do not reach orbit are results (exit 0): the payload's impact where
+  # the trajectory CSV ends, and every azimuth of a sweep with its outcome
+  # (tests/apps/check_outcome.py). The paper's vehicle reaches orbit towards the east
+  # and not towards the west: the default case's sweep holds both.
+  set(_check_outcome ${CMAKE_CURRENT_LIST_DIR}/check_outcome.py)
+  add_test(NAME cli_simulate_suborbital
+    COMMAND ${ASCENDO_PYTHON} ${_check_outcome} simulate $<TARGET_FILE:ascendo_cli> ${_cases}/suborbital_payload.toml
+      ${_out})
+  add_test(NAME cli_sweep_suborbital_keeps_every_row
+    COMMAND ${ASCENDO_PYTHON} ${_check_outcome} sweep $<TARGET_FILE:ascendo_cli> ${_cases}/suborbital_payload.toml
+      0:330:30 12)
+  add_test(NAME cli_sweep_mixed_outcomes_keeps_every_row
+    COMMAND ${ASCENDO_PYTHON} ${_check_outcome} sweep $<TARGET_FILE:ascendo_cli> - 0:330:30 12)
+  add_test(NAME cli_simulate_escape
+    COMMAND ${ASCENDO_PYTHON} ${_check_outcome} escape $<TARGET_FILE:ascendo_cli> ${_cases}/escape_light_payload.toml)
   add_test(NAME cli_sweep_bad_range
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;sweep;--azimuths;90:0:15" -DRC=2
       "-DREGEX=--azimuths: expected START:STOP:STEP" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
