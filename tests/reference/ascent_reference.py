@@ -6,7 +6,9 @@ What it implements, and from which documents
 A second implementation of ``ascendo simulate``: the 3-DOF point-mass ascent of a
 multistage solid rocket with strap-on booster groups over a rotating spherical Earth
 with J2 gravity, the ARDC 1959 atmosphere and a Cd(Mach) table, followed by the fall
-of every spent stage and dropped booster group to impact. It is written from the
+of every spent stage and dropped booster group to impact, and of the vehicle itself
+when its last burnout is on a bound path whose perigee lies below the surface
+(outcome "suborbital"; "orbit" above it, "escape" for e >= 1). It is written from the
 model documentation only:
 
 - docs/model.md: constants, J2 gravity (Cartesian form), drag D = q Cd(M) A along
@@ -675,6 +677,14 @@ class Reference:
                     self.event(0, "ignition", t1, s, stage=b.stage, booster=b.booster)
         self.injection = describe(c, t_end, s)
         self.orbit = orbit_elements(c.mu, c.re, s)
+        if self.orbit["e"] >= 1.0:
+            self.outcome = "escape"
+        elif self.orbit["perigee_alt_km"] > 0.0:
+            self.outcome = "orbit"
+        else:
+            # the payload falls back with the last stage, coasting to impact
+            _, _, down = self.segment(0, Forces(c, None, 0.0, 0.0), t_end, t_end + c.max_coast, s, last.stage)
+            self.outcome = "suborbital" if down else "max_coast"
         if c.propagate:
             for name, stage, booster, t0, s0 in pending:
                 body = len(self.bodies)
@@ -723,7 +733,8 @@ class Reference:
             ap = self.find("apogee", body, st.stage) if body > 0 else self.find("apogee", 0, st.stage)
             stages.append({"stage": st.stage, "burnout": burnout(self.find("burnout", 0, st.stage)),
                            "apogee": apogee(ap),
-                           "impact": impact(self.find("impact", body)) if body > 0 else None})
+                           "impact": impact(self.find("impact", body) if body > 0
+                                            else self.find("impact", 0, st.stage))})
         boosters = []
         for b in c.boosters:
             body = self.body_of(booster=b.booster)
@@ -736,7 +747,9 @@ class Reference:
         inj = {k: self.injection[k] for k in ("t_s", "r_km", "altitude_km", "speed_mps", "inertial_speed_mps",
                                                "flight_angle_deg", "inertial_flight_angle_deg",
                                                "latitude_deg", "longitude_deg", "mass_kg")}
-        return {"case": c.name, "injection": inj, "orbit": self.orbit,
+        return {"case": c.name, "outcome": self.outcome, "injection": inj,
+                "orbit": self.orbit if self.outcome == "orbit" else None,
+                "impact": impact(self.find("impact", 0)),
                 "max_q": {"t_s": q["at"]["t_s"], "q_pa": q["at"]["q_pa"], "altitude_km": q["at"]["altitude_km"],
                           "speed_mps": q["at"]["speed_mps"], "mach": q["at"]["mach"]} if q else None,
                 "stages": stages, "boosters": boosters,

@@ -141,8 +141,20 @@ def compare(result, csvdir, reference):
     # Injection, orbit and max q: the JSON's full-precision numbers.
     inj = s["injection"]
     add_point(d, "injection", "injection", result["injection"], inj, inj["r_km"], inj["inertial_speed_mps"])
-    a_km = s["orbit"]["a_km"]
-    for k, bv in s["orbit"].items():
+    # The outcome, then the orbit where there is one, or the vehicle's impact.
+    d.add("outcome", f"outcome {result['outcome']} / {s['outcome']}", float(result["outcome"] != s["outcome"]),
+          0.0, 1.0)
+    if (result["impact"] is None) != (s["impact"] is None):
+        d.add("outcome", "vehicle impact present in only one", 1.0, 0.0, 1.0)
+    elif s["impact"] is not None:
+        add_point(d, "outcome", "impact", result["impact"], s["impact"], reference.c.re / 1e3,
+                  inj["inertial_speed_mps"])
+    orbit = s["orbit"] or {}
+    if (result["orbit"] is None) != (s["orbit"] is None):
+        d.add("orbit", "orbit present in only one", 1.0, 0.0, 1.0)
+        orbit = {}
+    a_km = orbit.get("a_km", 1.0)
+    for k, bv in orbit.items():
         av = result["orbit"][k]
         if k in ANGLES:
             d.add("orbit", "orbit." + k, angle_diff_deg(av, bv), 0.0, 180.0 / math.pi)

@@ -23,6 +23,8 @@ CASES = {
     "paper": os.path.join(ROOT, "data", "cases", "paper_guajira.toml"),
     "boosters": os.path.join(ROOT, "data", "cases", "boosters_andoya.toml"),
     "lift": os.path.join(HERE, "cases", "lift_guajira.toml"),
+    # 500 kg on the paper's vehicle: the payload falls back with the last stage
+    "suborbital": os.path.join(ROOT, "tests", "data", "cases", "suborbital_payload.toml"),
 }
 
 # Both converged (ascendo at cmp.TIGHT, the reference at rtol 1e-13): the issue's
@@ -31,15 +33,21 @@ TIGHT_BOUND = 1e-8
 
 # ascendo at the case's own (default) tolerances, rtol 1e-9 with atol 1 mm, 1 um/s,
 # 10 mg, against the converged reference: the default tolerance's error, measured in
-# the three cases (docs/testing.md) and bounded here at about twice the worst case.
+# the four cases (docs/testing.md) and bounded here at about twice the worst case.
 DEFAULT_BOUNDS = {
     "injection": 2e-6,
     "orbit": 3e-5,
     "max_q": 1e-6,
     "staging events": 2e-5,
-    "spent-body events": 5e-6,
+    "spent-body events": 1e-5,
     "samples": 2e-4,
+    "outcome": 1e-5,
 }
+
+
+def groups(name):
+    """The groups compared in a case: no orbit where the flight has none."""
+    return set(DEFAULT_BOUNDS) - ({"orbit"} if name == "suborbital" else set())
 
 _references = {}
 
@@ -59,7 +67,7 @@ def report(d):
 def test_converged_runs_agree_to_1e_8(name):
     result, csvdir, _ = cmp.run_ascendo(ASCENDO, CASES[name], WORKDIR, tight=True)
     d = cmp.compare(result, csvdir, reference(name))
-    assert set(d.worst) == set(DEFAULT_BOUNDS), report(d)
+    assert set(d.worst) == groups(name), report(d)
     assert d.max() <= TIGHT_BOUND, f"{name} at tight tolerances:\n{report(d)}"
 
 
