@@ -131,12 +131,12 @@ KickCalibration calibrate_kick(const Mission& mission, const SimOptions& sim, co
   if (r.injection) cal.injection = *r.injection;
   // Converged only for a flight that reaches orbit at the target (Brent's bracket can
   // also close on a jump of the residual, e.g. the edge of a crash).
-  cal.converged = root.converged && r.reached_orbit && r.injection.has_value() && std::fabs(cal.error_m) <= options.tol_m;
+  cal.converged = root.converged && r.reached_orbit() && r.injection.has_value() && std::fabs(cal.error_m) <= options.tol_m;
   char buf[256];
   if (!root.converged) {
     std::snprintf(buf, sizeof buf, "the root find stopped after %d simulations without converging", cal.simulations);
     cal.failure = buf;
-  } else if (!r.reached_orbit || !r.injection) {
+  } else if (!r.reached_orbit() || !r.injection) {
     cal.failure = "the calibrated flight does not reach orbit: " + r.termination;
   } else if (!cal.converged) {
     std::snprintf(buf, sizeof buf, "the calibrated flight misses the %s by %.3g m (more than %g m)",

@@ -51,7 +51,7 @@ TEST(Calibration, TwoStageRadiusOutsideTheOldFixedBracket) {
   ASSERT_TRUE(cal.converged) << cal.failure;
   EXPECT_TRUE(cal.kick_angle_deg < 0.05 || cal.kick_angle_deg > 5.0) << cal.kick_angle_deg;
   const SimulationResult r = reflight(c, cal.kick_angle_deg);
-  ASSERT_TRUE(r.reached_orbit) << r.termination;
+  ASSERT_TRUE(r.reached_orbit()) << r.termination;
   EXPECT_LT(std::fabs(r.injection->r_m - target), 1.0);
   EXPECT_NEAR(r.injection->r_m, cal.injection.r_m, 1e-6);
 }
@@ -69,7 +69,7 @@ TEST(Calibration, TwoStagePerigeeOnBothBranches) {
   EXPECT_LT(lofted.kick_angle_deg, depressed.kick_angle_deg - 1e-3);
   for (const KickCalibration* cal : {&lofted, &depressed}) {
     const SimulationResult r = reflight(c, cal->kick_angle_deg);
-    ASSERT_TRUE(r.reached_orbit) << r.termination;
+    ASSERT_TRUE(r.reached_orbit()) << r.termination;
     EXPECT_LT(std::fabs(r.orbit->perigee_radius_m() - target), 1.0) << cal->kick_angle_deg;
   }
   // The lofted solution injects higher, climbing; the depressed one lower.

@@ -19,7 +19,7 @@ int main() {
   if (std::fabs(g.radial_inward_mps2 - expected) > 1e-12) return 1;
   const ascendo::CaseFile c = ascendo::load_default_case();
   const ascendo::SimulationResult r = ascendo::simulate(c.mission, c.sim);
-  if (!r.reached_orbit) return 2;
+  if (!r.reached_orbit()) return 2;
   ascendo::Mission m = c.mission;
   m.vehicle.aero.cd_model = ascendo::CdTable({0.0, 1.0, 2.0, 5.0}, {0.2, 0.5, 0.35, 0.25}, "consumer table");
   ascendo::FitSearch search;
