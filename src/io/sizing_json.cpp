@@ -20,8 +20,8 @@ nlohmann::json sizing_json(const StagingResult& r, const PropulsionSizing& p, do
   j["diameter_m"] = diameter_m;
   nlohmann::json stages = nlohmann::json::array();
   for (std::size_t k = 0; k < r.stages.size(); ++k) {
-    const StagingResult::Stage& s = r.stages[k];
-    const PropulsionSizing::Stage& q = p.stages[k];
+    const StageSizing& s = r.stages[k];
+    const StagePropulsion& q = p.stages[k];
     stages.push_back({{"name", std::to_string(k + 1)},
                       {"exhaust_velocity_mps", s.exhaust_velocity_mps},
                       {"structural_ratio", s.structural_ratio},

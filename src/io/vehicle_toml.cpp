@@ -43,8 +43,8 @@ std::string vehicle_toml(const StagingResult& r, const PropulsionSizing& p, doub
   out += "diameter_m = " + round_trip_text(diameter_m) + "\n";
   out += "# aerodynamics are not sized here: add cd_table (or cd_constant) and cl\n";
   for (std::size_t k = 0; k < r.stages.size(); ++k) {
-    const StagingResult::Stage& s = r.stages[k];
-    const PropulsionSizing::Stage& q = p.stages[k];
+    const StageSizing& s = r.stages[k];
+    const StagePropulsion& q = p.stages[k];
     out += "\n[[vehicle.stages]]\n";
     out += "name = \"" + std::to_string(k + 1) + "\"\n";
     out += "propellant_kg = " + round_trip_text(s.propellant_kg) + "\n";

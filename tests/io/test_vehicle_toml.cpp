@@ -60,8 +60,8 @@ TEST(VehicleToml, ReadsBackAsTheSizedVehicleExactly) {
   EXPECT_NEAR(v.aero.reference_area_m2, 0.25 * 3.14159265358979323846 * 1.75 * 1.75, 1e-15);
   ASSERT_EQ(v.stages.size(), 2u);  // the case's three stages are replaced
   for (std::size_t k = 0; k < 2; ++k) {
-    const StagingResult::Stage& m = s.masses.stages[k];
-    const PropulsionSizing::Stage& q = s.motors.stages[k];
+    const ascendo::StageSizing& m = s.masses.stages[k];
+    const ascendo::StagePropulsion& q = s.motors.stages[k];
     EXPECT_EQ(v.stages[k].name, std::to_string(k + 1));
     EXPECT_EQ(v.stages[k].propellant_kg, m.propellant_kg);
     EXPECT_EQ(v.stages[k].structure_kg, m.structure_kg);

@@ -15,6 +15,7 @@ namespace {
 
 using ascendo::InputError;
 using ascendo::StagedVehicle;
+using ascendo::StageSpec;
 using ascendo::StagingRequest;
 using ascendo::StagingResult;
 
@@ -24,7 +25,7 @@ StagingRequest paper_request() {
 
 // ln(m0_k / m0_{k+1}) of a stage that delivers dv: -ln lambda with
 // lambda = (exp(-dv/ve) - sigma) / (1 - sigma); +inf where no finite mass does it.
-double stage_log_growth(const StagingRequest::Stage& st, double dv) {
+double stage_log_growth(const StageSpec& st, double dv) {
   const double x = std::exp(-dv / st.exhaust_velocity_mps) - st.structural_ratio;
   if (!(x > 0.0)) return std::numeric_limits<double>::infinity();
   return -std::log(x / (1.0 - st.structural_ratio));
@@ -80,7 +81,7 @@ TEST(Staging, EqualStagesMatchClosedForm) {
   struct Case { double dv, pay, ve, sigma; int n; };
   for (const Case c : {Case{9700.0, 200.0, 2160.0, 0.1, 3}, Case{3000.0, 1000.0, 3100.0, 0.07, 1},
                        Case{9300.0, 5000.0, 3300.0, 0.12, 2}, Case{11000.0, 50.0, 2900.0, 0.09, 5}}) {
-    StagingRequest req{c.dv, c.pay, std::vector<StagingRequest::Stage>(c.n, {c.ve, c.sigma})};
+    StagingRequest req{c.dv, c.pay, std::vector<StageSpec>(c.n, {c.ve, c.sigma})};
     const StagingResult r = ascendo::size_stages(req);
     const double lambda = (std::exp(-c.dv / (c.n * c.ve)) - c.sigma) / (1.0 - c.sigma);
     EXPECT_NEAR(r.liftoff_mass_kg / (c.pay / std::pow(lambda, c.n)), 1.0, 1e-12);
@@ -172,7 +173,7 @@ TEST(Staging, LagrangeMultiplierIsTheLiftoffMassSensitivity) {
 
 TEST(Staging, DeltaVOfGivenMasses) {
   // Two stages by hand: stage 2 burns 800 of 1100 kg, stage 1 burns 8000 of 11000 kg.
-  const StagedVehicle v{100.0, {{8000.0, 1900.0, 2500.0}, {800.0, 200.0, 3000.0}}};
+  const StagedVehicle v{100.0, {{"1", 8000.0, 1900.0, 2500.0}, {"2", 800.0, 200.0, 3000.0}}};
   const ascendo::StackDeltaV dv = ascendo::delta_v_of(v);
   EXPECT_DOUBLE_EQ(dv.liftoff_mass_kg, 11000.0);
   EXPECT_DOUBLE_EQ(dv.stages[1].ignition_mass_kg, 1100.0);
@@ -183,7 +184,7 @@ TEST(Staging, DeltaVOfGivenMasses) {
 }
 
 TEST(Staging, MotorSizingFromThrustToWeight) {
-  const StagedVehicle v{100.0, {{8000.0, 1900.0, 2500.0}, {800.0, 200.0, 3000.0}}};
+  const StagedVehicle v{100.0, {{"1", 8000.0, 1900.0, 2500.0}, {"2", 800.0, 200.0, 3000.0}}};
   const ascendo::PropulsionSizing p = ascendo::size_propulsion(v, {1.4, 0.8}, 9.81);
   EXPECT_NEAR(p.stages[0].thrust_N, 1.4 * 9.81 * 11000.0, 1e-8);
   EXPECT_NEAR(p.stages[1].thrust_N, 0.8 * 9.81 * 1100.0, 1e-9);
@@ -199,9 +200,9 @@ TEST(Staging, MotorSizingFromThrustToWeight) {
 // ---- the paper's Tables 1 and 2 -----------------------------------------------
 
 // Table 1 as printed: propellant and structure of stages I-III (kg), payload 200 kg.
-const StagedVehicle kTable1{200.0, {{50416.36, 5601.81, 2160.0},
-                                    {7313.36, 812.60, 2160.0},
-                                    {1060.87, 117.85, 2160.0}}};
+const StagedVehicle kTable1{200.0, {{"1", 50416.36, 5601.81, 2160.0},
+                                    {"2", 7313.36, 812.60, 2160.0},
+                                    {"3", 1060.87, 117.85, 2160.0}}};
 
 TEST(StagingPaper, Table1MassesGive9508MpsNot9700) {
   const ascendo::StackDeltaV dv = ascendo::delta_v_of(kTable1);

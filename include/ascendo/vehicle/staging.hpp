@@ -44,6 +44,7 @@
 #include "ascendo/core/constants.hpp"
 #include "ascendo/core/error.hpp"
 #include "ascendo/core/numbers.hpp"
+#include "ascendo/vehicle/vehicle.hpp"
 
 namespace ascendo {
 
@@ -71,21 +72,23 @@ inline void require_positive(const char* where, const std::string& key, double x
 
 }  // namespace staging_detail
 
+/// What a stage to be sized is made of: its exhaust velocity and structural ratio.
+struct StageSpec {
+  double exhaust_velocity_mps = 0.0;  ///< ve_k = Isp_k g0, m/s
+  double structural_ratio = 0.0;      ///< sigma_k = m_struct / (m_struct + m_prop)
+};
+
 /// What to size: the ideal Delta-V, the payload and, per stage, ve_k and sigma_k.
 struct StagingRequest {
-  struct Stage {
-    double exhaust_velocity_mps = 0.0;  ///< ve_k = Isp_k g0, m/s
-    double structural_ratio = 0.0;      ///< sigma_k = m_struct / (m_struct + m_prop)
-  };
   double delta_v_mps = 0.0;  ///< ideal (Tsiolkovsky) Delta-V of the whole stack, m/s
   double payload_kg = 0.0;   ///< mass carried by the last stage, kg
-  std::vector<Stage> stages; ///< stage 1 (first to burn) first
+  std::vector<StageSpec> stages; ///< stage 1 (first to burn) first
 
   /// sum_k ve_k ln(1/sigma_k): the Delta-V at which the lift-off mass becomes infinite.
   /// Meaningful only for stages that pass validation.
   double delta_v_limit_mps() const {
     double sum = 0.0;
-    for (const Stage& st : stages) sum -= st.exhaust_velocity_mps * std::log(st.structural_ratio);
+    for (const StageSpec& st : stages) sum -= st.exhaust_velocity_mps * std::log(st.structural_ratio);
     return sum;
   }
 
@@ -95,7 +98,7 @@ struct StagingRequest {
   double delta_v_floor_mps() const {
     const double s0 = weakest_stage_speed_mps();
     double sum = 0.0;
-    for (const Stage& st : stages) {
+    for (const StageSpec& st : stages) {
       const double ve = st.exhaust_velocity_mps;
       sum += ve * (std::log1p(-s0 / ve) - std::log(st.structural_ratio));
     }
@@ -105,7 +108,7 @@ struct StagingRequest {
   /// min_k (1 - sigma_k) ve_k: the right end of the bracket of s = 1/mu.
   double weakest_stage_speed_mps() const {
     double s0 = std::numeric_limits<double>::infinity();
-    for (const Stage& st : stages)
+    for (const StageSpec& st : stages)
       s0 = std::min(s0, (1.0 - st.structural_ratio) * st.exhaust_velocity_mps);
     return s0;
   }
@@ -150,13 +153,10 @@ struct StagingRequest {
   }
 };
 
-/// A vehicle given by its masses: stage 1 (first to burn) first.
+/// A vehicle given by its masses: stage 1 (first to burn) first. Sizing reads each
+/// stage's propellant, structure (everything of the stage that is not propellant)
+/// and exhaust velocity; its burn time is what size_propulsion derives, not an input.
 struct StagedVehicle {
-  struct Stage {
-    double propellant_kg = 0.0;
-    double structure_kg = 0.0;         ///< everything of the stage that is not propellant
-    double exhaust_velocity_mps = 0.0;
-  };
   double payload_kg = 0.0;
   std::vector<Stage> stages;
 
@@ -187,14 +187,16 @@ struct StagedVehicle {
   double liftoff_mass_kg() const { return ignition_mass_kg(0); }
 };
 
+/// Ideal Delta-V of one stage of a stack.
+struct StageDeltaV {
+  double ignition_mass_kg = 0.0;  ///< m0_k
+  double burnout_mass_kg = 0.0;   ///< m0_k - m_prop_k
+  double delta_v_mps = 0.0;       ///< ve_k ln(m0_k / burnout)
+};
+
 /// Ideal Delta-V of a vehicle, stage by stage.
 struct StackDeltaV {
-  struct Stage {
-    double ignition_mass_kg = 0.0;  ///< m0_k
-    double burnout_mass_kg = 0.0;   ///< m0_k - m_prop_k
-    double delta_v_mps = 0.0;       ///< ve_k ln(m0_k / burnout)
-  };
-  std::vector<Stage> stages;
+  std::vector<StageDeltaV> stages;
   double liftoff_mass_kg = 0.0;
   double delta_v_mps = 0.0;  ///< sum over stages
 };
@@ -206,31 +208,33 @@ inline StackDeltaV delta_v_of(const StagedVehicle& vehicle) {
   out.stages.resize(vehicle.stages.size());
   double above = vehicle.payload_kg;
   for (std::size_t k = vehicle.stages.size(); k-- > 0;) {
-    const StagedVehicle::Stage& st = vehicle.stages[k];
-    StackDeltaV::Stage& o = out.stages[k];
+    const Stage& st = vehicle.stages[k];
+    StageDeltaV& o = out.stages[k];
     o.burnout_mass_kg = above + st.structure_kg;
     o.ignition_mass_kg = o.burnout_mass_kg + st.propellant_kg;
     o.delta_v_mps = st.exhaust_velocity_mps * std::log1p(st.propellant_kg / o.burnout_mass_kg);
     above = o.ignition_mass_kg;
   }
   out.liftoff_mass_kg = above;
-  for (const StackDeltaV::Stage& o : out.stages) out.delta_v_mps += o.delta_v_mps;
+  for (const StageDeltaV& o : out.stages) out.delta_v_mps += o.delta_v_mps;
   return out;
 }
 
+/// One stage of an optimal staging: its given ve_k and sigma_k and the sized masses.
+struct StageSizing {
+  double exhaust_velocity_mps = 0.0;
+  double structural_ratio = 0.0;
+  double propellant_kg = 0.0;
+  double structure_kg = 0.0;
+  double total_kg = 0.0;       ///< ignition mass: the stage plus everything above it
+  double payload_ratio = 0.0;  ///< lambda_k = (mass above) / total_kg (paper Eq. 17)
+  double mass_ratio = 0.0;     ///< R_k = total_kg / (total_kg - propellant_kg)
+  double delta_v_mps = 0.0;    ///< ve_k ln R_k, from the masses
+};
+
 /// The optimum and how it was found.
 struct StagingResult {
-  struct Stage {
-    double exhaust_velocity_mps = 0.0;
-    double structural_ratio = 0.0;
-    double propellant_kg = 0.0;
-    double structure_kg = 0.0;
-    double total_kg = 0.0;       ///< ignition mass: the stage plus everything above it
-    double payload_ratio = 0.0;  ///< lambda_k = (mass above) / total_kg (paper Eq. 17)
-    double mass_ratio = 0.0;     ///< R_k = total_kg / (total_kg - propellant_kg)
-    double delta_v_mps = 0.0;    ///< ve_k ln R_k, from the masses
-  };
-  std::vector<Stage> stages;
+  std::vector<StageSizing> stages;
   double payload_kg = 0.0;
   double liftoff_mass_kg = 0.0;
   double requested_delta_v_mps = 0.0;
@@ -244,8 +248,10 @@ struct StagingResult {
   StagedVehicle vehicle() const {
     StagedVehicle v;
     v.payload_kg = payload_kg;
-    for (const Stage& st : stages)
-      v.stages.push_back({st.propellant_kg, st.structure_kg, st.exhaust_velocity_mps});
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      const StageSizing& st = stages[k];
+      v.stages.push_back({std::to_string(k + 1), st.propellant_kg, st.structure_kg, st.exhaust_velocity_mps, 0.0});
+    }
     return v;
   }
 };
@@ -254,7 +260,7 @@ struct StagingResult {
 /// Throws ascendo::InputError for an invalid or infeasible request.
 inline StagingResult size_stages(const StagingRequest& request) {
   request.validate();
-  const std::vector<StagingRequest::Stage>& st = request.stages;
+  const std::vector<StageSpec>& st = request.stages;
   const double dv = request.delta_v_mps;
 
   // g(s) and g'(s); g(0) = limit - dv > 0, g(s0) = floor - dv < 0 (validated).
@@ -317,7 +323,7 @@ inline StagingResult size_stages(const StagingRequest& request) {
                            std::to_string(k + 1) +
                            " without propellant: size the vehicle with fewer stages");
     }
-    StagingResult::Stage& o = out.stages[k];
+    StageSizing& o = out.stages[k];
     o.exhaust_velocity_mps = ve;
     o.structural_ratio = sigma;
     o.propellant_kg = (1.0 - sigma) * stage_kg;
@@ -335,7 +341,7 @@ inline StagingResult size_stages(const StagingRequest& request) {
   }
   const StackDeltaV check = delta_v_of(out.vehicle());
   for (std::size_t k = 0; k < st.size(); ++k) {
-    const StackDeltaV::Stage& c = check.stages[k];
+    const StageDeltaV& c = check.stages[k];
     out.stages[k].mass_ratio = c.ignition_mass_kg / c.burnout_mass_kg;
     out.stages[k].delta_v_mps = c.delta_v_mps;
   }
@@ -343,17 +349,19 @@ inline StagingResult size_stages(const StagingRequest& request) {
   return out;
 }
 
-/// Thrust, mass flow and burn time of each stage from its thrust-to-weight ratio at
+/// Thrust, mass flow and burn time of a stage from its thrust-to-weight ratio at
 /// ignition (weight of the stage plus everything above it, at g0).
+struct StagePropulsion {
+  double thrust_to_weight = 0.0;
+  double ignition_mass_kg = 0.0;
+  double thrust_N = 0.0;     ///< T = (T/W) g0 m0_k
+  double mdot_kgps = 0.0;    ///< T / ve_k (constant mass flow, no pressure thrust)
+  double burn_time_s = 0.0;  ///< m_prop_k / mdot
+};
+
+/// The motors of a whole vehicle, stage by stage.
 struct PropulsionSizing {
-  struct Stage {
-    double thrust_to_weight = 0.0;
-    double ignition_mass_kg = 0.0;
-    double thrust_N = 0.0;     ///< T = (T/W) g0 m0_k
-    double mdot_kgps = 0.0;    ///< T / ve_k (constant mass flow, no pressure thrust)
-    double burn_time_s = 0.0;  ///< m_prop_k / mdot
-  };
-  std::vector<Stage> stages;
+  std::vector<StagePropulsion> stages;
   double g0_mps2 = kG0_mps2;
 };
 
@@ -384,7 +392,7 @@ inline PropulsionSizing size_propulsion(const StagedVehicle& vehicle,
       throw InputError(where, key,
                        "the lift-off thrust-to-weight ratio must exceed 1, got " +
                            number_text(thrust_to_weight[0], staging_detail::kMessageDigits) + ": the vehicle would not leave the pad");
-    PropulsionSizing::Stage& o = out.stages[k];
+    StagePropulsion& o = out.stages[k];
     o.thrust_to_weight = thrust_to_weight[k];
     o.ignition_mass_kg = vehicle.ignition_mass_kg(k);
     o.thrust_N = o.thrust_to_weight * g0_mps2 * o.ignition_mass_kg;

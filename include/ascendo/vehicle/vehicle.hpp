@@ -26,7 +26,9 @@
 
 namespace ascendo {
 
-/// One solid stage: propellant burnt at a constant rate over `burn_time_s`.
+/// A core stage of a vehicle: propellant burnt at a constant rate over
+/// `burn_time_s`, the structure dropped at separation. The one stage type of the
+/// library: the simulator, the optimiser and the sizing (staging.hpp) all read it.
 struct Stage {
   std::string name;
   double propellant_kg = 0.0;
