@@ -16,3 +16,14 @@ if(ASCENDO_PYTHON)
   add_test(NAME docs_checker_self_test
     COMMAND ${ASCENDO_PYTHON} ${PROJECT_SOURCE_DIR}/tests/docs/test_check_docs.py)
 endif()
+# Every file a public header names (headers, docs/, data/) exists in the source tree,
+# and docs/ is installed; the checker itself on a scratch tree with each kind broken.
+find_program(ASCENDO_PYTHON NAMES python3)
+if(ASCENDO_PYTHON)
+  add_test(NAME header_references_exist
+    COMMAND ${ASCENDO_PYTHON} ${PROJECT_SOURCE_DIR}/tests/docs/check_header_refs.py
+      --source ${PROJECT_SOURCE_DIR})
+  add_test(NAME header_references_checker_self_test
+    COMMAND ${ASCENDO_PYTHON} ${PROJECT_SOURCE_DIR}/tests/docs/check_header_refs.py --self-test)
+  set_tests_properties(header_references_exist header_references_checker_self_test PROPERTIES LABELS docs)
+endif()

@@ -18,8 +18,9 @@
 /// and `template<class T> void operator()(const T& t, const T* x, const T* u,
 /// const T* p, T* dx) const`. It is differentiated with `Dual` (Jacobian) and `Taped` (Hessian).
 ///
-/// After a builder has made a problem (for example ascent.hpp), the user may add
-/// variables, constraints and costs: nothing is frozen until `solve()`.
+/// After a builder has made a problem (for example AscentProgram,
+/// ascent_program.hpp), the user may add variables, constraints and costs: nothing
+/// is frozen until `solve()`.
 
 #include <algorithm>
 #include <array>
