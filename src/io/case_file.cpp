@@ -242,6 +242,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     t.allow({"name", "description"});
     m.name = t.string_or("name", "");
   }
+  m.earth = EarthModel::paper();  // the case format's default: the keys of [earth] override it
   if (root.has("earth")) {
     const Table t = root.table("earth");
     t.allow({"radius_m", "mu_m3ps2", "j2", "omega_radps"});

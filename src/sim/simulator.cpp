@@ -464,7 +464,7 @@ class Runner {
 
 void validate_mission(const Mission& m) {
   const std::string& f = m.source;
-  if (!m.earth.is_valid()) throw InputError(f, "earth", "invalid Earth model constants");
+  m.validate_required();
   m.vehicle.validate(f);
   if (!(std::isfinite(m.site.latitude_deg) && std::fabs(m.site.latitude_deg) < 89.9)) {
     throw InputError(f, "site.latitude_deg", "must lie strictly between -89.9 and 89.9 degrees, got " + number_text(m.site.latitude_deg));

@@ -42,12 +42,47 @@ void expect_paper_earth(const EarthModel& e, const char* what) {
 
 TEST(Constants, EarthModelHoldsThePublishedValues) {
   expect_paper_earth(EarthModel::paper(), "EarthModel::paper()");
-  expect_paper_earth(EarthModel{}, "EarthModel{}");
+  EXPECT_TRUE(EarthModel::paper().is_valid());
   const EarthModel pm = EarthModel::point_mass_non_rotating();
   EXPECT_EQ(pm.radius_m, kPaperRe_m);
   EXPECT_EQ(pm.mu_m3ps2, kIersGM_m3ps2);
   EXPECT_EQ(pm.j2, 0.0);
   EXPECT_EQ(pm.omega_radps, 0.0);
+}
+
+TEST(Constants, EarthModelHasNoDefaultEarth) {
+  // A default-constructed Earth is no Earth: every field unset, refused by name.
+  const EarthModel none{};
+  EXPECT_FALSE(none.is_valid());
+  EXPECT_TRUE(std::isnan(none.radius_m) && std::isnan(none.mu_m3ps2) && std::isnan(none.j2) &&
+              std::isnan(none.omega_radps));
+  const char* fields[] = {"radius_m", "mu_m3ps2", "j2", "omega_radps"};
+  for (int unset = 0; unset < 4; ++unset) {
+    EarthModel e = EarthModel::paper();
+    double* field[] = {&e.radius_m, &e.mu_m3ps2, &e.j2, &e.omega_radps};
+    *field[unset] = EarthModel::kUnset;
+    EXPECT_FALSE(e.is_valid()) << fields[unset];
+    try {
+      e.validate("my.toml");
+      ADD_FAILURE() << fields[unset] << " unset was accepted";
+    } catch (const ascendo::InputError& err) {
+      EXPECT_EQ(err.file(), "my.toml");
+      EXPECT_EQ(err.key(), std::string("earth.") + fields[unset]);
+      EXPECT_NE(err.problem().find("is not set"), std::string::npos) << err.problem();
+    }
+  }
+  // Out of range: the value is named, not "not set".
+  EarthModel e = EarthModel::paper();
+  e.j2 = 0.5;
+  try {
+    e.validate("my.toml", "mission.earth");
+    ADD_FAILURE() << "j2 = 0.5 was accepted";
+  } catch (const ascendo::InputError& err) {
+    EXPECT_EQ(err.key(), "mission.earth.j2");
+    EXPECT_NE(err.problem().find("got 0.5"), std::string::npos) << err.problem();
+  }
+  EXPECT_NO_THROW(EarthModel::paper().validate("my.toml"));
+  EXPECT_NO_THROW(EarthModel::point_mass_non_rotating().validate("my.toml"));
 }
 
 TEST(Constants, J2OffByThreePercentIsNotThePaperValue) {

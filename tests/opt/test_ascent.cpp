@@ -321,6 +321,26 @@ TEST(OptAscent, InvalidMissionThrowsInputError) {
   }
 }
 
+// The mission's Earth, site and azimuth have no defaults: one left unset is refused
+// by name when the program is built, not flown as the paper's.
+TEST(OptAscent, UnsetMissionFieldIsNamed) {
+  const PaperSetup base = ascent_fixture::paper_setup(4);
+  const char* keys[] = {"earth.radius_m", "site.longitude_deg", "flight.azimuth_deg"};
+  for (int i = 0; i < 3; ++i) {
+    PaperSetup c = base;
+    if (i == 0) c.mission.earth = ascendo::EarthModel{};
+    if (i == 1) c.mission.site.longitude_deg = ascendo::EarthModel::kUnset;
+    if (i == 2) c.mission.azimuth_deg = ascendo::EarthModel::kUnset;
+    try {
+      ascent_fixture::bare_program(c);
+      ADD_FAILURE() << keys[i] << " unset was accepted";
+    } catch (const ascendo::InputError& e) {
+      EXPECT_EQ(e.key(), keys[i]) << e.what();
+      EXPECT_NE(e.problem().find("is not set"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // A target is always stated and checked: an injection below the surface or with a
 // flight angle outside (0°, 180°) is refused before anything is added.
 TEST(OptAscent, InvalidInjectionTargetThrowsInputError) {

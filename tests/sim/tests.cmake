@@ -1,5 +1,7 @@
 ascendo_test(test_sim_simulator SOURCES sim/test_simulator.cpp LIBS ascendo::io ascendo::sim)
 ascendo_test(test_sim_boosters SOURCES sim/test_boosters.cpp LIBS ascendo::io ascendo::sim)
+# Required fields of a mission: include/ascendo/sim/mission.hpp
+ascendo_test(test_sim_mission SOURCES sim/test_mission.cpp LIBS ascendo::io ascendo::sim)
 # The fixed-size N_Vector against the installed serial vector, where it is compiled in
 # (SUNDIALS 6.4 and ASCENDO_FIXED_NVECTOR=ON; see the top-level CMakeLists.txt).
 if(ASCENDO_FIXED_NVECTOR_ACTIVE)

@@ -10,6 +10,13 @@
 ///  - omega = 7.292115e-5 rad/s: WGS 84 / IERS mean rotation rate.
 ///  - g0 = 9.80665 m/s^2: standard gravity (CGPM 1901), used to relate Isp and ve.
 
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "ascendo/core/error.hpp"
+#include "ascendo/core/numbers.hpp"
+
 namespace ascendo {
 
 inline constexpr double kPi = 3.14159265358979323846;
@@ -22,22 +29,56 @@ inline constexpr double kG0_mps2 = 9.80665;
 
 /// The Earth as the equations of motion see it: a sphere of radius `radius_m` for
 /// altitude, a J2 gravity field, and a uniform rotation about +z.
+///
+/// There is no default Earth: a default-constructed EarthModel holds NaN in every
+/// field, is not valid, and validate() names the first field left unset. Choose one
+/// explicitly: paper() (the Earth of Murcia-Piñeros & Portilla 2013, also the
+/// [earth] table of data/cases/paper_guajira.toml), point_mass_non_rotating(), or
+/// constants of your own.
 struct EarthModel {
-  double radius_m = 6378140.0;         ///< equatorial radius Re (paper), m
-  double mu_m3ps2 = 3.986004418e14;    ///< gravitational parameter, m^3/s^2
-  double j2 = 1.08263e-3;              ///< second zonal harmonic (paper)
-  double omega_radps = 7.292115e-5;    ///< rotation rate, rad/s
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
 
-  /// The paper's Earth (the defaults above).
-  static constexpr EarthModel paper() { return EarthModel{}; }
-  /// A non-rotating, spherical (J2 = 0) Earth with the same radius and mu.
+  double radius_m = kUnset;     ///< equatorial radius Re, m
+  double mu_m3ps2 = kUnset;     ///< gravitational parameter, m^3/s^2
+  double j2 = kUnset;           ///< second zonal harmonic
+  double omega_radps = kUnset;  ///< rotation rate, rad/s
+
+  /// The paper's Earth: Re = 6378.14 km and J2 = 0.00108263 (paper Sect. 3), the
+  /// IERS/WGS 84 mu and rotation rate (see the file comment).
+  static constexpr EarthModel paper() { return EarthModel{6378140.0, 3.986004418e14, 1.08263e-3, 7.292115e-5}; }
+  /// A non-rotating, spherical (J2 = 0) Earth with the paper's radius and mu.
   static constexpr EarthModel point_mass_non_rotating() {
-    return EarthModel{6378140.0, 3.986004418e14, 0.0, 0.0};
+    EarthModel e = paper();
+    e.j2 = 0.0;
+    e.omega_radps = 0.0;
+    return e;
   }
   /// True when every field is finite and physically meaningful.
   bool is_valid() const {
-    return radius_m > 0.0 && mu_m3ps2 > 0.0 && j2 >= 0.0 && j2 < 0.1 &&
-           omega_radps >= 0.0 && omega_radps < 1e-2;
+    return std::isfinite(radius_m) && std::isfinite(mu_m3ps2) && radius_m > 0.0 && mu_m3ps2 > 0.0 &&
+           j2 >= 0.0 && j2 < 0.1 && omega_radps >= 0.0 && omega_radps < 1e-2;
+  }
+  /// Throws InputError(file, "<prefix>.<field>", ...) for the first field that is
+  /// unset (NaN) or outside the range is_valid() accepts.
+  void validate(const std::string& file, const std::string& prefix = "earth") const {
+    struct Field {
+      const char* name;
+      double value;
+      bool ok;
+      const char* range;
+    } const fields[] = {
+        {"radius_m", radius_m, std::isfinite(radius_m) && radius_m > 0.0, "positive and finite, m"},
+        {"mu_m3ps2", mu_m3ps2, std::isfinite(mu_m3ps2) && mu_m3ps2 > 0.0, "positive and finite, m^3/s^2"},
+        {"j2", j2, j2 >= 0.0 && j2 < 0.1, "in [0, 0.1)"},
+        {"omega_radps", omega_radps, omega_radps >= 0.0 && omega_radps < 1e-2, "in [0, 0.01) rad/s"},
+    };
+    for (const Field& f : fields) {
+      if (f.ok) continue;
+      const std::string key = prefix + "." + f.name;
+      if (std::isnan(f.value))
+        throw InputError(file, key, "is not set: the Earth model has no default (EarthModel::paper() is the paper's)");
+      throw InputError(file, key, std::string("must be ") + f.range + ", got " + number_text(f.value));
+    }
   }
 };
 

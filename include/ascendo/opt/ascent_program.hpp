@@ -224,6 +224,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
                                    const ProgramStart& start, const AscentGuess& guess)
     : mission_(mission), atmosphere_(std::move(atmosphere)), cd_(std::move(cd)), options_(options), start_(start) {
   const std::string& f = mission_.source;
+  mission_.validate_required();
   mission_.vehicle.validate(f);
   options_.validate(mission_);
   const EarthModel& earth = mission_.earth;

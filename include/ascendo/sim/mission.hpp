@@ -4,20 +4,22 @@
 /// the pitch-over program and the staging timeline. A case file (io/case_file.hpp)
 /// produces one; the simulator and the optimiser consume it.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "ascendo/core/constants.hpp"
+#include "ascendo/core/error.hpp"
 #include "ascendo/environment/atmosphere.hpp"
 #include "ascendo/vehicle/vehicle.hpp"
 
 namespace ascendo {
 
-/// Launch site on the paper's spherical Earth: latitude is geocentric, the pad is
-/// at r = Re (altitude 0).
+/// Launch site on the mission's spherical Earth: latitude is geocentric, the pad is
+/// at r = Re (altitude 0). Both are required (NaN until set).
 struct LaunchSite {
-  double latitude_deg = 0.0;
-  double longitude_deg = 0.0;  ///< east positive
+  double latitude_deg = EarthModel::kUnset;
+  double longitude_deg = EarthModel::kUnset;  ///< east positive
 };
 
 /// How the turn starts. The vehicle rises vertically for `rise_duration_s`, then
@@ -52,16 +54,36 @@ struct StagingPlan {
   }
 };
 
+/// One ascent. The Earth, the site, the azimuth and the vehicle have no defaults:
+/// a field left unset (NaN, no stages) is refused by the simulator and the
+/// optimiser with an InputError naming it. The paper's mission is the embedded case,
+/// load_default_case() (io/case_file.hpp), read from data/cases/paper_guajira.toml.
 struct Mission {
   std::string name;
   std::string source;  ///< the case file it came from, for messages
-  EarthModel earth = EarthModel::paper();
-  LaunchSite site;
-  double azimuth_deg = 45.0;
+  EarthModel earth;    ///< required, e.g. EarthModel::paper()
+  LaunchSite site;     ///< required
+  double azimuth_deg = EarthModel::kUnset;  ///< required: launch azimuth, from north towards east
   Vehicle vehicle;
   AtmosphereModel atmosphere = Ardc1959{};
   PitchProgram pitch;
   StagingPlan staging;
+
+  /// Throws InputError (file `source`) naming the first required field that is
+  /// unset: the Earth (every earth.* field, also range-checked), site.latitude_deg,
+  /// site.longitude_deg, flight.azimuth_deg. The simulator and the optimiser call it
+  /// before their own range checks.
+  void validate_required() const {
+    earth.validate(source);
+    const struct {
+      const char* key;
+      double value;
+    } required[] = {{"site.latitude_deg", site.latitude_deg},
+                    {"site.longitude_deg", site.longitude_deg},
+                    {"flight.azimuth_deg", azimuth_deg}};
+    for (const auto& r : required)
+      if (std::isnan(r.value)) throw InputError(source, r.key, "is not set: a mission has no default for it");
+  }
 };
 
 }  // namespace ascendo
