@@ -7,7 +7,8 @@ Scans include/ for references in comments and quoted includes:
   - documents, `docs/....md`, which must exist and be installed: CMakeLists.txt must
     install docs/ (the reader of an installed header finds them in share/doc/ascendo);
   - data, `data/...` (a pattern such as data/fits/*.json must match at least one file).
-System includes (`#include <...>`) are skipped. Exit status 1 lists every dangling
+System includes (`#include <...>`) are skipped, and so are paths with a placeholder
+part in capitals (`data/RELATIVE`, `docs/NAME.md`): they stand for any file. Exit status 1 lists every dangling
 reference as file:line: reference.
 
     check_header_refs.py [--source DIR]      check the tree at DIR (default: the repo)
@@ -24,6 +25,13 @@ HEADER = re.compile(r"(?<![\w/.-])((?:[\w-]+/)*[\w-]+\.hpp)\b")
 TREE = re.compile(r"(?<![\w.-])((?:docs|data)/[\w./*-]*[\w*])")
 SYSTEM_INCLUDE = re.compile(r"^\s*#\s*include\s*<")
 DOCS_INSTALL = re.compile(r"install\s*\(\s*DIRECTORY\s+docs/?\s")
+
+
+PLACEHOLDER = re.compile(r"^[A-Z][A-Z_]*(\.\w+)?$")
+
+
+def is_placeholder(ref):
+    return any(PLACEHOLDER.match(part) and part.split(".")[0] != "README" for part in ref.split("/"))
 
 
 def header_exists(ref, header_dir, include_dir):
@@ -56,6 +64,8 @@ def scan(source):
                         continue
                     for m in TREE.finditer(line):
                         ref = m.group(1)
+                        if is_placeholder(ref):
+                            continue
                         if ref.startswith("docs/"):
                             docs.append(ref)
                         if not tree_exists(ref, source):
@@ -85,7 +95,8 @@ def self_test():
         "docs/model.md": "",
         "data/fits/a.json": "",
         "include/ascendo/core/a.hpp": "#include <vector>\n#include \"ascendo/core/b.hpp\"\n"
-                                      "/// see b.hpp, fit/c.hpp, docs/model.md and data/fits/*.json\n",
+                                      "/// see b.hpp, fit/c.hpp, docs/model.md and data/fits/*.json\n"
+                                      "/// the file <embedded>/data/RELATIVE, docs/NAME.md\n",
         "include/ascendo/core/b.hpp": "",
         "include/ascendo/fit/c.hpp": "",
     }
@@ -95,6 +106,7 @@ def self_test():
         ("include/ascendo/core/a.hpp", "#include \"ascendo/core/gone.hpp\"\n", "ascendo/core/gone.hpp"),
         ("include/ascendo/core/a.hpp", "/// docs/none.md\n", "docs/none.md"),
         ("include/ascendo/core/a.hpp", "/// data/fits/*.csv\n", "data/fits/*.csv"),
+        ("include/ascendo/core/a.hpp", "/// data/README.md\n", "data/README.md"),
         ("CMakeLists.txt", None, "docs/ is not installed"),
     ]
     failures = []
