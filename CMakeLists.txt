@@ -114,6 +114,8 @@ include(cmake/ascendo_sources.cmake)
 
 # ---- install and package ----------------------------------------------------
 install(DIRECTORY include/ascendo DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The documents the public headers refer to (docs/model.md, ...), in share/doc/ascendo.
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(TARGETS ${ASCENDO_EXPORTED_TARGETS} ascendo_core
   EXPORT ascendoTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -130,8 +132,6 @@ install(FILES ${PROJECT_BINARY_DIR}/ascendoConfig.cmake
   ${PROJECT_BINARY_DIR}/ascendoConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ascendo)
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ascendo)
-# The documents the public headers refer to (docs/model.md, ...), in share/doc/ascendo.
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(ASCENDO_BUILD_APPS)
   add_subdirectory(apps)
