@@ -114,6 +114,8 @@ include(cmake/ascendo_sources.cmake)
 
 # ---- install and package ----------------------------------------------------
 install(DIRECTORY include/ascendo DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The documents the public headers refer to (docs/model.md, ...), in share/doc/ascendo.
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(TARGETS ${ASCENDO_EXPORTED_TARGETS} ascendo_core
   EXPORT ascendoTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -283,6 +283,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     t.allow_known_keys();
     m.name = t.string_or("name", "");
   }
+  m.earth = EarthModel::paper();  // the case format's default: the keys of [earth] override it
   if (root.has("earth")) {
     const Table t = root.table("earth");
     t.allow_known_keys();
