@@ -1,5 +1,7 @@
 #include "cli_input.hpp"
 
+#include <cmath>
+
 #include "ascendo/core/error.hpp"
 #include "ascendo/core/numbers.hpp"
 
@@ -113,6 +115,72 @@ std::vector<std::pair<std::string, double>> key_values(const std::vector<std::st
     out.emplace_back(key, value);
   }
   return out;
+}
+
+// The most azimuths one sweep flies, and their range (degrees from north).
+namespace {
+constexpr std::size_t kMaxAzimuths = 1000;
+}  // namespace
+
+void check_azimuth(double a, const char* option) {
+  if (!(a > -360.0 && a <= 360.0)) {
+    throw InputError("command line", option, "an azimuth must lie in (-360, 360] deg, got " + number_text(a));
+  }
+}
+
+std::vector<double> azimuth_list(const std::string& s) {
+  std::vector<double> out;
+  auto bad = [&] { return InputError("command line", "--azimuths", "expected START:STOP:STEP or a list A,B,C; got '" + s + "'"); };
+  if (s.find(':') != std::string::npos) {
+    const std::size_t p1 = s.find(':'), p2 = s.find(':', p1 + 1);
+    if (p2 == std::string::npos || s.find(':', p2 + 1) != std::string::npos) throw bad();
+    const double a = number_value(s.substr(0, p1), "--azimuths");
+    const double b = number_value(s.substr(p1 + 1, p2 - p1 - 1), "--azimuths");
+    const double st = number_value(s.substr(p2 + 1), "--azimuths");
+    if (!(st > 0.0) || b < a) throw bad();
+    check_azimuth(a, "--azimuths");
+    check_azimuth(b, "--azimuths");
+    // The count first, then a + k*st: the loop ends even where a + st == a.
+    const double count = std::floor((b - a) / st + 1e-9) + 1.0;
+    if (!(count <= static_cast<double>(kMaxAzimuths))) {
+      throw InputError("command line", "--azimuths", "gives " + number_text(count) + " azimuths, more than " +
+                                                         std::to_string(kMaxAzimuths));
+    }
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) out.push_back(a + static_cast<double>(k) * st);
+  } else {
+    out = number_list(s, "--azimuths");
+    if (out.size() > kMaxAzimuths) {
+      throw InputError("command line", "--azimuths", "lists " + std::to_string(out.size()) + " azimuths, more than " +
+                                                         std::to_string(kMaxAzimuths));
+    }
+    for (double a : out) check_azimuth(a, "--azimuths");
+  }
+  if (out.empty()) throw bad();
+  return out;
+}
+
+std::vector<double> stage_cutoffs(const std::vector<std::string>& items, double last_stage_min_s, std::size_t stages) {
+  std::vector<double> mins;
+  for (const std::string& item : items) {
+    const auto eq = item.find('=');
+    const std::string ks = item.substr(0, eq);
+    double value = 0.0;
+    if (eq == std::string::npos || ks.empty() || ks.find_first_not_of("0123456789") != std::string::npos ||
+        !parse_decimal(item.substr(eq + 1), value))
+      throw InputError("command line", "--cutoff", "expected STAGE=MIN_S (numbers), got '" + item + "'");
+    const unsigned long stage = ks.size() > 3 ? 0 : std::stoul(ks);
+    if (stage < 1 || stage > stages)
+      throw InputError("command line", "--cutoff", "no stage " + ks + " (the vehicle has " + std::to_string(stages) + ")");
+    mins.resize(stages, 0.0);
+    if (mins[stage - 1] > 0.0) throw InputError("command line", "--cutoff " + ks, "given twice");
+    mins[stage - 1] = value;
+  }
+  if (last_stage_min_s != 0.0) {
+    mins.resize(stages, 0.0);
+    if (mins.back() > 0.0) throw InputError("command line", "--cutoff", "the last stage's cut-off is given twice (--cutoff-min too)");
+    mins.back() = last_stage_min_s;
+  }
+  return mins;
 }
 
 }  // namespace ascendo::cli

@@ -27,6 +27,18 @@ std::vector<double> number_list(const std::string& text, const std::string& opti
 std::vector<std::pair<std::string, double>> key_values(const std::vector<std::string>& items,
                                                        const std::string& option);
 
+/// The azimuths of `--azimuths`: START:STOP:STEP or a list A,B,C, each in (-360, 360]
+/// deg, at most 1000 of them (InputError naming `--azimuths` otherwise).
+std::vector<double> azimuth_list(const std::string& text);
+/// An azimuth in (-360, 360] deg; InputError("command line", option, ...) otherwise.
+void check_azimuth(double azimuth_deg, const char* option);
+
+/// Minimum burns per stage (s; 0: burns to depletion) from `--cutoff STAGE=MIN_S` items
+/// (stages 1-based) and `--cutoff-min` for the last stage (`last_stage_min_s`, 0: not
+/// given); empty when neither is. A stage given twice, a stage the vehicle does not
+/// have or a malformed item is an InputError naming the option.
+std::vector<double> stage_cutoffs(const std::vector<std::string>& items, double last_stage_min_s, std::size_t stages);
+
 /// True when `s` is well-formed UTF-8 (no overlong forms, surrogates or code
 /// points above U+10FFFF).
 bool is_valid_utf8(const std::string& s);

@@ -16,6 +16,7 @@
 #include "ascendo/opt/optimize.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
+#include "help_text.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 
@@ -31,31 +32,6 @@ struct OptimizeArgs {
   std::vector<std::string> targets, cutoffs, reflight_tols;  // KEY=VALUE items
   double coast_max_s = 0.0, max_q_kpa = 0.0, max_q_alpha_kpa_deg = 0.0, max_aoa_deg = 0.0, cutoff_min_s = 0.0;
 };
-
-// Per-stage minimum burns from --cutoff STAGE=MIN_S (stages 1-based) and --cutoff-min (the last).
-std::vector<double> parse_cutoffs(const OptimizeArgs& a, std::size_t stages) {
-  std::vector<double> mins;
-  for (const std::string& item : a.cutoffs) {
-    const auto eq = item.find('=');
-    const std::string ks = item.substr(0, eq);
-    double value = 0.0;
-    if (eq == std::string::npos || ks.empty() || ks.find_first_not_of("0123456789") != std::string::npos ||
-        !parse_decimal(item.substr(eq + 1), value))
-      throw InputError("command line", "--cutoff", "expected STAGE=MIN_S (numbers), got '" + item + "'");
-    const unsigned long stage = ks.size() > 3 ? 0 : std::stoul(ks);
-    if (stage < 1 || stage > stages)
-      throw InputError("command line", "--cutoff", "no stage " + ks + " (the vehicle has " + std::to_string(stages) + ")");
-    mins.resize(stages, 0.0);
-    if (mins[stage - 1] > 0.0) throw InputError("command line", "--cutoff " + ks, "given twice");
-    mins[stage - 1] = value;
-  }
-  if (a.cutoff_min_s != 0.0) {
-    mins.resize(stages, 0.0);
-    if (mins.back() > 0.0) throw InputError("command line", "--cutoff", "the last stage's cut-off is given twice (--cutoff-min too)");
-    mins.back() = a.cutoff_min_s;
-  }
-  return mins;
-}
 
 opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
   const std::size_t stages = c.mission.vehicle.stages.size();
@@ -82,7 +58,7 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
   rq.program.steer_from = opt::steer_from_string(a.steer_from, "command line", "--steer-from");
   rq.program.segments_per_burn = a.segments;
   rq.program.allow_yaw = a.allow_yaw;
-  rq.program.cutoff_min_s = parse_cutoffs(a, stages);
+  rq.program.cutoff_min_s = stage_cutoffs(a.cutoffs, a.cutoff_min_s, stages);
   if (!(a.coast_max_s >= 0.0 && a.coast_max_s <= 1e6)) throw InputError("command line", "--coast-max", "must lie in [0, 1e6] s");
   if (a.coast_max_s > 0.0) {
     if (stages < 2) throw InputError("command line", "--coast-max", "needs at least two stages");
@@ -206,24 +182,7 @@ void add_optimize_command(CLI::App& app) {
                   std::string("KEY=VALUE, repeatable: how far the CVODE re-flight may land from the target before the answer "
                               "counts as wrong (status reflight_mismatch, exit 4); keys ") +
                       opt::kReflightToleranceKeys + defaults + " (docs/optimizer.md)");
-  cmd->footer(
-      "Target (one of):\n"
-      "  default         the case's [target] injection state at the end of the last burn: radius, speed and\n"
-      "                  flight angle (inertial or Earth-relative; the embedded paper case holds its Table 3)\n"
-      "  --target K=V    orbit elements at the end of the last burn, any consistent set (perigee at least 80 km);\n"
-      "                  the plane (inclination_deg, raan_deg) follows from the launch azimuth unless --allow-yaw\n"
-      "                  lets the thrust leave the vertical plane (needed for an inclination below the latitude)\n"
-      "Objective: minimum steering, the integral of the squared angle between thrust and velocity (default);\n"
-      "  --maximize payload frees the payload mass (re-solved from the simulated start until it moves by less\n"
-      "  than 0.01 kg); --maximize final-mass maximises the mass at the end of the last burn.\n"
-      "Start: --steer-from kick steers after the case's vertical rise and pitch kick; liftoff steers from the pad.\n"
-      "Free durations: --coast-max S inserts a coast of free length before the last stage; --cutoff STAGE=S\n"
-      "  and --cutoff-min S let a stage (liquid) cut off early, after at least S seconds of burn.\n"
-      "Path limits in every burn: --max-q-kpa, --max-q-alpha; --max-aoa-deg in stage 1's burns.\n"
-      "Output: a summary (default) or --json on stdout; --csv DIR writes the pitch program and trajectories\n"
-      "  (a verified answer only); --export-guess FILE writes the injection-state problem and its guess and stops.\n"
-      "Every answer is re-flown by CVODE with the case's own models and judged against the target\n"
-      "  (--reflight-tol). The smooth models come from --fits DIR (`ascendo fit`). See docs/optimizer.md.");
+  cmd->footer(kOptimizeHelp);
   cmd->callback([a] { run(*a); });
 }
 

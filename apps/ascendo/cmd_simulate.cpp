@@ -13,6 +13,7 @@
 #include "ascendo/io/trajectory_csv.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
+#include "help_text.hpp"
 #include "exports.hpp"
 #include "progress.hpp"
 #include "report.hpp"
@@ -51,47 +52,6 @@ CaseFile prepare(const SimArgs& a) {
   if (a.rtol_opt->count() > 0) c.sim.rtol = a.rtol;
   c.sim.validate("command line");
   return c;
-}
-
-// The most azimuths one sweep flies, and their range (degrees from north).
-constexpr std::size_t kMaxAzimuths = 1000;
-
-void check_azimuth(double a, const char* option) {
-  if (!(a > -360.0 && a <= 360.0)) {
-    throw InputError("command line", option, "an azimuth must lie in (-360, 360] deg, got " + number_text(a));
-  }
-}
-
-std::vector<double> parse_range(const std::string& s) {
-  // START:STOP:STEP or a comma-separated list.
-  std::vector<double> out;
-  auto bad = [&] { return InputError("command line", "--azimuths", "expected START:STOP:STEP or a list A,B,C; got '" + s + "'"); };
-  if (s.find(':') != std::string::npos) {
-    const std::size_t p1 = s.find(':'), p2 = s.find(':', p1 + 1);
-    if (p2 == std::string::npos || s.find(':', p2 + 1) != std::string::npos) throw bad();
-    const double a = number_value(s.substr(0, p1), "--azimuths");
-    const double b = number_value(s.substr(p1 + 1, p2 - p1 - 1), "--azimuths");
-    const double st = number_value(s.substr(p2 + 1), "--azimuths");
-    if (!(st > 0.0) || b < a) throw bad();
-    check_azimuth(a, "--azimuths");
-    check_azimuth(b, "--azimuths");
-    // The count first, then a + k*st: the loop ends even where a + st == a.
-    const double count = std::floor((b - a) / st + 1e-9) + 1.0;
-    if (!(count <= static_cast<double>(kMaxAzimuths))) {
-      throw InputError("command line", "--azimuths", "gives " + number_text(count) + " azimuths, more than " +
-                                                         std::to_string(kMaxAzimuths));
-    }
-    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) out.push_back(a + static_cast<double>(k) * st);
-  } else {
-    out = number_list(s, "--azimuths");
-    if (out.size() > kMaxAzimuths) {
-      throw InputError("command line", "--azimuths", "lists " + std::to_string(out.size()) + " azimuths, more than " +
-                                                         std::to_string(kMaxAzimuths));
-    }
-    for (double a : out) check_azimuth(a, "--azimuths");
-  }
-  if (out.empty()) throw bad();
-  return out;
 }
 
 }  // namespace
@@ -134,11 +94,10 @@ void add_sweep_command(CLI::App& app) {
   add_common(cmd, *args);
   cmd->add_option("--azimuths", args->azimuths, "START:STOP:STEP or A,B,C in degrees (default 0:90:15)");
   add_progress_options(cmd, args->progress);
-  cmd->footer("One flight per azimuth, the case otherwise unchanged: a table row each, or with --json a list of "
-              "simulate's documents; --csv DIR gets each flight's files prefixed by its azimuth (az045.0_...).");
+  cmd->footer(kSweepHelp);
   cmd->callback([args] {
     const CaseFile c = prepare(*args);
-    const std::vector<double> az = parse_range(args->azimuths);
+    const std::vector<double> az = azimuth_list(args->azimuths);
     ProgressLine progress(args->progress, "ascendo sweep");
     nlohmann::json all = nlohmann::json::array();
     std::vector<CsvFile> files;

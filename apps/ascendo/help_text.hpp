@@ -1,0 +1,33 @@
+#pragma once
+// The longer --help texts of the commands, kept apart from the option parsing.
+
+namespace ascendo::cli {
+
+/// `ascendo optimize --help`: the targets, objectives, start, free durations, limits,
+/// outputs and the re-flight check.
+inline constexpr const char* kOptimizeHelp =
+    "Target (one of):\n"
+    "  default         the case's [target] injection state at the end of the last burn: radius, speed and\n"
+    "                  flight angle (inertial or Earth-relative; the embedded paper case holds its Table 3)\n"
+    "  --target K=V    orbit elements at the end of the last burn, any consistent set (perigee at least 80 km);\n"
+    "                  the plane (inclination_deg, raan_deg) follows from the launch azimuth unless --allow-yaw\n"
+    "                  lets the thrust leave the vertical plane (needed for an inclination below the latitude)\n"
+    "Objective: minimum steering, the integral of the squared angle between thrust and velocity (default);\n"
+    "  --maximize payload frees the payload mass (re-solved from the simulated start until it moves by less\n"
+    "  than 0.01 kg); --maximize final-mass maximises the mass at the end of the last burn.\n"
+    "Start: --steer-from kick steers after the case's vertical rise and pitch kick; liftoff steers from the pad.\n"
+    "Free durations: --coast-max S inserts a coast of free length before the last stage; --cutoff STAGE=S\n"
+    "  and --cutoff-min S let a stage (liquid) cut off early, after at least S seconds of burn.\n"
+    "Path limits in every burn: --max-q-kpa, --max-q-alpha; --max-aoa-deg in stage 1's burns.\n"
+    "Output: a summary (default) or --json on stdout; --csv DIR writes the pitch program and trajectories\n"
+    "  (a verified answer only); --export-guess FILE writes the injection-state problem and its guess and stops.\n"
+    "Every answer is re-flown by CVODE with the case's own models and judged against the target\n"
+    "  (--reflight-tol). The smooth models come from --fits DIR (`ascendo fit`). See docs/optimizer.md.";
+
+/// `ascendo sweep --help`: what one row is and where the files go.
+inline constexpr const char* kSweepHelp =
+    "One flight per azimuth, the case otherwise unchanged: a table row each, whatever its outcome, or with "
+    "--json a list of simulate's documents; --csv DIR gets each flight's files prefixed by its azimuth "
+    "(az045.0_...).";
+
+}  // namespace ascendo::cli
