@@ -1,8 +1,8 @@
 # cmake -P script: the installed `ascendo` run as a new user would run it, from an
 # empty directory outside the source and build trees, with ASCENDO_DATA unset and
 # HOME and XDG_CACHE_HOME in a scratch directory, and no fit prepared by hand:
-# simulate, sweep, calibrate, size, fit and optimize on the embedded case and on a
-# two-stage vehicle of its own. Each must exit 0 (optimize: status solved), the
+# simulate, sweep, calibrate, size, fit and optimize on the embedded case, on the
+# installed Mahia example and on a two-stage vehicle of its own. Each must exit 0 (optimize: status solved), the
 # working directory must stay empty, the vehicle's Cd fit must be made once, with a
 # note, into the cache, a case with its own smooth models (atmosphere_fit,
 # cd_constant) must need no fit, and the installed data must be found relative to the
@@ -140,6 +140,29 @@ endif()
 file(GLOB after ${cache}/*.json)
 if(NOT "${before}" STREQUAL "${after}" OR own_models_optimize_err MATCHES "fitted")
   message(FATAL_ERROR "a fit was made for a case with its own smooth models")
+endif()
+
+# The documented example vehicle (data/cases/mahia_two_stage.toml, written from
+# docs/case-file.md), as installed: every command, the whole azimuth circle kept row
+# by row whatever each flight's outcome, and the optimiser on the built-in fits.
+set(mahia ${PREFIX}/share/ascendo/cases/mahia_two_stage.toml)
+run(mahia_simulate simulate ${mahia} --json)
+string(JSON mahia_outcome GET "${mahia_simulate_out}" outcome)
+if(NOT mahia_outcome STREQUAL "orbit")
+  message(FATAL_ERROR "the installed Mahia case ends in '${mahia_outcome}', not in orbit")
+endif()
+run(mahia_sweep sweep ${mahia} --azimuths 0:330:30 --json)
+string(JSON mahia_rows LENGTH "${mahia_sweep_out}")
+if(NOT mahia_rows EQUAL 12)
+  message(FATAL_ERROR "sweep --azimuths 0:330:30 of the Mahia case gave ${mahia_rows} rows, not 12")
+endif()
+run(mahia_calibrate calibrate ${mahia} --altitude-km 300)
+file(GLOB before ${cache}/*.json)
+run(mahia_optimize optimize ${mahia} --json --segments ${SEGMENTS} --target circular_km=300)
+expect_solved(mahia_optimize)
+file(GLOB after ${cache}/*.json)
+if(NOT "${before}" STREQUAL "${after}")
+  message(FATAL_ERROR "the Mahia case, on the paper's Cd table and US 1976, made a fit: the built-in ones match it")
 endif()
 
 # A moved installation finds its data relative to its executable.

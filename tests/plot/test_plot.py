@@ -365,6 +365,7 @@ def test_map_extent_wraps_across_the_date_line():
 OTHER_CASES = {
     "boosters": ROOT / "data" / "cases" / "boosters_andoya.toml",
     "two_stage": ROOT / "tests" / "data" / "two_stage_calibrate.toml",
+    "mahia": ROOT / "data" / "cases" / "mahia_two_stage.toml",  # the documented example
 }
 OTHER_AZIMUTHS = (0.0, 45.0, 90.0)
 
@@ -416,7 +417,7 @@ def test_other_cases_draw_a_map_per_spent_body(other_case):
         assert not any(s.startswith("paper") for s in ap.read_figure_csv(out / f"{fig}.csv")), fig
     # Every body's altitude history is in Fig. 9, as simulated.
     fig9 = ap.read_figure_csv(out / "fig09_altitude_stages.csv")
-    case_azimuth = {"boosters": 0.0, "two_stage": 90.0}[name]  # [flight] azimuth_deg of each file
+    case_azimuth = {"boosters": 0.0, "two_stage": 90.0, "mahia": 90.0}[name]  # [flight] azimuth_deg of each file
     for stem in ["vehicle"] + stems:
         d = ap.read_csv(own[case_azimuth] / f"{stem}.csv")
         x, y = fig9[stem]
