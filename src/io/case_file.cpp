@@ -333,6 +333,9 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
       need_duration(t, key.c_str(), m.staging.coast_before_s[k], 1e6);
     }
   }
+  // The case format's default model (models.atmosphere in docs/case-file.md); the
+  // library's Mission has none.
+  m.atmosphere = Ardc1959{};
   if (root.has("models")) {
     const Table t = root.table("models");
     t.allow_known_keys();
@@ -357,7 +360,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     // The parameters of the exponential atmosphere rho0 exp(-z/H) at temperature T,
     // each within its physical range (docs/reliability.md); the model's defaults
     // where a key is absent.
-    const bool exponential = std::holds_alternative<ExponentialAtmosphere>(m.atmosphere);
+    const bool exponential = std::holds_alternative<ExponentialAtmosphere>(m.atmosphere_model());
     struct Parameter {
       const char* key;
       double value;
@@ -368,7 +371,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
       if (!t.has(p.key)) continue;
       if (!exponential) {
         const std::string what = t.has("atmosphere_fit") ? std::string("the fit of atmosphere_fit")
-                                                         : "\"" + std::string(atmosphere_name(m.atmosphere)) + "\"";
+                                                         : "\"" + std::string(atmosphere_name(m.atmosphere_model())) + "\"";
         throw InputError(source, t.key(p.key), "only with atmosphere = \"exponential\" (this case's atmosphere is " + what + ")");
       }
       p.value = t.number(p.key);

@@ -47,15 +47,15 @@ FitSource checked_source(const FitText& found, const FitNeed& need) {
 std::vector<FitNeed> fit_needs(const Mission& mission) {
   namespace fs = std::filesystem;
   std::vector<FitNeed> needs;
-  if (!std::holds_alternative<SmoothAtmosphere>(mission.atmosphere) &&
-      !std::holds_alternative<ExponentialAtmosphere>(mission.atmosphere)) {
+  if (!std::holds_alternative<SmoothAtmosphere>(mission.atmosphere_model()) &&
+      !std::holds_alternative<ExponentialAtmosphere>(mission.atmosphere_model())) {
     FitNeed n;
     n.kind = "atmosphere";
     n.case_key = "models.atmosphere";
-    n.name = atmosphere_name(mission.atmosphere);
+    n.name = atmosphere_name(mission.atmosphere_model());
     n.file_name = "atmosphere_" + n.name + ".json";
-    n.content_hash = atmosphere_content_hash(mission.atmosphere);
-    n.atmosphere = &mission.atmosphere;
+    n.content_hash = atmosphere_content_hash(mission.atmosphere_model());
+    n.atmosphere = &mission.atmosphere_model();
     needs.push_back(std::move(n));
   }
   if (const CdTable* table = cd_table_needing_fit(mission)) {
@@ -135,11 +135,11 @@ OptimiserModels load_optimiser_models(const Mission& mission, const FitFinder& f
     return nullptr;
   };
 
-  if (const auto* smooth = std::get_if<SmoothAtmosphere>(&mission.atmosphere)) {
+  if (const auto* smooth = std::get_if<SmoothAtmosphere>(&mission.atmosphere_model())) {
     // models.atmosphere_fit: already C2, the optimiser flies the case's own fit.
     m.atmosphere = *smooth;
     m.atmosphere_file = smooth->source();
-  } else if (const auto* expo = std::get_if<ExponentialAtmosphere>(&mission.atmosphere)) {
+  } else if (const auto* expo = std::get_if<ExponentialAtmosphere>(&mission.atmosphere_model())) {
     // The exponential law is smooth: the optimiser flies it exactly, with the case's parameters.
     m.atmosphere = *expo;
     char buf[160];

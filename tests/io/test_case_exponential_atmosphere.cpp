@@ -53,7 +53,7 @@ const char* kModels =
 
 TEST(CaseExponentialAtmosphere, KeysSetTheModel) {
   const CaseFile c = parse(kModels);
-  const auto* e = std::get_if<ExponentialAtmosphere>(&c.mission.atmosphere);
+  const auto* e = std::get_if<ExponentialAtmosphere>(&c.mission.atmosphere_model());
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->rho0_kgpm3(), kRho0);
   EXPECT_EQ(e->scale_height_m(), kScaleHeight);
@@ -62,7 +62,7 @@ TEST(CaseExponentialAtmosphere, KeysSetTheModel) {
 
 TEST(CaseExponentialAtmosphere, AbsentKeysKeepTheDefaults) {
   const CaseFile c = parse("atmosphere = \"exponential\"\nexponential_scale_height_m = 8000");
-  const auto& e = std::get<ExponentialAtmosphere>(c.mission.atmosphere);
+  const auto& e = std::get<ExponentialAtmosphere>(c.mission.atmosphere_model());
   const ExponentialAtmosphere d;
   EXPECT_EQ(e.rho0_kgpm3(), d.rho0_kgpm3());
   EXPECT_EQ(e.scale_height_m(), 8000.0);

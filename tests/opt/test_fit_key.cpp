@@ -145,7 +145,7 @@ TEST(FitKey, TheCasesOwnSmoothModelsAreFlown) {
   const OptimiserModels m = load_optimiser_models(c.mission, d.string());
   EXPECT_NE(m.atmosphere_file.find("atmosphere_ardc1959.json"), std::string::npos);
   EXPECT_NE(m.cd_file.find("cd_paper.json"), std::string::npos);
-  const auto& own = std::get<SmoothAtmosphere>(c.mission.atmosphere);
+  const auto& own = std::get<SmoothAtmosphere>(c.mission.atmosphere_model());
   ASSERT_TRUE(std::holds_alternative<SmoothAtmosphere>(m.atmosphere));
   const auto& flown = std::get<SmoothAtmosphere>(m.atmosphere);
   for (const double h : {0.0, 11e3, 50e3, 90e3})

@@ -1,4 +1,4 @@
-// A Mission has no built-in ascent: its Earth, site and azimuth are required. The
+// A Mission has no built-in ascent: its Earth, site, azimuth and atmosphere are required. The
 // simulator names the first one left unset (include/ascendo/sim/mission.hpp), and a
 // mission assembled in code from EarthModel::paper() and the paper's published
 // site and azimuth flies exactly as the embedded paper case does.
@@ -27,12 +27,13 @@ std::string refusal(const Mission& m, const SimOptions& o) {
   return "";
 }
 
-TEST(Mission, DefaultConstructedHasNoEarthSiteOrAzimuth) {
+TEST(Mission, DefaultConstructedHasNoEarthSiteAzimuthOrAtmosphere) {
   const Mission m;
   EXPECT_FALSE(m.earth.is_valid());
   EXPECT_TRUE(std::isnan(m.site.latitude_deg));
   EXPECT_TRUE(std::isnan(m.site.longitude_deg));
   EXPECT_TRUE(std::isnan(m.azimuth_deg));
+  EXPECT_FALSE(m.atmosphere.has_value());
   EXPECT_TRUE(m.vehicle.stages.empty());
 }
 
@@ -49,6 +50,7 @@ TEST(Mission, SimulatorNamesEachUnsetField) {
       {"site.latitude_deg", [](Mission& m) { m.site = LaunchSite{}; }},
       {"site.longitude_deg", [](Mission& m) { m.site.longitude_deg = EarthModel::kUnset; }},
       {"flight.azimuth_deg", [](Mission& m) { m.azimuth_deg = EarthModel::kUnset; }},
+      {"models.atmosphere", [](Mission& m) { m.atmosphere.reset(); }},
   };
   for (const Case& c : cases) {
     Mission m = paper.mission;

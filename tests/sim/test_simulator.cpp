@@ -197,7 +197,7 @@ namespace {
 TEST(Simulator, FittedModelsFlyTheSameAscent) {
   const ascendo::CaseFile table = ascendo::load_case_file(std::string(ASCENDO_SOURCE_DIR) + "/tests/data/cases/good_paper.toml");
   const ascendo::CaseFile smooth = ascendo::load_case_file(std::string(ASCENDO_SOURCE_DIR) + "/tests/data/cases/good_paper_smooth.toml");
-  ASSERT_TRUE(std::holds_alternative<ascendo::SmoothAtmosphere>(smooth.mission.atmosphere));
+  ASSERT_TRUE(std::holds_alternative<ascendo::SmoothAtmosphere>(smooth.mission.atmosphere_model()));
   ASSERT_TRUE(std::holds_alternative<ascendo::SmoothCd>(smooth.mission.vehicle.aero.cd_model));
   const auto a = ascendo::simulate(table.mission, table.sim);
   const auto b = ascendo::simulate(smooth.mission, smooth.sim);

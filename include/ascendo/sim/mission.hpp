@@ -5,6 +5,7 @@
 /// produces one; the simulator and the optimiser consume it.
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,7 @@ struct StagingPlan {
   }
 };
 
-/// One ascent. The Earth, the site, the azimuth and the vehicle have no defaults:
+/// One ascent. The Earth, the site, the azimuth, the atmosphere and the vehicle have no defaults:
 /// a field left unset (NaN, no stages) is refused by the simulator and the
 /// optimiser with an InputError naming it. The paper's mission is the embedded case,
 /// load_default_case() (io/case_file.hpp), read from data/cases/paper_guajira.toml.
@@ -65,7 +66,9 @@ struct Mission {
   LaunchSite site;     ///< required
   double azimuth_deg = EarthModel::kUnset;  ///< required: launch azimuth, from north towards east
   Vehicle vehicle;
-  AtmosphereModel atmosphere = Ardc1959{};
+  /// Required, e.g. Ardc1959{} (the paper's) or UsStandard1976{}; read it through
+  /// atmosphere_model(), which refuses an unset one.
+  std::optional<AtmosphereModel> atmosphere;
   PitchProgram pitch;
   StagingPlan staging;
 
@@ -83,6 +86,13 @@ struct Mission {
                     {"flight.azimuth_deg", azimuth_deg}};
     for (const auto& r : required)
       if (std::isnan(r.value)) throw InputError(source, r.key, "is not set: a mission has no default for it");
+    atmosphere_model();
+  }
+
+  /// The atmosphere; InputError (file `source`, key models.atmosphere) when unset.
+  const AtmosphereModel& atmosphere_model() const {
+    if (!atmosphere) throw InputError(source, "models.atmosphere", "is not set: a mission has no default for it");
+    return *atmosphere;
   }
 };
 
