@@ -3,7 +3,9 @@
 # ctest validation suite twice: the Release build in build-tests/, then a build with
 # AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ (RelWithDebInfo, without
 # the benchmarks and without the tests labelled `slow`). ASCENDO_SANITIZE=0 in the
-# environment skips the second. ccache is used when it is installed.
+# environment skips the second. ccache is used when it is installed. The Release build
+# includes ascendo::mpi and its mpiexec tests when an MPI compiler wrapper and launcher are
+# installed (scripts/install-deps.sh installs OpenMPI).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -12,8 +14,12 @@ launcher=()
 if command -v ccache >/dev/null 2>&1; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
+mpi=()
+if command -v mpicxx >/dev/null 2>&1 && command -v mpiexec >/dev/null 2>&1; then
+  mpi=(-DASCENDO_WITH_MPI=ON)
+fi
 cmake -S . -B build-tests -G Ninja -DCMAKE_BUILD_TYPE=Release -DASCENDO_BUILD_TESTS=ON \
-  -DASCENDO_BUILD_BENCHMARKS=ON "${launcher[@]}"
+  -DASCENDO_BUILD_BENCHMARKS=ON "${launcher[@]}" "${mpi[@]}"
 cmake --build build-tests
 ctest --test-dir build-tests --output-on-failure --timeout 600 -j2
 
