@@ -6,26 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "io/xml_text.hpp"
+
 namespace ascendo {
 namespace {
 
-// Text for XML character data and attribute values: the five special characters
-// escaped, control characters (not allowed in XML 1.0) dropped.
-std::string xml_text(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
-    }
-  }
-  return out;
-}
+using detail::xml_text;
 
 struct Coordinate {
   double lon_deg, lat_deg, alt_m;

@@ -62,3 +62,6 @@ if(TARGET ascendo_cli)
       -DRC=2 "-DREGEX=bad_format.toml: format: unsupported case format \"ascendo-case/2\" .this version of ascendo reads \"ascendo-case/1\"."
       -DABSENT=${PROJECT_BINARY_DIR}/cli-test-out/bad_format -P ${CMAKE_CURRENT_LIST_DIR}/../apps/cli_expect.cmake)
 endif()
+# Impact footprints as KML (include/ascendo/io/footprint_kml.hpp): ellipse outlines on
+# the sphere against the polar equation by haversine, the 180° cut, the readers' checks.
+ascendo_test(test_io_footprint_kml SOURCES io/test_footprint_kml.cpp LIBS ascendo::io)
