@@ -21,3 +21,9 @@ if(TEST install_tree)
     ENVIRONMENT "MPLBACKEND=Agg" LABELS plot TIMEOUT 600
     PASS_REGULAR_EXPRESSION "ascendo_plot: wrote [0-9]+ files into .*figures/ \\(data from [^)]*install-test/bin/ascendo\\)")
 endif()
+# Dispersion figures (ascendo_plot.py --dispersion DIR) on a synthetic 2-D normal run
+# written by the test; no ascendo run needed.
+add_test(NAME plot_dispersion
+  COMMAND ${ASCENDO_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_LIST_DIR}/test_dispersion_plot.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(plot_dispersion PROPERTIES ENVIRONMENT "MPLBACKEND=Agg" LABELS plot TIMEOUT 300)
