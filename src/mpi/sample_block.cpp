@@ -16,10 +16,14 @@ std::size_t samples_per_rank(std::size_t n_samples, std::size_t record_length, i
   if (ranks < 1) throw std::invalid_argument("ascendo::mpi::samples_per_rank: ranks must be at least 1");
   if (options.samples_per_rank > 0) return options.samples_per_rank;
   constexpr std::size_t kRoundDoubles = std::size_t{4} << 20;
+  constexpr std::size_t kMaxPerRank = 4096;
   const std::size_t r = static_cast<std::size_t>(ranks);
-  const std::size_t all_in_one = (n_samples + r - 1) / r;
-  const std::size_t by_memory = std::max<std::size_t>(1, kRoundDoubles / (r * std::max<std::size_t>(record_length, 1)));
-  return std::max<std::size_t>(1, std::min(all_in_one, by_memory));
+  const std::size_t cap = std::max<std::size_t>(
+      1, std::min(kMaxPerRank, kRoundDoubles / (r * std::max<std::size_t>(record_length, 1))));
+  // The fewest rounds of at most `cap` samples per rank, then the samples spread evenly
+  // over them, so that the last round is not a short one on the first ranks only.
+  const std::size_t rounds = std::max<std::size_t>(1, (n_samples + r * cap - 1) / (r * cap));
+  return std::max<std::size_t>(1, (n_samples + r * rounds - 1) / (r * rounds));
 }
 
 void evaluate_block(std::size_t first, std::size_t count, std::size_t record_length, unsigned threads,

@@ -141,10 +141,15 @@ TEST(MpiSampleExecutor, RefusesMissingFunctionsAndZeroThreads) {
 
 TEST(MpiSampleBlock, RoundSizeBoundsMemory) {
   using ascendo::mpi::samples_per_rank;
-  EXPECT_EQ(samples_per_rank(10000, 20, 2), 5000u);   // one round
-  EXPECT_EQ(samples_per_rank(10001, 20, 2), 5001u);
+  EXPECT_EQ(samples_per_rank(8000, 20, 2), 4000u);   // one round of 4096 per rank at most
+  EXPECT_EQ(samples_per_rank(10000, 20, 2), 2500u);  // two rounds, evenly
+  EXPECT_EQ(samples_per_rank(10001, 20, 2), 2501u);
+  EXPECT_EQ(samples_per_rank(37, 9, 3), 13u);
   EXPECT_EQ(samples_per_rank(0, 20, 2), 1u);
-  EXPECT_EQ(samples_per_rank(10000000, 32, 4), (4u << 20) / 128u);  // 4 Mi doubles per round
+  // 4 Mi doubles per round: 8192 doubles per record on 4 ranks -> at most 128 samples per
+  // rank; 1954 rounds, ceil(10^6 / (4 x 1954)) = 128.
+  EXPECT_EQ(samples_per_rank(1000000, 8192, 4), 128u);
+  EXPECT_LE(samples_per_rank(1000000, 8192, 4) * 8192u * 4u, 4u << 20);
   EXPECT_EQ(samples_per_rank(10, 1u << 24, 2), 1u);
   EXPECT_EQ(samples_per_rank(100, 5, 3, RoundOptions{7}), 7u);
   EXPECT_THROW(samples_per_rank(100, 5, 0), std::invalid_argument);

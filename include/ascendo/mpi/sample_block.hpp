@@ -34,15 +34,16 @@ class RemoteError : public std::runtime_error {
 
 /// How the samples are cut into rounds.
 struct RoundOptions {
-  /// Samples each rank evaluates per round; 0: as many as make the samples go in one
-  /// round, but no more than rank 0 gathers in about 4 Mi doubles (32 MiB) per round.
-  /// The same on every rank (it decides which rank owns which sample).
+  /// Samples each rank evaluates per round; 0: chosen by samples_per_rank below. The
+  /// same on every rank (it decides which rank owns which sample).
   std::size_t samples_per_rank = 0;
 };
 
-/// The samples per rank and round run_samples uses: options.samples_per_rank when set,
-/// otherwise min(ceil(n_samples / ranks), max(1, 4 Mi / (ranks * record_length))); at
-/// least 1. It does not depend on the threads, which may differ between ranks.
+/// The samples per rank and round run_samples uses: options.samples_per_rank when set;
+/// otherwise the fewest rounds in which no rank evaluates more than
+/// cap = min(4096, 4 Mi / (ranks * record_length)) samples per round (rank 0 then
+/// gathers at most 4 Mi doubles, 32 MiB), with the samples spread evenly over those
+/// rounds. At least 1. It does not depend on the threads, which may differ between ranks.
 std::size_t samples_per_rank(std::size_t n_samples, std::size_t record_length, int ranks,
                              const RoundOptions& options = {});
 
