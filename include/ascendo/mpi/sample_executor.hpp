@@ -24,7 +24,7 @@
 /// Rank 0 has consumed exactly the samples before the first failing one.
 ///
 /// Worker threads never call MPI; the calling thread needs MPI_THREAD_FUNNELED (World,
-/// include/ascendo/mpi/world.hpp, asks for it).
+/// world.hpp, asks for it).
 ///
 /// Only ascendo::mpi, and what links it, sees <mpi.h>; world.hpp offers the same
 /// executor on MPI_COMM_WORLD without it.
