@@ -19,3 +19,19 @@ if(TARGET ascendo_mpi)
     set_tests_properties(mpi_sample_stream_${scenario} PROPERTIES ENVIRONMENT "${_mpi_env}" LABELS mpi TIMEOUT 300)
   endforeach()
 endif()
+# The installed package (tests/install): find_package(ascendo) finds MPI and exports
+# ascendo::mpi; a consumer runs the executor on one rank.
+if(TARGET ascendo_mpi AND TEST install_tree)
+  add_test(NAME install_consumer_mpi
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE=${CMAKE_CURRENT_LIST_DIR}/consumer
+      -DBUILD=${PROJECT_BINARY_DIR}/install-consumer-mpi
+      -DPREFIX=${PROJECT_BINARY_DIR}/install-test
+      -DGENERATOR=${CMAKE_GENERATOR}
+      -DCOMPILER=${CMAKE_CXX_COMPILER}
+      "-DSANITIZE=${ASCENDO_SANITIZE}"
+      -P ${PROJECT_SOURCE_DIR}/tests/install/run_consumer.cmake)
+  set_tests_properties(install_consumer_mpi PROPERTIES FIXTURES_REQUIRED ascendo_installed
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl=self,vader"
+    LABELS mpi PASS_REGULAR_EXPRESSION "consumer ok")
+endif()
