@@ -10,6 +10,7 @@ Layer order, lowest first (folders on one line are peers and may not include eac
     3  sim                   missions, the forward simulator, calibration
     4  opt                   direct collocation and its goals
     5  io                    case files and writers of results
+    6  mpi                   samples over MPI processes (-DASCENDO_WITH_MPI=ON)
 
 Headers directly under include/ascendo/ (umbrella headers) may include any folder and
 may be included by none. The script parses every `#include` of include/ascendo/**,
@@ -31,6 +32,7 @@ LAYERS = [
     ("sim",),
     ("opt",),
     ("io",),
+    ("mpi",),
 ]
 RANK = {folder: rank for rank, peers in enumerate(LAYERS) for folder in peers}
 UMBRELLA = ""  # the folder name given to headers directly under include/ascendo/
