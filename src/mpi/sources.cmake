@@ -15,5 +15,7 @@ if(ASCENDO_WITH_MPI)
       ${PROJECT_SOURCE_DIR}/src/mpi/sample_executor.cpp
       ${PROJECT_SOURCE_DIR}/src/mpi/world.cpp
     PUBLIC MPI::MPI_CXX Threads::Threads)
+  # For front ends built with and without it: #if ASCENDO_WITH_MPI.
+  target_compile_definitions(ascendo_mpi INTERFACE ASCENDO_WITH_MPI=1)
   message(STATUS "ascendo: MPI ${MPI_CXX_VERSION} (${MPI_CXX_LIBRARIES}): ascendo::mpi")
 endif()

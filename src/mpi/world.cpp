@@ -38,6 +38,12 @@ World::~World() {
   if (finalize_ && !finalised) MPI_Finalize();
 }
 
+bool World::all(bool ok) const {
+  int mine = ok ? 1 : 0, every = 0;
+  MPI_Allreduce(&mine, &every, 1, MPI_INT, MPI_LAND, MPI_COMM_WORLD);
+  return every != 0;
+}
+
 void World::run_samples(std::size_t n_samples, std::size_t record_length, unsigned threads, const EvalFn& eval,
                         const ConsumeFn& consume, const RoundOptions& options) const {
   ascendo::mpi::run_samples(MPI_COMM_WORLD, n_samples, record_length, threads, eval, consume, options);

@@ -4,7 +4,8 @@
 // index. Rank 0 writes each consumed record (hexadecimal floating point, exact) to OUT and
 // prints the count, the FNV-1a of the records' bytes and how many samples each rank
 // evaluated. Exit status 0; 1 when rank 0 sees a sample out of order; 3 when the run
-// failed (the message on stderr, rank 0 having consumed the samples before the failure).
+// failed (the message on stderr, rank 0 having consumed the samples before the failure);
+// 2 on every rank when rank 0 cannot write OUT.
 //
 //   mpi_sample_stream --mode mpi|loop --samples N --record R [--threads T] [--block B]
 //                     --out FILE [--fail-eval K] [--fail-consume K]
@@ -116,9 +117,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::FILE* out = world.rank() == 0 ? std::fopen(a.out.c_str(), "w") : nullptr;
-  if (world.rank() == 0 && !out) {
-    std::fprintf(stderr, "mpi_sample_stream: cannot write %s\n", a.out.c_str());
-    MPI_Abort(MPI_COMM_WORLD, 2);
+  if (!world.all(world.rank() != 0 || out)) {  // every rank stops, none waits for rank 0
+    std::fprintf(stderr, "rank %d: %s\n", world.rank(),
+                 world.rank() == 0 ? ("cannot write " + a.out).c_str() : "rank 0 cannot write its output");
+    return 2;
   }
   std::uint64_t hash = ascendo::kFnv1a64OffsetBasis;
   std::size_t consumed = 0;

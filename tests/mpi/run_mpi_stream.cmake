@@ -5,7 +5,8 @@
 #   the streams rank 0 consumed are the same bytes, and the samples per rank are the
 #   counts of the block layout (0-4, 10-14, 20-24, 30-34 on rank 0 of 2; 13/13/11 of 3).
 # failure: eval throwing on rank 1, consume throwing on rank 0: every rank stops with an
-#   error naming the sample and the rank, rank 0 having consumed the samples before it.
+#   error naming the sample and the rank, rank 0 having consumed the samples before it;
+#   rank 0 unable to write its output: every rank exits 2.
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})
 
@@ -68,6 +69,10 @@ elseif(SCENARIO STREQUAL "failure")
   expect(consume "${consume_err}" "rank 1: remote failure \\(sample 6, rank 0\\): consuming sample 6 on rank 0: consume refuses sample 6")
   expect(consume "${consume_out}" "consumed 6 samples in order")
   lines_of(${DIR}/consume.txt 6)
+  # Rank 0 alone cannot open its output: both ranks exit 2 (World::all), none hangs.
+  run(no_out 2 ${MPIEXEC} ${NP_FLAG} 2 ${PROG} --mode mpi ${common} --out ${DIR}/missing/dir/x.txt)
+  expect(no_out "${no_out_err}" "rank 0: cannot write .*missing/dir/x.txt")
+  expect(no_out "${no_out_err}" "rank 1: rank 0 cannot write its output")
 else()
   message(FATAL_ERROR "SCENARIO must be determinism or failure")
 endif()

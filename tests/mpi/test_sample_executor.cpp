@@ -42,6 +42,8 @@ TEST(MpiWorld, OneProcessIsRankZeroOfOne) {
   int provided = 0;
   MPI_Query_thread(&provided);
   EXPECT_GE(provided, MPI_THREAD_FUNNELED);
+  EXPECT_TRUE(world().all(true));
+  EXPECT_FALSE(world().all(false));
 }
 
 TEST(MpiSampleExecutor, ConsumesEveryRecordInOrderAsALoop) {

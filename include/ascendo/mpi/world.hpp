@@ -29,6 +29,11 @@ class World {
   /// The number of processes.
   int size() const { return size_; }
 
+  /// Whether `ok` holds on every rank (every rank calls it): for a check that only some
+  /// ranks make (rank 0 opening the output files), so that all ranks stop together
+  /// instead of the others waiting in run_samples.
+  bool all(bool ok) const;
+
   /// ascendo::mpi::run_samples on MPI_COMM_WORLD (every rank calls it).
   void run_samples(std::size_t n_samples, std::size_t record_length, unsigned threads, const EvalFn& eval,
                    const ConsumeFn& consume, const RoundOptions& options = {}) const;
