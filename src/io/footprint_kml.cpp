@@ -1,6 +1,7 @@
 // KML of the impact footprints of a dispersion run (include/ascendo/io/footprint_kml.hpp).
 #include "ascendo/io/footprint_kml.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -366,8 +367,14 @@ std::string footprint_kml_text(const std::string& title, double earth_radius_m,
       out += "      <Placemark>\n        <name>" + xml_text(f.body) + " " + buf + " sigma ellipse</name>\n" +
              "        <description>" + xml_text(desc) + "</description>\n        <styleUrl>#" + id +
              "-ellipse</styleUrl>\n        <MultiGeometry>\n";
-      for (const std::vector<GroundPoint>& ring :
-           split_ring_at_antimeridian(ellipse_outline(f.mean, e, earth_radius_m, vertices))) {
+      std::vector<std::vector<GroundPoint>> rings;
+      try {
+        rings = split_ring_at_antimeridian(ellipse_outline(f.mean, e, earth_radius_m, vertices));
+      } catch (const std::invalid_argument& x) {
+        throw std::invalid_argument("footprint_kml_text: the " + std::string(buf) + " sigma ellipse of " + f.body +
+                                    ": " + x.what());
+      }
+      for (const std::vector<GroundPoint>& ring : rings) {
         out += "          <Polygon>\n            <tessellate>1</tessellate>\n            <altitudeMode>clampToGround"
                "</altitudeMode>\n            <outerBoundaryIs><LinearRing><coordinates>\n" +
                coordinates(ring, 0.0) + "            </coordinates></LinearRing></outerBoundaryIs>\n          </Polygon>\n";

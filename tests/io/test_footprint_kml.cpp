@@ -5,6 +5,7 @@
 // document's placemarks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <string>
@@ -169,6 +170,15 @@ TEST(FootprintKml, ReadsStatisticsAndSamples) {
     EXPECT_NEAR(haversine_km(fps[0].mean, p), polar_radius(6.6, 3.6, psi), 1e-5);
   }
   EXPECT_EQ(n, 37);
+
+  // An ellipse around a pole is refused by name.
+  fps[0].mean = {89.995, 10.0};  // 0.56 km from the pole, inside the 1 sigma minor axis (1.2 km)
+  try {
+    ascendo::footprint_kml_text("dispersion", kRadiusM, fps);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the 1 sigma ellipse of stage1: "), std::string::npos) << e.what();
+  }
 }
 
 TEST(FootprintKml, BadInputNamesTheFileAndTheKey) {

@@ -76,6 +76,7 @@ void add_sample_impacts(const std::string& csv_text, const std::string& file, st
 /// The KML document of `footprints` on the sphere of radius earth_radius_m: a folder per
 /// body with its nominal and mean impacts, its sampled impacts (one MultiGeometry of
 /// points) and its ellipses (one polygon placemark each, cut at the 180° meridian).
+/// std::invalid_argument naming the body and the ellipse for one around a pole.
 std::string footprint_kml_text(const std::string& title, double earth_radius_m,
                                const std::vector<ImpactFootprint>& footprints, int vertices = 72);
 
