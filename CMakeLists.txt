@@ -48,6 +48,9 @@ find_package(Ceres 2.0 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
+# GeographicLib (Debian libgeographiclib-dev ships geographiclib.pc): geodesy on the
+# WGS 84 ellipsoid, private to the simulator's shared library (src/sim/geodesy.cpp).
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 # Ipopt: Debian's build through pkg-config, or another build of the user's choice
 # (a newer release, one with the HSL solvers, ...) with ASCENDO_IPOPT_DIR pointing at
 # a directory that holds libipopt.so (directly or under lib/) and the headers under

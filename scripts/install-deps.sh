@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev coinor-libipopt-dev libsundials-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev
-  nlohmann-json3-dev liberfa-dev
+  nlohmann-json3-dev liberfa-dev libgeographiclib-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -3,7 +3,9 @@ ascendo_library(ascendo_sim sim
     ${PROJECT_SOURCE_DIR}/src/sim/ode_integrator.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/simulator.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/calibration.cpp
+    ${PROJECT_SOURCE_DIR}/src/sim/geodesy.cpp
   PRIVATE
+    PkgConfig::GEOGRAPHICLIB
     SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
     SUNDIALS::sunnonlinsolfixedpoint_shared)
