@@ -287,10 +287,20 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
   if (root.has("earth")) {
     const Table t = root.table("earth");
     t.allow_known_keys();
-    m.earth.radius_m = ranged_number_or(t, "radius_m");
-    m.earth.mu_m3ps2 = ranged_number_or(t, "mu_m3ps2");
-    m.earth.j2 = ranged_number_or(t, "j2");
-    m.earth.omega_radps = ranged_number_or(t, "omega_radps");
+    const std::string shape = t.string_or("shape", "sphere");
+    if (shape == "wgs84") {
+      // The ellipsoid comes with its own constants: none of them can be given beside it.
+      for (const char* k : {"radius_m", "mu_m3ps2", "j2", "omega_radps"})
+        if (t.has(k)) throw InputError(source, t.key(k), "is fixed by earth.shape = \"wgs84\" (WGS 84 constants); remove it");
+      m.earth = EarthModel::wgs84();
+    } else if (shape == "sphere") {
+      m.earth.radius_m = ranged_number_or(t, "radius_m");
+      m.earth.mu_m3ps2 = ranged_number_or(t, "mu_m3ps2");
+      m.earth.j2 = ranged_number_or(t, "j2");
+      m.earth.omega_radps = ranged_number_or(t, "omega_radps");
+    } else {
+      throw InputError(source, t.key("shape"), "unknown shape \"" + shape + "\" (expected \"sphere\" or \"wgs84\")");
+    }
     if (!m.earth.is_valid()) throw InputError(source, "earth", "constants out of physical range");
   }
   {
@@ -300,6 +310,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     m.site.longitude_deg = t.number("longitude_deg");
     need_range(t, "latitude_deg", m.site.latitude_deg);
     need_range(t, "longitude_deg", m.site.longitude_deg);
+    m.site.height_m = ranged_number_or(t, "height_m");
   }
   {
     const Table t = root.table("flight");

@@ -92,6 +92,12 @@ std::vector<CaseKey> make_rows() {
                   .example("\"two-stage launcher from Mahia\""));
 
   const EarthModel earth = EarthModel::paper();
+  r.push_back(Row("earth", "shape", T::kString,
+                  "\"sphere\": a sphere of radius_m with the constants below, geocentric latitudes; "
+                  "\"wgs84\": the WGS 84 ellipsoid with its own a, GM, J2, rotation and EGM2008's J3 and J4, "
+                  "geodetic latitudes and heights (then none of the four keys below may be given; docs/model.md)")
+                  .def_text("\"sphere\"").choices({"sphere", "wgs84"})
+                  .example("\"wgs84\""));
   r.push_back(Row("earth", "radius_m", T::kNumber, "equatorial radius; the launch site lies on the sphere of this radius")
                   .unit("m").def(earth.radius_m).range(1e5, 1e8)
                   .example("6378137.0"));
@@ -104,12 +110,18 @@ std::vector<CaseKey> make_rows() {
                   .unit("rad/s").def(earth.omega_radps).range(0.0, 1e-3)
                   .example("7.292115e-5"));
 
-  r.push_back(Row("site", "latitude_deg", T::kNumber, "geocentric latitude, north positive")
+  r.push_back(Row("site", "latitude_deg", T::kNumber,
+                  "latitude, north positive: geocentric on the sphere, geodetic with earth.shape = \"wgs84\"")
                   .required().unit("deg").min(-89.9, true).max(89.9, true)
                   .example("-39.26"));
   r.push_back(Row("site", "longitude_deg", T::kNumber, "longitude, east positive")
                   .required().unit("deg").range(-180.0, 360.0)
                   .example("177.86"));
+  r.push_back(Row("site", "height_m", T::kNumber,
+                  "height of the pad above the surface: above the sphere (radius_m + height_m from the centre), "
+                  "or the geodetic height above the WGS 84 ellipsoid")
+                  .unit("m").def(0.0).range(-500.0, 1e4)
+                  .example("10.0"));
   r.push_back(Row("site", "name", T::kString, "name of the site, not used by the program")
                   .example("\"Mahia\""));
 

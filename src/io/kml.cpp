@@ -109,9 +109,12 @@ std::string kml_text(const Mission& mission, const SimulationResult& result) {
       "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n"
       "  <Document>\n"
       "    <name>" + xml_text(title) + "</name>\n"
-      "    <description>Ground tracks with altitude of every body, events and impact points. Geocentric latitude "
-      "and altitude above the model's spherical Earth (radius " + std::to_string(mission.earth.radius_m / 1e3) +
-      " km).</description>\n";
+      "    <description>Ground tracks with altitude of every body, events and impact points. " +
+      (mission.earth.is_sphere()
+           ? "Geocentric latitude and altitude above the model's spherical Earth (radius " +
+                 std::to_string(mission.earth.radius_m / 1e3) + " km)."
+           : std::string("Geodetic latitude and height above the model's ellipsoid.")) +
+      "</description>\n";
   const std::size_t n_colours = sizeof kBodyColours / sizeof kBodyColours[0];
   for (std::size_t b = 0; b < result.bodies.size(); ++b) {
     out += "    <Style id=\"body-" + std::to_string(b) + "\">\n      <LineStyle>\n        <color>" +

@@ -15,6 +15,7 @@
 #include "ascendo/core/numbers.hpp"
 #include "ascendo/core/frames.hpp"
 #include "ascendo/dynamics/ascent.hpp"
+#include "ascendo/sim/geodesy.hpp"
 #include "sim/ode_integrator.hpp"
 
 namespace ascendo {
@@ -131,8 +132,56 @@ const FlightEvent* SimulationResult::max_q() const {
   return best;
 }
 
+namespace {
+
+// The parts of a flight point that do not depend on the Earth's shape: inertial
+// speed and flight angle, dynamic pressure, Mach number, mass.
+void describe_inertial(const Mission& mission, const Vec7<double>& x, FlightPoint& p) {
+  const Vec3<double> r = x.head<3>(), v = x.segment<3>(3);
+  p.inertial_speed_mps = v.norm();
+  p.inertial_flight_angle_deg =
+      p.inertial_speed_mps > 0.0
+          ? rad_to_deg(std::acos(std::clamp(r.dot(v) / (r.norm() * p.inertial_speed_mps), -1.0, 1.0)))
+          : 0.0;
+  const AeroState<double> a = aero_state(mission.earth, mission.atmosphere_model(), x);
+  p.dynamic_pressure_pa = a.dynamic_pressure_pa;
+  p.mach = a.mach;
+  p.mass_kg = x(cart::kMass);
+}
+
+// Position, speed and direction of the Earth-relative velocity on the ellipsoid, all
+// geodetic (GeographicLib): latitude, longitude, height, and the flight angle and
+// heading against the ellipsoid's normal.
+void describe_geodetic(const Mission& mission, double t_s, const Vec7<double>& x, FlightPoint& p) {
+  const EarthModel& earth = mission.earth;
+  const PosVel<double> e = eci_to_ecef(earth, t_s, PosVel<double>{x.head<3>(), x.segment<3>(3)});
+  EnuBasis<double> b;
+  const GeodeticPoint g = ecef_to_geodetic(earth, e.r_m, b);
+  p.r_m = e.r_m.norm();
+  p.altitude_m = g.height_m;
+  p.latitude_deg = g.latitude_deg;
+  p.longitude_deg = g.longitude_deg;
+  const double ve = e.v_mps.dot(b.east), vn = e.v_mps.dot(b.north), vu = e.v_mps.dot(b.up);
+  const double vh = std::hypot(ve, vn);
+  p.speed_mps = e.v_mps.norm();
+  p.flight_angle_deg = p.speed_mps > 0.0 ? rad_to_deg(std::atan2(vh, vu)) : 0.0;
+  p.azimuth_deg = vh > 0.0 ? rad_to_deg(wrap_two_pi(std::atan2(ve, vn))) : 0.0;
+  p.downrange_km = surface_distance_m(earth, mission.site.latitude_deg, mission.site.longitude_deg, g.latitude_deg,
+                                      g.longitude_deg) / 1e3;
+}
+
+}  // namespace
+
 FlightPoint describe_state(const Mission& mission, double t_s, const Vec7<double>& x) {
   const EarthModel& earth = mission.earth;
+  if (!earth.is_sphere()) {
+    FlightPoint p;
+    p.t_s = t_s;
+    p.x_eci = x;
+    describe_geodetic(mission, t_s, x, p);
+    describe_inertial(mission, x, p);
+    return p;
+  }
   FlightPoint p;
   p.t_s = t_s;
   p.x_eci = x;
@@ -144,16 +193,7 @@ FlightPoint describe_state(const Mission& mission, double t_s, const Vec7<double
   p.speed_mps = s(sph::kSpeed);
   p.flight_angle_deg = rad_to_deg(s(sph::kTheta));
   p.azimuth_deg = rad_to_deg(wrap_two_pi(s(sph::kAzimuth)));
-  const Vec3<double> r = x.head<3>(), v = x.segment<3>(3);
-  p.inertial_speed_mps = v.norm();
-  p.inertial_flight_angle_deg =
-      p.inertial_speed_mps > 0.0
-          ? rad_to_deg(std::acos(std::clamp(r.dot(v) / (r.norm() * p.inertial_speed_mps), -1.0, 1.0)))
-          : 0.0;
-  const AeroState<double> a = aero_state(earth, mission.atmosphere_model(), x);
-  p.dynamic_pressure_pa = a.dynamic_pressure_pa;
-  p.mach = a.mach;
-  p.mass_kg = x(cart::kMass);
+  describe_inertial(mission, x, p);
   p.downrange_km = earth.radius_m / 1e3 *
                    central_angle_rad(deg_to_rad(mission.site.latitude_deg),
                                      deg_to_rad(mission.site.longitude_deg), s(sph::kLat), s(sph::kLon));
@@ -167,8 +207,23 @@ Vec7<double> flight_rate(const Mission& mission, const Vec7<double>& x, const Ve
 }
 
 Vec7<double> liftoff_state(const Mission& mission) {
+  const EarthModel& earth = mission.earth;
+  if (!earth.is_sphere()) {
+    // The pad on the ellipsoid (GeographicLib), the initial velocity against its
+    // normal, towards the azimuth.
+    EnuBasis<double> b;
+    const Vec3<double> r = geodetic_to_ecef(
+        earth, {mission.site.latitude_deg, mission.site.longitude_deg, mission.site.height_m}, b);
+    const double V = mission.pitch.initial_speed_mps, th = deg_to_rad(mission.pitch.initial_flight_angle_deg);
+    const double az = deg_to_rad(mission.azimuth_deg);
+    const Vec3<double> v = V * std::cos(th) * b.up + V * std::sin(th) * (std::sin(az) * b.east + std::cos(az) * b.north);
+    const PosVel<double> i = ecef_to_eci(earth, 0.0, PosVel<double>{r, v});
+    Vec7<double> x;
+    x << i.r_m, i.v_mps, mission.vehicle.liftoff_mass_kg();
+    return x;
+  }
   Vec7<double> s;
-  s << mission.earth.radius_m, deg_to_rad(mission.site.latitude_deg),
+  s << earth.radius_m + mission.site.height_m, deg_to_rad(mission.site.latitude_deg),
       deg_to_rad(mission.site.longitude_deg), mission.pitch.initial_speed_mps,
       deg_to_rad(mission.pitch.initial_flight_angle_deg), deg_to_rad(mission.azimuth_deg),
       mission.vehicle.liftoff_mass_kg();
@@ -227,14 +282,20 @@ class FlightSystem final : public OdeSystem {
     g[kRootApogee] = rdot;
     // Impact is declared 1 cm below the surface: on the pad the altitude is 0 only
     // up to rounding, which must not read as an impact at lift-off.
-    g[kRootImpact] = rn - m_.earth.radius_m + kImpactDepth_m;
+    const bool sphere = m_.earth.is_sphere();
+    g[kRootImpact] = (sphere ? rn - m_.earth.radius_m : surface_height_m(m_.earth, r)) + kImpactDepth_m;
     // q = rho(h) |v_rel|^2 / 2, dq/dt = rho'(h) h' |v_rel|^2 / 2 + rho v_rel . a_rel.
     // Bodies that do not watch max q, and any body above the atmosphere (where q is
     // identically 0), get a constant negative value: no crossing, no extra work.
     g[kRootMaxQ] = -1.0;
     if (!watch_max_q_) return;
     using AD1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
-    const AD1 h(rn - m_.earth.radius_m, 1, 0);
+    // h and dh/dt: radial on the sphere; on the ellipsoid the geodetic height, whose
+    // gradient is the ellipsoid's normal.
+    Vec3<double> up = r / rn, east, north;
+    if (!sphere) local_axes_eci(m_.earth, r, up, east, north);
+    const double hdot = sphere ? rdot : up.dot(v);
+    const AD1 h(sphere ? rn - m_.earth.radius_m : surface_height_m(m_.earth, r), 1, 0);
     const AtmosphereState<AD1> atm = atmosphere_at(m_.atmosphere_model(), h);
     if (atm.density_kgpm3.value() <= 0.0) return;
     Vec7<double> dx;
@@ -242,7 +303,7 @@ class FlightSystem final : public OdeSystem {
     const Vec3<double> vrel = relative_velocity(m_.earth, r, v);
     const Vec3<double> w_cross_v(-m_.earth.omega_radps * v(1), m_.earth.omega_radps * v(0), 0.0);
     const Vec3<double> arel = dx.segment<3>(3) - w_cross_v;
-    g[kRootMaxQ] = 0.5 * atm.density_kgpm3.derivatives()(0) * rdot * vrel.squaredNorm() +
+    g[kRootMaxQ] = 0.5 * atm.density_kgpm3.derivatives()(0) * hdot * vrel.squaredNorm() +
                    atm.density_kgpm3.value() * vrel.dot(arel);
   }
 
@@ -253,14 +314,20 @@ class FlightSystem final : public OdeSystem {
     switch (steering_) {
       case Steering::kNone:
       case Steering::kExternal: return Vec3<double>::Zero();
-      case Steering::kVertical: return r.normalized();
+      case Steering::kVertical:
+        if (m_.earth.is_sphere()) return r.normalized();
+        local_axes_eci(m_.earth, r, up, east, north);
+        return up;
       case Steering::kKick:
-        local_axes_eci(r, up, east, north);
+        local_axes_eci(m_.earth, r, up, east, north);
         return cd_ * up + sd_ * (sa_ * east + ca_ * north);
       case Steering::kGravityTurn: {
         const Vec3<double> vrel = relative_velocity(m_.earth, r, Vec3<double>(x.segment<3>(3)));
         const double n = vrel.norm();
-        return n > 0.0 ? Vec3<double>(vrel / n) : r.normalized();
+        if (n > 0.0) return Vec3<double>(vrel / n);
+        if (m_.earth.is_sphere()) return r.normalized();
+        local_axes_eci(m_.earth, r, up, east, north);
+        return up;
       }
     }
     return Vec3<double>::Zero();
@@ -533,6 +600,8 @@ void validate_mission(const Mission& m) {
   if (!(std::isfinite(m.site.latitude_deg) && std::fabs(m.site.latitude_deg) < 89.9)) {
     throw InputError(f, "site.latitude_deg", "must lie strictly between -89.9 and 89.9 degrees, got " + number_text(m.site.latitude_deg));
   }
+  if (!(std::isfinite(m.site.height_m) && m.site.height_m >= -500.0 && m.site.height_m <= 1e4))
+    throw InputError(f, "site.height_m", "must lie in [-500, 10000] m, got " + number_text(m.site.height_m));
   if (!(m.site.longitude_deg >= -180.0 && m.site.longitude_deg <= 360.0))
     throw InputError(f, "site.longitude_deg", "must lie in [-180, 360] deg, got " + number_text(m.site.longitude_deg));
   if (!(m.azimuth_deg > -360.0 && m.azimuth_deg <= 360.0))

@@ -29,6 +29,7 @@ ascendo_test(test_sim_serial_fallback
     ${PROJECT_SOURCE_DIR}/src/sim/ode_integrator.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/simulator.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/calibration.cpp
+    ${PROJECT_SOURCE_DIR}/src/sim/geodesy.cpp
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
     ${PROJECT_SOURCE_DIR}/src/io/case_keys.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
@@ -36,8 +37,13 @@ ascendo_test(test_sim_serial_fallback
   LIBS ascendo::fit_models tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
     SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-    SUNDIALS::sunnonlinsolfixedpoint_shared)
+    SUNDIALS::sunnonlinsolfixedpoint_shared PkgConfig::GEOGRAPHICLIB)
 target_include_directories(test_sim_serial_fallback PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_sim_serial_fallback PRIVATE ASCENDO_FIXED_NVECTOR=0)
 # The tests' reference integrator against closed forms: include/ascendo/sim/runge_kutta.hpp
 ascendo_test(test_sim_runge_kutta SOURCES sim/test_runge_kutta.cpp)
+# Geodesy on the WGS 84 ellipsoid against GeographicLib and its published examples:
+# include/ascendo/sim/geodesy.hpp, include/ascendo/core/geodetic.hpp
+ascendo_test(test_sim_geodesy SOURCES sim/test_geodesy.cpp LIBS ascendo::sim PkgConfig::GEOGRAPHICLIB)
+# The Earth's shape in the simulator (earth.shape, site.height_m): include/ascendo/sim/mission.hpp
+ascendo_test(test_sim_earth_shape SOURCES sim/test_earth_shape.cpp LIBS ascendo::io ascendo::sim)

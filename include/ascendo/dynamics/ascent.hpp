@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "ascendo/core/constants.hpp"
+#include "ascendo/core/geodetic.hpp"
 #include "ascendo/core/scalar.hpp"
 #include "ascendo/core/types.hpp"
 #include "ascendo/dynamics/cartesian.hpp"
@@ -44,7 +45,7 @@ AeroState<T> aero_state(const EarthModel& earth, const Atm& atm, const Vec7<T>& 
   using std::sqrt;
   const Vec3<T> r = x.template head<3>();
   AeroState<T> s;
-  s.altitude_m = sqrt(r.squaredNorm()) - earth.radius_m;
+  s.altitude_m = surface_height_m(earth, r);  // geodetic on the ellipsoid (core/geodetic.hpp)
   s.v_rel_eci = relative_velocity(earth, r, Vec3<T>(x.template segment<3>(3)));
   const T v2 = s.v_rel_eci.squaredNorm();
   // sqrt has an infinite derivative at 0: the pad state (v_rel = 0) gets speed 0
@@ -94,6 +95,17 @@ void local_axes_eci(const Vec3<T>& r, Vec3<T>& up, Vec3<T>& east, Vec3<T>& north
   }
   east = e;
   north = up.cross(east);
+}
+
+/// Local up, east and north of `earth`'s surface at an ECI position: the radial
+/// axes above on the sphere, the ellipsoid's normal (geodetic vertical) otherwise.
+template <class T>
+void local_axes_eci(const EarthModel& earth, const Vec3<T>& r, Vec3<T>& up, Vec3<T>& east, Vec3<T>& north) {
+  if (earth.is_sphere()) {
+    local_axes_eci(r, up, east, north);
+  } else {
+    geodetic_axes(earth, r, up, east, north);
+  }
 }
 
 }  // namespace ascendo

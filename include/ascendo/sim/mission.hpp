@@ -16,11 +16,14 @@
 
 namespace ascendo {
 
-/// Launch site on the mission's spherical Earth: latitude is geocentric, the pad is
-/// at r = Re (altitude 0). Both are required (NaN until set).
+/// Launch site. On a spherical Earth (EarthModel::flattening = 0) the latitude is
+/// geocentric and the pad lies at r = Re + height_m; on the ellipsoid the latitude
+/// and height are geodetic (the pad's ECEF position by GeographicLib::Geocentric,
+/// sim/geodesy.hpp). Latitude and longitude are required (NaN until set).
 struct LaunchSite {
   double latitude_deg = EarthModel::kUnset;
   double longitude_deg = EarthModel::kUnset;  ///< east positive
+  double height_m = 0.0;                      ///< above the surface
 };
 
 /// How the turn starts. The vehicle rises vertically for `rise_duration_s`, then
