@@ -238,6 +238,8 @@ json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& rq,
   for (const opt::ProgramBurn& b : setup.burns)
     if (b.coast_max_s > 0.0 || b.min_duration_s > 0.0) refuse("coasts or cut-offs");
   if (mission.vehicle.aero.cl != 0.0) refuse("lift (CL != 0)");
+  if (!mission.earth.is_sphere() || mission.earth.j3 != 0.0 || mission.earth.j4 != 0.0)
+    refuse("an ellipsoidal Earth or J3/J4 gravity (earth.shape = \"wgs84\")");
   if (!std::holds_alternative<SmoothAtmosphere>(setup.models.atmosphere)) refuse("an exponential atmosphere");
   const EarthModel& e = mission.earth;
   const opt::ProgramStart& st = setup.start.start;

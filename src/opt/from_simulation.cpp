@@ -169,7 +169,7 @@ SteeringAngles steering_angles(const EarthModel& earth, const Vec7<double>& x_ec
                                const Vec3<double>& u) {
   const Vec3<double> r = x_eci.head<3>();
   Vec3<double> up, east, north;
-  local_axes_eci(r, up, east, north);
+  local_axes_eci(earth, r, up, east, north);  // the geodetic vertical on the ellipsoid
   const Vec3<double> d = u.normalized();
   SteeringAngles a;
   a.pitch_deg = rad_to_deg(std::atan2(d.cross(up).norm(), d.dot(up)));

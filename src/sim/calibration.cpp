@@ -27,7 +27,8 @@ double CalibrationTarget::achieved_m(const EarthModel& earth, const SimulationRe
   // large a kick: it counts as an injection at the surface, perigee at the centre.
   switch (kind) {
     case CalibrationTargetKind::kRadius: return r.injection ? r.injection->r_m : earth.radius_m;
-    case CalibrationTargetKind::kAltitude: return r.injection ? r.injection->r_m - earth.radius_m : 0.0;
+    // The reported altitude: r - Re on the sphere, geodetic on the ellipsoid.
+    case CalibrationTargetKind::kAltitude: return r.injection ? r.injection->altitude_m : 0.0;
     case CalibrationTargetKind::kPerigee: return r.injection && r.orbit ? r.orbit->perigee_radius_m() : 0.0;
   }
   return 0.0;

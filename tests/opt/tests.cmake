@@ -12,3 +12,5 @@ ascendo_test(test_opt_ascent_dynamics SOURCES opt/test_ascent_dynamics.cpp LIBS 
 # The worked example of docs/architecture.md: a user's constraint through OptimizeRequest::extend.
 ascendo_test(test_opt_architecture_example SOURCES opt/test_architecture_example.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_optimize SOURCES opt/test_optimize.cpp LIBS ascendo::opt ascendo::io)
+# The optimiser on the WGS 84 ellipsoid (geodetic altitude in the collocation): include/ascendo/opt/optimize.hpp
+ascendo_test(test_opt_optimize_wgs84 SOURCES opt/test_optimize_wgs84.cpp LIBS ascendo::opt ascendo::io)

@@ -229,7 +229,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
   options_.validate(mission_);
   const EarthModel& earth = mission_.earth;
   burns_data_ = program_burns(mission_, options_, start_.time_s);
-  if (!(start_.state.allFinite() && start_.state.head<3>().norm() >= earth.radius_m * 0.999))
+  if (!(start_.state.allFinite() && start_.state.head<3>().norm() >= earth.polar_radius_m() * 0.999))
     throw InputError(f, "start", "the start position is below the surface or not finite");
   if (!(start_.state(6) > 0.0)) throw InputError(f, "start", "the start mass must be positive");
   if (guess.phases.size() != burns_data_.size())

@@ -26,7 +26,7 @@ namespace ascendo {
 
 enum class CalibrationTargetKind {
   kRadius,    ///< injection radius from the Earth's centre
-  kAltitude,  ///< injection altitude above the reference sphere (radius_m of the Earth model)
+  kAltitude,  ///< injection altitude above the surface (the sphere's r − Re; geodetic on the ellipsoid)
   kPerigee,   ///< perigee radius of the osculating two-body orbit at injection
 };
 /// "radius", "altitude", "perigee".
