@@ -175,4 +175,39 @@ TEST(Geodesy, ZonalGravityAgreesWithSphericalHarmonic) {
   }
 }
 
+// J2 consistent with the shape: gravity plus the centrifugal acceleration of the
+// rotation (the plumb line) against GeographicLib's WGS 84 normal gravity, the field
+// whose level surface is the ellipsoid. With the normal field's own J4 the two agree
+// to its neglected J6 and beyond (4e-8); with EGM2008's J3 and J4 (EarthModel::wgs84()) to their
+// difference from it (1e-5), while the plumb line still follows the ellipsoid's normal
+// to 1e-5 rad, against the 3.4e-3 rad between that normal and the radius at 45°.
+TEST(Geodesy, PlumbLineFollowsTheEllipsoidsNormal) {
+  const GeographicLib::NormalGravity& normal = GeographicLib::NormalGravity::WGS84();
+  EarthModel level = kWgs84;
+  level.j3 = 0.0;
+  level.j4 = normal.DynamicalFormFactor(4);
+  const double w2 = kWgs84.omega_radps * kWgs84.omega_radps;
+  double worst_level = 0.0, worst_egm = 0.0, worst_angle = 0.0;
+  for (double lat = -89.0; lat <= 89.0; lat += 4.0) {
+    for (double h : {0.0, 1e4, 1e5}) {
+      ascendo::EnuBasis<double> b;
+      const Vec3<double> r = ascendo::geodetic_to_ecef(kWgs84, {lat, 20.0, h}, b);
+      double gx, gy, gz;
+      normal.U(r(0), r(1), r(2), gx, gy, gz);
+      const Vec3<double> gamma(gx, gy, gz);
+      const Vec3<double> centrifugal(w2 * r(0), w2 * r(1), 0.0);
+      const Vec3<double> g_level = ascendo::gravity_cartesian(level, r) + centrifugal;
+      const Vec3<double> g_egm = ascendo::gravity_cartesian(kWgs84, r) + centrifugal;
+      worst_level = std::max(worst_level, (g_level - gamma).norm() / gamma.norm());
+      worst_egm = std::max(worst_egm, (g_egm - gamma).norm() / gamma.norm());
+      if (h == 0.0) worst_angle = std::max(worst_angle, std::acos(std::min(1.0, -g_egm.normalized().dot(b.up))));
+    }
+  }
+  EXPECT_LT(worst_level, 1e-7);
+  EXPECT_LT(worst_egm, 2e-5);
+  EXPECT_LT(worst_angle, 1e-5);
+  std::printf("plumb line vs WGS 84 normal gravity: %.3g (normal J4), %.3g (EGM2008 J3, J4); angle to the normal %.3g rad\n",
+              worst_level, worst_egm, worst_angle);
+}
+
 }  // namespace
