@@ -10,6 +10,7 @@ namespace ascendo::cli {
 void add_models_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_disperse_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_size_command(CLI::App& app);
 void add_fit_command(CLI::App& app);

@@ -30,4 +30,15 @@ inline constexpr const char* kSweepHelp =
     "--json a list of simulate's documents; --csv DIR gets each flight's files prefixed by its azimuth "
     "(az045.0_...).";
 
+/// `ascendo disperse --help`: what a sample is and what is written.
+inline constexpr const char* kDisperseHelp =
+    "Each sample flies the case with its [[dispersions.parameters]] drawn from a counter-based generator keyed by\n"
+    "  (--seed, sample index): the results do not depend on --threads. A sample that the simulator refuses (say a\n"
+    "  thrust-to-weight ratio below 1) is counted as invalid_sample. Statistics: mean, sigma and percentiles of the\n"
+    "  injection elements, the probability of orbit (perigee >= --min-perigee-km), and for each dropped body the\n"
+    "  impact mean, east/north covariance and 1/2/3-sigma ellipses (Mahalanobis radius k: 39.3/86.5/98.9 % of a\n"
+    "  2-D normal) with the fraction inside, and the fraction on land per territory (--territories).\n"
+    "--out DIR: samples.csv (one row per sample, written as they come) and statistics.json, each under a\n"
+    "  temporary name until the run ends. See docs/dispersions.md.";
+
 }  // namespace ascendo::cli

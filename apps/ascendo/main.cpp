@@ -33,6 +33,7 @@ std::string version_text() {
 std::string exit_status_text(const std::string& command) {
   std::string solver_failure = "the integrator (SUNDIALS), Ipopt, a root search or a Ceres fit failed";
   if (command == "simulate" || command == "sweep") solver_failure = "the integrator (SUNDIALS) failed";
+  if (command == "disperse") solver_failure = "the integrator (SUNDIALS) failed on the nominal flight";
   if (command == "calibrate") solver_failure = "no kick angle found (no bracket, or the root search did not converge)";
   if (command == "fit") solver_failure = "the Ceres fit failed";
   if (command == "optimize")
@@ -118,6 +119,7 @@ int ascendo::cli::run(int argc, char** argv) {
   app.set_version_flag("--version", &version_text, "Print the ascendo version and commit and the libraries' versions");
   ascendo::cli::add_simulate_command(app);
   ascendo::cli::add_sweep_command(app);
+  ascendo::cli::add_disperse_command(app);
   ascendo::cli::add_calibrate_command(app);
   ascendo::cli::add_models_command(app);
   ascendo::cli::add_size_command(app);

@@ -5,6 +5,7 @@ set(ASCENDO_CLI_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/progress.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_models.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_simulate.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_disperse.cpp
   ${CMAKE_CURRENT_LIST_DIR}/exports.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_calibrate.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report.cpp

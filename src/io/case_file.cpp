@@ -263,6 +263,64 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
   }
 }
 
+// One [[dispersions.parameters]] table; the checks against the vehicle follow in
+// validate_dispersions.
+DispersedParameter read_dispersed_parameter(const Table& s) {
+  DispersedParameter p;
+  const std::string q = s.string("quantity");
+  bool known = false;
+  for (int k = 0; k <= static_cast<int>(DispersedQuantity::kAzimuth); ++k) {
+    if (q == to_string(static_cast<DispersedQuantity>(k))) {
+      p.quantity = static_cast<DispersedQuantity>(k);
+      known = true;
+    }
+  }
+  if (!known) throw InputError(s.file(), s.key("quantity"), "must be " + s.row("quantity").range_text() + ", got \"" + q + "\"");
+  for (const char* k : {"stage", "booster"}) {
+    const long v = s.integer_or(k, 0);
+    if (s.has(k)) need_range(s, k, static_cast<double>(v));
+    (std::string(k) == "stage" ? p.stage : p.booster) = static_cast<int>(v);
+  }
+  const std::string d = s.string_or("distribution", "normal");
+  Distribution& dist = p.distribution;
+  if (d == "normal") dist.kind = DistributionKind::kNormal;
+  else if (d == "uniform") dist.kind = DistributionKind::kUniform;
+  else if (d == "truncated_normal") dist.kind = DistributionKind::kTruncatedNormal;
+  else throw InputError(s.file(), s.key("distribution"), "must be " + s.row("distribution").range_text() + ", got \"" + d + "\"");
+  const bool normal = dist.kind != DistributionKind::kUniform, bounded = dist.kind != DistributionKind::kNormal;
+  const struct {
+    const char* key;
+    bool wanted;
+    double& value;
+  } fields[] = {{"sigma", normal, dist.sigma}, {"lower", bounded, dist.lower}, {"upper", bounded, dist.upper}};
+  for (const auto& f : fields) {
+    if (!f.wanted && s.has(f.key))
+      throw InputError(s.file(), s.key(f.key), "is not used by the " + d + " distribution");
+    if (!f.wanted) continue;
+    f.value = s.number(f.key);
+    need_range(s, f.key, f.value);
+  }
+  return p;
+}
+
+// The [dispersions] table of `root`, checked against the mission.
+std::vector<DispersedParameter> read_dispersions(const Table& root, const Mission& m, const std::string& source) {
+  std::vector<DispersedParameter> out;
+  const Table t = root.table("dispersions");
+  t.allow_known_keys();
+  if (t.has("parameters")) {
+    const toml::array* params = t.array_of_tables("parameters");
+    for (std::size_t i = 0; i < params->size(); ++i) {
+      const Table s(*params->get(i)->as_table(), "dispersions.parameters[" + std::to_string(i) + "]",
+                    "dispersions.parameters", source);
+      s.allow_known_keys();
+      out.push_back(read_dispersed_parameter(s));
+    }
+  }
+  validate_dispersions(out, m, source);
+  return out;
+}
+
 CaseFile build(const toml::table& doc, const std::string& source, const std::string& base_dir,
                bool embedded) {
   const Table root(doc, "", source);
@@ -514,6 +572,7 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     need_range(t, "inertial_flight_angle_deg", tg.inertial_flight_angle_deg);
     c.target = tg;
   }
+  if (root.has("dispersions")) c.dispersions = read_dispersions(root, m, source);
   // Whole-mission checks (T/W at lift-off, pitch program against the burn, ...).
   c.sim.validate(source);
   m.vehicle.validate(source);
@@ -539,6 +598,20 @@ const std::string& default_case_text() {
 
 CaseFile parse_case_text(const std::string& text, const std::string& source, const std::string& base_dir) {
   return build(parse_toml(text, source), source, base_dir, base_dir.empty());
+}
+
+std::vector<DispersedParameter> load_dispersions_file(const std::string& path, const Mission& mission) {
+  const toml::table doc = parse_toml(read_text(path, "dispersions file"), path);
+  const Table root(doc, "", path);
+  for (const auto& [k, v] : doc) {
+    const std::string name(k.str());
+    if (name != "dispersions" && name != "format")
+      throw InputError(path, name, "a dispersions file holds only [dispersions] (and format)");
+  }
+  if (root.has("format") && root.string("format") != kCaseFormat)
+    throw InputError(path, "format", std::string("unsupported case format (this version of ascendo reads \"") + kCaseFormat + "\")");
+  if (!root.has("dispersions")) throw InputError(path, "dispersions", "missing required table");
+  return read_dispersions(root, mission, path);
 }
 
 CaseFile load_case_file(const std::string& path) {

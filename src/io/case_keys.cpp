@@ -8,6 +8,7 @@
 #include "ascendo/core/constants.hpp"
 #include "ascendo/core/numbers.hpp"
 #include "ascendo/sim/simulator.hpp"
+#include "ascendo/sim/dispersion.hpp"
 #include "ascendo/sim/mission.hpp"
 
 namespace ascendo {
@@ -85,6 +86,7 @@ std::vector<CaseKey> make_rows() {
   r.push_back(Row("", "tolerances", T::kTable, "integrator tolerances"));
   r.push_back(Row("", "output", T::kTable, "trajectory sampling"));
   r.push_back(Row("", "target", T::kTable, "injection state `ascendo optimize` aims at when no --target is given"));
+  r.push_back(Row("", "dispersions", T::kTable, "uncertain parameters flown by `ascendo disperse` (docs/dispersions.md)"));
 
   r.push_back(Row("case", "name", T::kString, "short name, used in messages and output folder names").def_text("\"\"")
                   .example("\"mahia_two_stage\""));
@@ -248,6 +250,39 @@ std::vector<CaseKey> make_rows() {
   r.push_back(Row("target", "inertial_flight_angle_deg", T::kNumber, "inertial flight angle at injection, from the local vertical (90: horizontal)")
                   .required().unit("deg").range(1e-6, 180.0 - 1e-6)
                   .example("90.94"));
+
+  r.push_back(Row("dispersions", "parameters", T::kArrayOfTables,
+                  "one uncertain parameter per table, each with its own distribution; the nominal flight ignores them"));
+  std::vector<std::string> quantities = dispersed_quantity_names();
+  r.push_back(Row("dispersions.parameters", "quantity", T::kString,
+                  "what varies. Relative, a fraction of the nominal value: thrust (burn time / (1 + x), same "
+                  "propellant and ve), exhaust_velocity (ve and Isp x (1 + x)), propellant_mass (propellant and burn "
+                  "time x (1 + x), same thrust), structure_mass, cd_scale (every Cd x (1 + x)), density_scale (air "
+                  "density x (1 + x) at all altitudes). Absolute, added to the nominal: kick_angle_deg [deg], "
+                  "kick_time_s (start of the kick) [s], separation_time_s [s], ignition_time_s (a booster group's "
+                  "ignition delay, or the coast before stage 2 and above) [s], azimuth_deg [deg]")
+                  .required().choices(quantities).example("\"thrust\""));
+  r.push_back(Row("dispersions.parameters", "stage", T::kInteger,
+                  "the core stage of a per-motor quantity (thrust, exhaust_velocity, propellant_mass, structure_mass, "
+                  "ignition_time_s); give exactly one of stage and booster for those, neither for the others")
+                  .min(1).note("at most the number of stages").example("1"));
+  r.push_back(Row("dispersions.parameters", "booster", T::kInteger,
+                  "the booster group (1: the first [[vehicle.boosters]]) of a per-motor quantity, instead of a stage")
+                  .min(1).note("at most the number of booster groups").example("1"));
+  r.push_back(Row("dispersions.parameters", "distribution", T::kString,
+                  "normal: mean 0, sigma; uniform: between lower and upper; truncated_normal: normal(0, sigma) "
+                  "restricted to [lower, upper]")
+                  .def_text("\"normal\"").choices({"normal", "uniform", "truncated_normal"}).example("\"truncated_normal\""));
+  r.push_back(Row("dispersions.parameters", "sigma", T::kNumber,
+                  "standard deviation (normal, truncated_normal), in the quantity's unit (a fraction for relative ones)")
+                  .min(0.0, true).max(1e4).note("at most 0.1 for a relative quantity with the normal distribution")
+                  .example("0.005"));
+  r.push_back(Row("dispersions.parameters", "lower", T::kNumber,
+                  "lower bound of the deviation (uniform, truncated_normal), in the quantity's unit")
+                  .range(-1e4, 1e4).note("above -1 for a relative quantity; below upper").example("-0.01"));
+  r.push_back(Row("dispersions.parameters", "upper", T::kNumber,
+                  "upper bound of the deviation (uniform, truncated_normal), in the quantity's unit")
+                  .range(-1e4, 1e4).note("above lower").example("0.01"));
   return r;
 }
 

@@ -150,7 +150,7 @@ FlightPoint describe_state(const Mission& mission, double t_s, const Vec7<double
       p.inertial_speed_mps > 0.0
           ? rad_to_deg(std::acos(std::clamp(r.dot(v) / (r.norm() * p.inertial_speed_mps), -1.0, 1.0)))
           : 0.0;
-  const AeroState<double> a = aero_state(earth, mission.atmosphere_model(), x);
+  const AeroState<double> a = aero_state(earth, mission.flown_atmosphere(), x);
   p.dynamic_pressure_pa = a.dynamic_pressure_pa;
   p.mach = a.mach;
   p.mass_kg = x(cart::kMass);
@@ -162,7 +162,7 @@ FlightPoint describe_state(const Mission& mission, double t_s, const Vec7<double
 
 Vec7<double> flight_rate(const Mission& mission, const Vec7<double>& x, const Vec3<double>& thrust_dir_eci,
                          double thrust_N, double mdot_kgps) {
-  return ascent_derivative(mission.earth, mission.atmosphere_model(), mission.vehicle.aero, x, thrust_dir_eci, thrust_N,
+  return ascent_derivative(mission.earth, mission.flown_atmosphere(), mission.vehicle.aero, x, thrust_dir_eci, thrust_N,
                            mdot_kgps);
 }
 
@@ -235,7 +235,7 @@ class FlightSystem final : public OdeSystem {
     if (!watch_max_q_) return;
     using AD1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
     const AD1 h(rn - m_.earth.radius_m, 1, 0);
-    const AtmosphereState<AD1> atm = atmosphere_at(m_.atmosphere_model(), h);
+    const AtmosphereState<AD1> atm = atmosphere_at(m_.flown_atmosphere(), h);
     if (atm.density_kgpm3.value() <= 0.0) return;
     Vec7<double> dx;
     if (!rhs(t, x, dx)) return;

@@ -62,3 +62,6 @@ if(TARGET ascendo_cli)
       -DRC=2 "-DREGEX=bad_format.toml: format: unsupported case format \"ascendo-case/2\" .this version of ascendo reads \"ascendo-case/1\"."
       -DABSENT=${PROJECT_BINARY_DIR}/cli-test-out/bad_format -P ${CMAKE_CURRENT_LIST_DIR}/../apps/cli_expect.cmake)
 endif()
+# Dispersion runs of the paper case, their JSON and CSV, the territory polygons:
+# include/ascendo/sim/dispersion_run.hpp, io/dispersion_json.hpp, io/territories.hpp
+ascendo_test(test_io_dispersion_run SOURCES io/test_dispersion_run.cpp LIBS ascendo::io ascendo::sim)

@@ -41,3 +41,6 @@ target_include_directories(test_sim_serial_fallback PRIVATE ${PROJECT_SOURCE_DIR
 target_compile_definitions(test_sim_serial_fallback PRIVATE ASCENDO_FIXED_NVECTOR=0)
 # The tests' reference integrator against closed forms: include/ascendo/sim/runge_kutta.hpp
 ascendo_test(test_sim_runge_kutta SOURCES sim/test_runge_kutta.cpp)
+# Dispersions, the ordered thread executor and the streaming statistics:
+# include/ascendo/sim/dispersion.hpp, sample_executor.hpp, dispersion_statistics.hpp
+ascendo_test(test_sim_dispersion SOURCES sim/test_dispersion.cpp LIBS ascendo::io ascendo::sim)

@@ -65,4 +65,18 @@ inline double atmosphere_top_altitude_m(const AtmosphereModel& model) {
   return std::visit([](const auto& m) { return m.top_altitude_m(); }, model);
 }
 
+/// `model` with its density multiplied by `density_scale` at every altitude
+/// (temperature, pressure and speed of sound unchanged): the uniform density
+/// dispersion of a Monte Carlo sample. Holds a reference to `model`.
+struct ScaledAtmosphere {
+  const AtmosphereModel& model;
+  double density_scale = 1.0;
+  template <class T>
+  AtmosphereState<T> at(const T& altitude_m) const {
+    AtmosphereState<T> s = evaluate(model, altitude_m);
+    s.density_kgpm3 *= density_scale;
+    return s;
+  }
+};
+
 }  // namespace ascendo

@@ -17,8 +17,10 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ascendo/core/epoch.hpp"
+#include "ascendo/sim/dispersion.hpp"
 #include "ascendo/sim/mission.hpp"
 #include "ascendo/sim/simulator.hpp"
 
@@ -39,6 +41,8 @@ struct CaseFile {
   std::optional<InjectionConditions> target;  ///< [target], if the case has one
   /// flight.launch_epoch_utc, if the case has one: the UTC instant of t = 0 (lift-off).
   std::optional<UtcEpoch> launch_epoch;
+  /// [dispersions]: the uncertain parameters of `ascendo disperse`, in file order.
+  std::vector<DispersedParameter> dispersions;
 };
 
 /// Reads and validates a case file from disk. Relative paths inside it (the Cd
@@ -57,6 +61,11 @@ const char* default_case_name();
 /// (for instance the output of `ascendo size --toml`). Keys the vehicle file lacks,
 /// such as the aerodynamics, keep the case's values.
 CaseFile load_case_with_vehicle(const std::string& case_path, const std::string& vehicle_path);
+
+/// The [dispersions] table of a TOML file that holds only it (and optionally
+/// `format`), checked against `mission` (stage and booster numbers): the
+/// dispersions of `ascendo disperse --dispersions FILE`, kept apart from the case.
+std::vector<DispersedParameter> load_dispersions_file(const std::string& path, const Mission& mission);
 
 /// Parses case-file text. `source` names it in messages; `base_dir` resolves
 /// relative paths (empty: relative to the embedded data, then the working directory).

@@ -71,6 +71,9 @@ struct Mission {
   std::optional<AtmosphereModel> atmosphere;
   PitchProgram pitch;
   StagingPlan staging;
+  /// Factor on the atmosphere's density at every altitude (1: the model as it is);
+  /// dispersions vary it (sim/dispersion.hpp). The simulator flies flown_atmosphere().
+  double density_scale = 1.0;
 
   /// Throws InputError (file `source`) naming the first required field that is
   /// unset: the Earth (every earth.* field, also range-checked), site.latitude_deg,
@@ -94,6 +97,9 @@ struct Mission {
     if (!atmosphere) throw InputError(source, "models.atmosphere", "is not set: a mission has no default for it");
     return *atmosphere;
   }
+
+  /// The atmosphere with density_scale applied (InputError like atmosphere_model()).
+  ScaledAtmosphere flown_atmosphere() const { return {atmosphere_model(), density_scale}; }
 };
 
 }  // namespace ascendo

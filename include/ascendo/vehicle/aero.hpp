@@ -294,10 +294,13 @@ struct AeroModel {
   double reference_area_m2 = 0.0;  ///< A_ref (paper: projected area, pi m^2 for 2 m)
   CdModel cd_model;                ///< zero-lift drag coefficient vs Mach
   double cl = 0.0;                 ///< lift coefficient (0 in the paper, alpha = 0)
+  /// Factor on every Cd of the model (1: as tabulated); dispersions vary it
+  /// (sim/dispersion.hpp).
+  double cd_scale = 1.0;
 
   template <class T>
   T cd(const T& mach) const {
-    return std::visit([&mach](const auto& model) -> T { return model(mach); }, cd_model);
+    return std::visit([&mach](const auto& model) -> T { return model(mach); }, cd_model) * cd_scale;
   }
 
   /// Throws InputError when the area is not positive and finite, CL is not finite

@@ -1,0 +1,176 @@
+// `ascendo disperse`: a Monte Carlo run over the case's [dispersions].
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "ascendo/core/error.hpp"
+#include "ascendo/core/numbers.hpp"
+#include "ascendo/io/data_path.hpp"
+#include "ascendo/io/dispersion_json.hpp"
+#include "ascendo/io/territories.hpp"
+#include "ascendo/sim/dispersion_run.hpp"
+#include "commands.hpp"
+#include "help_text.hpp"
+#include "progress.hpp"
+#include "report.hpp"
+
+namespace ascendo::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DisperseArgs {
+  std::string case_path;
+  long long samples = 0;
+  long long seed = 1;
+  unsigned threads = 0;
+  bool json = false;
+  std::string out_dir;
+  double min_perigee_km = 150.0;
+  std::string territories;
+  std::string dispersions_path;
+  ProgressChoice progress;
+};
+
+// A file written under a temporary name beside its final one and renamed at the
+// end: an interrupted or failed run leaves no half-written file under that name.
+class PendingFile {
+ public:
+  PendingFile(const fs::path& final_path) : final_(final_path), temp_(final_path) {
+    temp_ += ".partial";
+    out_.open(temp_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw InputError(final_.string(), "", "cannot write the file");
+  }
+  ~PendingFile() {
+    if (!done_) {
+      out_.close();
+      std::error_code ec;
+      fs::remove(temp_, ec);
+    }
+  }
+  std::ofstream& stream() { return out_; }
+  void commit() {
+    out_.close();
+    if (!out_) throw InputError(final_.string(), "", "writing the file failed");
+    std::error_code ec;
+    fs::rename(temp_, final_, ec);
+    if (ec) throw InputError(final_.string(), "", "cannot move the file into place: " + ec.message());
+    done_ = true;
+  }
+
+ private:
+  fs::path final_, temp_;
+  std::ofstream out_;
+  bool done_ = false;
+};
+
+DispersionSetup make_setup(const DisperseArgs& a, TerritoryMap& map) {
+  CaseFile c = load_case_or_default(a.case_path);
+  if (!a.dispersions_path.empty()) c.dispersions = load_dispersions_file(a.dispersions_path, c.mission);
+  if (c.dispersions.empty())
+    throw InputError(a.case_path.empty() ? default_case_name() : a.case_path, "dispersions.parameters",
+                     "the case has no dispersed parameters: add [[dispersions.parameters]] tables (docs/dispersions.md)");
+  if (!(std::isfinite(a.min_perigee_km) && a.min_perigee_km >= 0.0 && a.min_perigee_km <= 1e5))
+    throw InputError("command line", "--min-perigee-km", "must lie in [0, 1e5] km, got " + number_text(a.min_perigee_km));
+  DispersionSetup s;
+  s.case_name = c.mission.name;
+  s.nominal = c.mission;
+  s.sim = c.sim;
+  s.parameters = c.dispersions;
+  s.seed = static_cast<std::uint64_t>(a.seed);
+  s.samples = static_cast<std::size_t>(a.samples);
+  s.min_perigee_km = a.min_perigee_km;
+  std::string path = a.territories;
+  if (path.empty()) path = find_data_file("geo/territories_caribbean.txt");
+  if (!path.empty() && path != "none") {
+    map = TerritoryMap::from_file(path);
+    s.territory_names = map.names();
+    const TerritoryMap* m = &map;
+    s.territory_of = [m](double lat, double lon) { return m->territory_at(lat, lon); };
+  }
+  return s;
+}
+
+void print_summary(const DispersionSummary& s) {
+  std::printf("ascendo disperse: %s, %zu samples, seed %llu\n\n", s.case_name.c_str(), s.samples,
+              static_cast<unsigned long long>(s.seed));
+  std::printf("  probability of orbit (perigee >= %g km): %.4f\n", s.min_perigee_km, s.orbit_probability);
+  for (const auto& [name, n] : s.outcomes) std::printf("    %-15s %ld\n", name.c_str(), n);
+  std::printf("\n  %-27s %12s %12s %12s %12s %12s\n", "injection", "mean", "sigma", "p05", "p50", "p95");
+  for (const auto& [name, st] : s.injection) {
+    if (st.count() == 0) continue;
+    std::printf("  %-27s %12.4f %12.4f %12.4f %12.4f %12.4f\n", name.c_str(), st.mean(), st.sigma(), st.percentile(1),
+                st.percentile(2), st.percentile(3));
+  }
+  for (const BodyFootprint& b : s.impacts) {
+    std::printf("\n  %s: %ld impacts, mean %.4f N %.4f E\n", b.body.name.c_str(), b.impacts.count,
+                b.impacts.mean_lat_deg, b.impacts.mean_lon_deg);
+    for (const ImpactEllipse& e : b.impacts.ellipses)
+      std::printf("    %g-sigma ellipse: %.2f x %.2f km, major axis %.1f deg from north, %.1f %% inside\n", e.sigma,
+                  e.semi_major_km, e.semi_minor_km, e.orientation_deg, 100.0 * e.fraction_inside);
+    if (!b.has_land) continue;
+    std::printf("    on land: %.2f %%\n", 100.0 * b.land.fraction);
+    for (const auto& [t, f] : b.land.territories) std::printf("      %-28s %.2f %%\n", t.c_str(), 100.0 * f);
+  }
+}
+
+}  // namespace
+
+void add_disperse_command(CLI::App& app) {
+  auto a = std::make_shared<DisperseArgs>();
+  auto* cmd = app.add_subcommand("disperse", "Monte Carlo dispersions: impact footprints and the probability of orbit");
+  cmd->add_option("case", a->case_path, "Case file (TOML); default: the embedded paper case");
+  cmd->add_option("--dispersions", a->dispersions_path, "TOML file whose [dispersions] replaces the case's");
+  cmd->add_option("--samples", a->samples, "Number of samples")->required()->check(CLI::Range(1LL, 100000000LL));
+  cmd->add_option("--seed", a->seed, "Seed of the counter-based generator (default 1)")
+      ->check(CLI::Range(0LL, 9007199254740992LL));
+  cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)")->check(CLI::Range(1u, 1024u));
+  cmd->add_flag("--json", a->json, "Print the statistics as one JSON document on stdout");
+  cmd->add_option("--out", a->out_dir, "Write samples.csv and statistics.json into this directory");
+  cmd->add_option("--min-perigee-km", a->min_perigee_km, "An orbit counts with its perigee at least this high (default 150)");
+  cmd->add_option("--territories", a->territories,
+                  "Territory polygons for land fractions (default data/geo/territories_caribbean.txt; none: no land)");
+  add_progress_options(cmd, a->progress);
+  cmd->footer(kDisperseHelp);
+  cmd->callback([a] {
+    TerritoryMap map;
+    const DispersionSetup setup = make_setup(*a, map);
+    const SampleFlight flight(setup);  // flies the nominal mission: invalid input stops here
+    std::unique_ptr<PendingFile> csv;
+    if (!a->out_dir.empty()) {
+      std::error_code ec;
+      fs::create_directories(a->out_dir, ec);
+      if (ec || !fs::is_directory(a->out_dir))
+        throw InputError(a->out_dir, "", "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
+      csv = std::make_unique<PendingFile>(fs::path(a->out_dir) / "samples.csv");
+      csv->stream() << samples_csv_header(flight.bodies()) << "\n";
+    }
+    ProgressLine progress(a->progress, "ascendo disperse");
+    const std::size_t every = std::max<std::size_t>(1, setup.samples / 100);
+    auto row = [&](std::size_t i, const double* rec) {
+      if (csv) csv->stream() << samples_csv_row(i, rec, flight.record_length()) << "\n";
+      if ((i + 1) % every == 0 || i + 1 == setup.samples) progress.show("sample %zu of %zu", i + 1, setup.samples);
+    };
+    const DispersionSummary s = run_dispersions(setup, flight, a->threads, row);
+    progress.finish();
+    const std::string text = json_text(dispersion_json(s));
+    if (csv) {
+      PendingFile stats(fs::path(a->out_dir) / "statistics.json");
+      stats.stream() << text << "\n";
+      csv->commit();
+      stats.commit();
+    }
+    if (a->json) {
+      std::cout << text << "\n";
+    } else {
+      print_summary(s);
+      if (csv) std::printf("\n  samples.csv and statistics.json written to %s/\n", a->out_dir.c_str());
+    }
+  });
+}
+
+}  // namespace ascendo::cli
