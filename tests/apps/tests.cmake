@@ -199,3 +199,11 @@ include(${CMAKE_CURRENT_LIST_DIR}/orbit_json.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/exponential_atmosphere.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_experience.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/mahia_case.cmake)
+
+# `ascendo disperse`: byte-identical outputs for --threads 1 and 2, the documented
+# columns, --json, bad input with status 2 and no output (tests/apps/disperse_check.py).
+if(TARGET ascendo_cli)
+  add_test(NAME cli_disperse
+    COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/disperse_check.py $<TARGET_FILE:ascendo_cli>
+      ${PROJECT_SOURCE_DIR}/data/dispersions/paper_guajira.toml ${PROJECT_BINARY_DIR}/cli-test-out/disperse)
+endif()
