@@ -128,6 +128,11 @@ OptimiserModels load_optimiser_models(const Mission& mission, const FitFinder& f
     checked_source(*found, need);
     return *found;
   };
+  // The smooth fits stand for the unscaled models: a dispersed density or Cd scale
+  // (sim/dispersion.hpp) is flown by the simulator only.
+  if (mission.density_scale != 1.0 || mission.vehicle.aero.cd_scale != 1.0)
+    throw InputError(mission.source, mission.density_scale != 1.0 ? "density_scale" : "vehicle.cd_scale",
+                     "the optimiser flies the case's models unscaled: a dispersed sample is for the simulator");
   const std::vector<FitNeed> needs = fit_needs(mission);
   const auto need_of = [&](const char* kind) -> const FitNeed* {
     for (const FitNeed& n : needs)

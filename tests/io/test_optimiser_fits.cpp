@@ -78,6 +78,31 @@ TEST(OptimiserFits, BuiltInFitsAreTheShippedFiles) {
   EXPECT_TRUE(fs::is_empty(s.cache_dir));
 }
 
+// A dispersed sample's density or Cd scale has no smooth fit: the optimiser refuses it
+// by name rather than fly the unscaled models.
+TEST(OptimiserFits, ScaledModelsAreRefused) {
+  std::vector<std::string> notes;
+  FitSearch s = cache_only(scratch("scaled"), notes);
+  s.built_in = true;
+  s.make_missing = false;
+  Mission m = load_default_case().mission;
+  m.density_scale = 1.02;
+  try {
+    optimiser_models(m, s);
+    ADD_FAILURE() << "a density scale of 1.02 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "density_scale");
+  }
+  m.density_scale = 1.0;
+  m.vehicle.aero.cd_scale = 0.95;
+  try {
+    optimiser_models(m, s);
+    ADD_FAILURE() << "a Cd scale of 0.95 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "vehicle.cd_scale");
+  }
+}
+
 TEST(OptimiserFits, ACodeTableIsFittedOnceThenCached) {
   const fs::path cache = scratch("code-table");
   std::vector<std::string> notes;

@@ -7,9 +7,8 @@
 /// touch shared state); `consume(i, record)` receives the records one by one in
 /// increasing index order on the calling thread. Whatever reduces the records
 /// (statistics, a CSV file) therefore sees the same sequence for any number of
-/// threads, and its result is byte-identical. The MPI executor
-/// (ascendo/mpi/sample_executor.hpp, optional) keeps the same contract across
-/// processes.
+/// threads, and its result is byte-identical. The MPI executor of the optional
+/// target ascendo::mpi keeps the same contract across processes.
 ///
 /// Samples are evaluated in blocks of a few hundred per thread; memory is one
 /// block of records, independent of n_samples.
