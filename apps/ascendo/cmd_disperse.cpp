@@ -113,7 +113,9 @@ void print_summary(const DispersionSummary& s) {
       std::printf("    %g-sigma ellipse: %.2f x %.2f km, major axis %.1f deg from north, %.1f %% inside\n", e.sigma,
                   e.semi_major_km, e.semi_minor_km, e.orientation_deg, 100.0 * e.fraction_inside);
     if (!b.has_land) continue;
-    std::printf("    on land: %.2f %%\n", 100.0 * b.land.fraction);
+    std::printf("    on land: %.2f %%", 100.0 * b.land.fraction);
+    if (b.land.outside_map > 0) std::printf(" (%ld impacts outside the territory map, not counted)", b.land.outside_map);
+    std::printf("\n");
     for (const auto& [t, f] : b.land.territories) std::printf("      %-28s %.2f %%\n", t.c_str(), 100.0 * f);
   }
 }

@@ -62,7 +62,7 @@ ojson dispersion_json(const DispersionSummary& s) {
     if (b.has_land) {
       ojson t = ojson::object();
       for (const auto& [name, f] : b.land.territories) t[name] = f;
-      o["land"] = {{"fraction", b.land.fraction}, {"territories", t}};
+      o["land"] = {{"fraction", b.land.fraction}, {"territories", t}, {"outside_map", b.land.outside_map}};
     } else {
       o["land"] = nullptr;
     }

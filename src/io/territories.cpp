@@ -20,8 +20,16 @@ TerritoryMap TerritoryMap::from_text(const std::string& text, const std::string&
   std::istringstream in(text);
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
-    if (line.empty() || line[0] == '#') continue;
     const std::string where = "line " + std::to_string(n);
+    if (line.rfind("# bbox:", 0) == 0) {
+      std::istringstream b(line.substr(7));
+      double v[4];
+      if (!(b >> v[0] >> v[1] >> v[2] >> v[3]) || !(v[0] < v[2] && v[1] < v[3]))
+        throw InputError(source, where, "expected '# bbox: LON_MIN LAT_MIN LON_MAX LAT_MAX'");
+      for (int i = 0; i < 4; ++i) m.box_[i] = v[i];
+      continue;
+    }
+    if (line.empty() || line[0] == '#') continue;
     std::size_t tabs[3];
     std::size_t at = 0;
     for (std::size_t& t : tabs) {
@@ -62,11 +70,24 @@ TerritoryMap TerritoryMap::from_text(const std::string& text, const std::string&
   return m;
 }
 
-int TerritoryMap::territory_at(double lat_deg, double lon_deg) const {
-  if (!std::isfinite(lat_deg) || !std::isfinite(lon_deg)) return -1;
+namespace {
+double wrapped_lon(double lon_deg) {
   double lon = std::fmod(lon_deg, 360.0);
   if (lon >= 180.0) lon -= 360.0;
   if (lon < -180.0) lon += 360.0;
+  return lon;
+}
+}  // namespace
+
+bool TerritoryMap::covers(double lat_deg, double lon_deg) const {
+  const double lon = wrapped_lon(lon_deg);
+  return lon >= box_[0] && lon <= box_[2] && lat_deg >= box_[1] && lat_deg <= box_[3];
+}
+
+int TerritoryMap::territory_at(double lat_deg, double lon_deg) const {
+  if (!std::isfinite(lat_deg) || !std::isfinite(lon_deg)) return -1;
+  if (!covers(lat_deg, lon_deg)) return kOutsideMap;
+  const double lon = wrapped_lon(lon_deg);
   std::vector<int> crossings(names_.size(), 0);
   for (const Ring& r : rings_) {
     if (lon < r.lon_min || lon > r.lon_max || lat_deg < r.lat_min || lat_deg > r.lat_max) continue;

@@ -94,7 +94,7 @@ void SampleFlight::evaluate(std::size_t index, double* rec) const {
 
 DispersionStatistics::DispersionStatistics(const DispersionSetup& setup, const SampleFlight& flight)
     : setup_(setup), flight_(flight), injection_(injection_field_names().size()),
-      land_(flight.bodies().size(), 0), territory_counts_(flight.bodies().size()) {
+      land_(flight.bodies().size(), 0), outside_(flight.bodies().size(), 0), territory_counts_(flight.bodies().size()) {
   for (std::size_t b = 0; b < flight.bodies().size(); ++b) impacts_.emplace_back(setup.nominal.earth.radius_m);
 }
 
@@ -111,6 +111,7 @@ void DispersionStatistics::consume(std::size_t index, const double* rec) {
     impacts_[b].add(lat, lon);
     if (setup_.territory_of) {
       const int t = setup_.territory_of(lat, lon);
+      if (t == -2) ++outside_[b];
       if (t >= 0) {
         ++land_[b];
         ++territory_counts_[b][t];
@@ -141,6 +142,7 @@ DispersionSummary DispersionStatistics::finish() const {
     if (fp.has_land && fp.impacts.count > 0) {
       const double n = static_cast<double>(fp.impacts.count);
       fp.land.fraction = static_cast<double>(land_[b]) / n;
+      fp.land.outside_map = outside_[b];
       for (const auto& [t, c] : territory_counts_[b])
         fp.land.territories[setup_.territory_names.at(static_cast<std::size_t>(t))] += static_cast<double>(c) / n;
     }

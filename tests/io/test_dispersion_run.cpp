@@ -124,6 +124,8 @@ TEST(DispersionRun, TerritoriesContainKnownPlaces) {
   EXPECT_EQ(at(16.30, -61.45), "Guadeloupe");         // an island of France, named as the plot tool names it
   EXPECT_EQ(at(15.0, -70.0), "sea");                  // the Caribbean Sea
   EXPECT_EQ(at(12.51, -69.97 + 360.0), "Aruba");      // longitude modulo 360
+  EXPECT_EQ(map.territory_at(69.3, 16.0), TerritoryMap::kOutsideMap);  // Andoya: not on this map
+  EXPECT_FALSE(map.covers(69.3, 16.0));
   // A square with a square hole: even-odd over the territory's rings.
   const TerritoryMap holed = TerritoryMap::from_text(
       "A\tA\tAAA\t0 0 4 0 4 4 0 4\nA\tA\tAAA\t1 1 3 1 3 3 1 3\n", "holed");

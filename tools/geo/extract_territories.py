@@ -11,7 +11,8 @@ to 1e-4 deg.
 Output format (text): '#' comment lines, then one line per ring,
     NAME<TAB>ADMIN<TAB>ISO<TAB>lon lat lon lat ...
 exterior and interior rings alike (a point is inside a territory when it lies
-inside an odd number of its rings).
+inside an odd number of its rings). A line '# bbox: LON_MIN LAT_MIN LON_MAX LAT_MAX'
+states the box the file covers: outside it a point is neither land nor sea.
 
     python3 tools/geo/extract_territories.py --bbox -100 -10 -40 35 --tolerance 0.005 \
         --out data/geo/territories_caribbean.txt
@@ -58,6 +59,7 @@ def main() -> int:
         "# as read by tools/plot/ascendo_plot.py; written by tools/geo/extract_territories.py",
         f"# --bbox {' '.join(f'{v:g}' for v in a.bbox)} --tolerance {a.tolerance:g} (degrees, Douglas-Peucker).",
         "# NAME<TAB>ADMIN<TAB>ISO<TAB>lon lat lon lat ... (one ring per line, even-odd rule)",
+        "# bbox: " + " ".join(f"{v:g}" for v in a.bbox),
     ]
     Path(a.out).write_text("\n".join(header + lines) + "\n")
     print(f"{a.out}: {len(lines)} rings")

@@ -17,7 +17,7 @@ namespace ascendo {
 /// {"case", "samples", "seed", "min_perigee_km", "orbit_probability", "outcomes",
 ///  "injection": {field: {"count","mean","sigma","p01","p05","p50","p95","p99"}},
 ///  "impacts": [{"body","count","nominal_lat_deg","nominal_lon_deg","mean_lat_deg",
-///  "mean_lon_deg","covariance_km2","ellipses":[...],"land":{...}}]}; a value a run
+///  "mean_lon_deg","covariance_km2","ellipses":[...],"land":{"fraction","territories","outside_map"}}]}; a value a run
 /// does not have (no impacts, no finite sample) is null.
 nlohmann::ordered_json dispersion_json(const DispersionSummary& s);
 

@@ -23,8 +23,13 @@ class TerritoryMap {
   const std::vector<std::string>& names() const { return names_; }
   std::size_t ring_count() const { return rings_.size(); }
   /// Index into names() of the territory containing (latitude, longitude) in
-  /// degrees (longitude taken modulo 360), or -1 (the sea, or outside the file's area).
+  /// degrees (longitude taken modulo 360), -1 for the sea, or kOutsideMap where the
+  /// file does not cover the point.
   int territory_at(double lat_deg, double lon_deg) const;
+  static constexpr int kOutsideMap = -2;
+  /// Whether the file covers the point: inside its "# bbox: LON_MIN LAT_MIN LON_MAX
+  /// LAT_MAX" line (the extraction box), or anywhere when it has none.
+  bool covers(double lat_deg, double lon_deg) const;
 
  private:
   struct Ring {
@@ -32,6 +37,7 @@ class TerritoryMap {
     double lon_min, lon_max, lat_min, lat_max;
     std::vector<double> lon, lat;
   };
+  double box_[4] = {-180.0, -90.0, 180.0, 90.0};  // lon_min, lat_min, lon_max, lat_max
   std::vector<std::string> names_;
   std::vector<Ring> rings_;
 };

@@ -64,7 +64,8 @@ struct DispersionSetup {
   std::size_t samples = 0;
   double min_perigee_km = 150.0;  ///< an orbit counts when its perigee altitude is at least this
   /// Territory of a point (latitude, longitude in degrees): an index into
-  /// territory_names, or -1 for the sea. Empty: no land fractions.
+  /// territory_names, -1 for the sea, or -2 where the map does not cover the point.
+  /// Empty: no land fractions.
   std::function<int(double, double)> territory_of;
   std::vector<std::string> territory_names;
 };
@@ -92,6 +93,7 @@ class SampleFlight {
 struct LandFraction {
   double fraction = 0.0;                      ///< of the body's impacts
   std::map<std::string, double> territories;  ///< per territory with at least one impact
+  long outside_map = 0;  ///< impacts the territory map does not cover (neither land nor sea)
 };
 
 struct BodyFootprint {
@@ -128,7 +130,7 @@ class DispersionStatistics {
   std::map<std::string, long> outcomes_;
   std::vector<ScalarStatistics> injection_;
   std::vector<ImpactStatistics> impacts_;
-  std::vector<long> land_;
+  std::vector<long> land_, outside_;
   std::vector<std::map<int, long>> territory_counts_;
 };
 
