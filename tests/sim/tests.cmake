@@ -29,6 +29,7 @@ ascendo_test(test_sim_serial_fallback
     ${PROJECT_SOURCE_DIR}/src/sim/ode_integrator.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/simulator.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/calibration.cpp
+    ${PROJECT_SOURCE_DIR}/src/sim/dispersion.cpp
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
     ${PROJECT_SOURCE_DIR}/src/io/case_keys.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
