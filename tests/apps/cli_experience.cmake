@@ -18,7 +18,7 @@ if(TARGET ascendo_cli)
 
   # Unknown commands: exit 2, the word named, the commands listed, the nearest one given
   # (edit distances worked by hand: bogus is 4 from models, 5 from sweep, size and fit).
-  set(_commands "commands: simulate, sweep, calibrate, models, size, fit, optimize")
+  set(_commands "commands: simulate, sweep, disperse, calibrate, models, size, fit, optimize")
   add_test(NAME cli_unknown_command_bogus
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;bogus" -DRC=2
       "-DREGEX='bogus' is not a command \\(the nearest is 'models'\\)\n${_commands}"

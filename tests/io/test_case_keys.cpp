@@ -37,7 +37,7 @@ Sections base_case() {
 std::string text_of(const Sections& s) {
   std::string out;
   for (const auto& [section, keys] : s) {
-    const bool array = section == "vehicle.stages" || section == "vehicle.boosters";
+    const bool array = section == "vehicle.stages" || section == "vehicle.boosters" || section == "dispersions.parameters";
     out += (array ? "[[" : "[") + section + (array ? "]]\n" : "]\n");
     for (const auto& [k, v] : keys) out += k + " = " + v + "\n";
     if (section == "vehicle.stages") {
@@ -52,9 +52,21 @@ std::string text_of(const Sections& s) {
 // other keys of its exclusive group removed; `raw`: the value is the whole TOML value.
 std::string case_with(const CaseKey& key, const std::string& value, bool raw = false) {
   Sections s = base_case();
-  if (key.section == "vehicle.boosters") {
+  if (key.section == "vehicle.boosters" || (key.section == "dispersions.parameters" && key.name == "booster")) {
     s["vehicle.boosters"] = {{"propellant_kg", "100.0"}, {"structure_kg", "20.0"},
                              {"exhaust_velocity_mps", "2500.0"}, {"burn_time_s", "20.0"}};
+  }
+  if (key.section == "dispersions.parameters") {
+    // A valid parameter around the key: a per-stage quantity for stage and booster, an
+    // absolute one (no relative limit) for the distribution's values.
+    if (key.name == "stage" || key.name == "booster") {
+      s[key.section] = {{"quantity", "\"thrust\""}, {"sigma", "0.01"}};
+    } else if (key.name == "sigma") {
+      s[key.section] = {{"quantity", "\"azimuth_deg\""}};
+    } else {
+      s[key.section] = {{"quantity", "\"azimuth_deg\""}, {"distribution", "\"uniform\""},
+                        {"lower", "-10000.0"}, {"upper", "10000.0"}};
+    }
   }
   if (key.section == "target") {
     s["target"] = {{"radius_km", "6700.0"}, {"inertial_speed_mps", "7800.0"}, {"inertial_flight_angle_deg", "90.0"}};
@@ -103,6 +115,7 @@ std::optional<ascendo::InputError> error_of(const std::string& text, const std::
 std::string where(const CaseKey& k) {
   const std::string section = k.section == "vehicle.stages"     ? "vehicle.stages[0]"
                               : k.section == "vehicle.boosters" ? "vehicle.boosters[0]"
+                              : k.section == "dispersions.parameters" ? "dispersions.parameters[0]"
                                                                 : k.section;
   return (section.empty() ? "" : section + ".") + k.name + (k.type == CaseKeyType::kNumberArray ? "[1]" : "");
 }
