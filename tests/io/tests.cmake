@@ -65,3 +65,6 @@ endif()
 # Impact footprints as KML (include/ascendo/io/footprint_kml.hpp): ellipse outlines on
 # the sphere against the polar equation by haversine, the 180° cut, the readers' checks.
 ascendo_test(test_io_footprint_kml SOURCES io/test_footprint_kml.cpp LIBS ascendo::io)
+# Dispersion runs of the paper case, their JSON and CSV, the territory polygons:
+# include/ascendo/sim/dispersion_run.hpp, io/dispersion_json.hpp, io/territories.hpp
+ascendo_test(test_io_dispersion_run SOURCES io/test_dispersion_run.cpp LIBS ascendo::io ascendo::sim)

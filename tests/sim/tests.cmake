@@ -30,6 +30,7 @@ ascendo_test(test_sim_serial_fallback
     ${PROJECT_SOURCE_DIR}/src/sim/simulator.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/calibration.cpp
     ${PROJECT_SOURCE_DIR}/src/sim/geodesy.cpp
+    ${PROJECT_SOURCE_DIR}/src/sim/dispersion.cpp
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
     ${PROJECT_SOURCE_DIR}/src/io/case_keys.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
@@ -47,3 +48,6 @@ ascendo_test(test_sim_runge_kutta SOURCES sim/test_runge_kutta.cpp)
 ascendo_test(test_sim_geodesy SOURCES sim/test_geodesy.cpp LIBS ascendo::sim PkgConfig::GEOGRAPHICLIB)
 # The Earth's shape in the simulator (earth.shape, site.height_m): include/ascendo/sim/mission.hpp
 ascendo_test(test_sim_earth_shape SOURCES sim/test_earth_shape.cpp LIBS ascendo::io ascendo::sim)
+# Dispersions, the ordered thread executor and the streaming statistics:
+# include/ascendo/sim/dispersion.hpp, sample_executor.hpp, dispersion_statistics.hpp
+ascendo_test(test_sim_dispersion SOURCES sim/test_dispersion.cpp LIBS ascendo::io ascendo::sim)
