@@ -38,6 +38,11 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/ascendo/version.hpp.in
 add_library(ascendo_cli_lib STATIC ${ASCENDO_CLI_SOURCES})
 target_link_libraries(ascendo_cli_lib PUBLIC ascendo::ascendo CLI11::CLI11
   nlohmann_json::nlohmann_json)
+# Built with MPI, `ascendo disperse` runs on the MPI world when an MPI launcher starts it
+# (docs/dispersions-cluster.md); ascendo::mpi defines ASCENDO_WITH_MPI=1.
+if(TARGET ascendo_mpi)
+  target_link_libraries(ascendo_cli_lib PUBLIC ascendo::mpi)
+endif()
 target_include_directories(ascendo_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ascendo
   PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_compile_options(ascendo_cli_lib PRIVATE ${ASCENDO_WARNING_FLAGS})

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "ascendo/core/error.hpp"
@@ -14,6 +15,7 @@
 #include "ascendo/io/territories.hpp"
 #include "ascendo/sim/dispersion_run.hpp"
 #include "commands.hpp"
+#include "disperse_processes.hpp"
 #include "help_text.hpp"
 #include "progress.hpp"
 #include "report.hpp"
@@ -34,38 +36,6 @@ struct DisperseArgs {
   std::string territories;
   std::string dispersions_path;
   ProgressChoice progress;
-};
-
-// A file written under a temporary name beside its final one and renamed at the
-// end: an interrupted or failed run leaves no half-written file under that name.
-class PendingFile {
- public:
-  PendingFile(const fs::path& final_path) : final_(final_path), temp_(final_path) {
-    temp_ += ".partial";
-    out_.open(temp_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw InputError(final_.string(), "", "cannot write the file");
-  }
-  ~PendingFile() {
-    if (!done_) {
-      out_.close();
-      std::error_code ec;
-      fs::remove(temp_, ec);
-    }
-  }
-  std::ofstream& stream() { return out_; }
-  void commit() {
-    out_.close();
-    if (!out_) throw InputError(final_.string(), "", "writing the file failed");
-    std::error_code ec;
-    fs::rename(temp_, final_, ec);
-    if (ec) throw InputError(final_.string(), "", "cannot move the file into place: " + ec.message());
-    done_ = true;
-  }
-
- private:
-  fs::path final_, temp_;
-  std::ofstream out_;
-  bool done_ = false;
 };
 
 DispersionSetup make_setup(const DisperseArgs& a, TerritoryMap& map) {
@@ -142,23 +112,36 @@ void add_disperse_command(CLI::App& app) {
     TerritoryMap map;
     const DispersionSetup setup = make_setup(*a, map);
     const SampleFlight flight(setup);  // flies the nominal mission: invalid input stops here
+    const Processes procs;
     std::unique_ptr<PendingFile> csv;
-    if (!a->out_dir.empty()) {
-      std::error_code ec;
-      fs::create_directories(a->out_dir, ec);
-      if (ec || !fs::is_directory(a->out_dir))
-        throw InputError(a->out_dir, "", "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
-      csv = std::make_unique<PendingFile>(fs::path(a->out_dir) / "samples.csv");
-      csv->stream() << samples_csv_header(flight.bodies()) << "\n";
+    std::optional<InputError> out_error;
+    if (!a->out_dir.empty() && procs.root()) {
+      try {
+        std::error_code ec;
+        fs::create_directories(a->out_dir, ec);
+        if (ec || !fs::is_directory(a->out_dir))
+          throw InputError(a->out_dir, "", "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
+        csv = std::make_unique<PendingFile>(fs::path(a->out_dir) / "samples.csv");
+        csv->stream() << samples_csv_header(flight.bodies()) << "\n";
+      } catch (const InputError& e) {
+        out_error = e;
+      }
     }
-    ProgressLine progress(a->progress, "ascendo disperse");
+    if (!procs.all(!out_error)) {
+      if (out_error) throw *out_error;
+      throw InputError(a->out_dir, "", "the first process cannot write the output directory");
+    }
+    ProgressChoice shown = a->progress;
+    if (!procs.root()) shown = ProgressChoice{false, true};
+    ProgressLine progress(shown, "ascendo disperse");
     const std::size_t every = std::max<std::size_t>(1, setup.samples / 100);
     auto row = [&](std::size_t i, const double* rec) {
       if (csv) csv->stream() << samples_csv_row(i, rec, flight.record_length()) << "\n";
       if ((i + 1) % every == 0 || i + 1 == setup.samples) progress.show("sample %zu of %zu", i + 1, setup.samples);
     };
-    const DispersionSummary s = run_dispersions(setup, flight, a->threads, row);
+    const DispersionSummary s = run_dispersions(setup, flight, a->threads, row, procs.executor(a->threads));
     progress.finish();
+    if (!procs.root()) return;
     const std::string text = json_text(dispersion_json(s));
     if (csv) {
       PendingFile stats(fs::path(a->out_dir) / "statistics.json");

@@ -206,4 +206,13 @@ if(TARGET ascendo_cli)
   add_test(NAME cli_disperse
     COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/disperse_check.py $<TARGET_FILE:ascendo_cli>
       ${PROJECT_SOURCE_DIR}/data/dispersions/paper_guajira.toml ${PROJECT_BINARY_DIR}/cli-test-out/disperse)
+  # Under MPI (a build with -DASCENDO_WITH_MPI=ON): two processes against one, byte for byte.
+  if(TARGET ascendo_mpi)
+    add_test(NAME cli_disperse_mpi
+      COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/disperse_mpi_check.py ${MPIEXEC_EXECUTABLE}
+        $<TARGET_FILE:ascendo_cli> ${PROJECT_SOURCE_DIR}/data/dispersions/paper_guajira.toml
+        ${PROJECT_BINARY_DIR}/cli-test-out/disperse-mpi)
+    set_tests_properties(cli_disperse_mpi PROPERTIES LABELS mpi TIMEOUT 600 ENVIRONMENT
+      "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl=self,vader;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+  endif()
 endif()
