@@ -4,6 +4,11 @@ project(ascendo VERSION 0.1.0 DESCRIPTION "Launch-vehicle ascent design" LANGUAG
 option(ASCENDO_BUILD_TESTS "Build the ctest validation suite" ON)
 option(ASCENDO_BUILD_APPS "Build the command-line tools" ON)
 option(ASCENDO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The Python extension module (python/; pybind11). `pip install .` turns it on and
+# links the libraries statically into the module (pyproject.toml).
+option(ASCENDO_BUILD_PYTHON "Build the Python extension module ascendo._ascendo" OFF)
+set(ASCENDO_LIBRARY_TYPE SHARED CACHE STRING "SHARED or STATIC: how the compiled ascendo libraries are built")
+set_property(CACHE ASCENDO_LIBRARY_TYPE PROPERTY STRINGS SHARED STATIC)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -139,6 +144,9 @@ install(DIRECTORY data/ DESTINATION ${ASCENDO_INSTALL_DATADIR})
 
 if(ASCENDO_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+if(ASCENDO_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(ASCENDO_BUILD_TESTS)
   enable_testing()

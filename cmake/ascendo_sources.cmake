@@ -5,7 +5,7 @@ set(ASCENDO_EXPORTED_TARGETS "")
 
 function(ascendo_library name export_name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
-  add_library(${name} SHARED ${ARG_SOURCES})
+  add_library(${name} ${ASCENDO_LIBRARY_TYPE} ${ARG_SOURCES})
   add_library(ascendo::${export_name} ALIAS ${name})
   set_target_properties(${name} PROPERTIES EXPORT_NAME ${export_name}
     OUTPUT_NAME ${name} VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
