@@ -8,6 +8,8 @@
 # into the wheel (component "python"); the Python sources come from python/ascendo.
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
+# The interpreter the module is built for runs its tests (tests/python/tests.cmake).
+set(ASCENDO_PYTHON_MODULE_INTERPRETER ${Python_EXECUTABLE} CACHE INTERNAL "")
 
 pybind11_add_module(ascendo_python MODULE NO_EXTRAS
   ${CMAKE_CURRENT_LIST_DIR}/src/module.cpp
@@ -46,5 +48,6 @@ if(SKBUILD)
     COMPONENT python)
   # The data search path of an installed module: share/ascendo beside it
   # (CMAKE_INSTALL_LIBDIR=ascendo, CMAKE_INSTALL_DATADIR=ascendo/share in pyproject.toml).
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ascendo COMPONENT python)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ascendo COMPONENT python
+    PATTERN "__pycache__" EXCLUDE)
 endif()

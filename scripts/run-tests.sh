@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Builds ascendo with its tests (installing missing Debian and Python packages) and runs the
-# ctest validation suite twice: the Release build in build-tests/, then a build with
+# Builds ascendo with its tests and its Python module (installing missing Debian and Python
+# packages) and runs the ctest validation suite twice: the Release build in build-tests/, then a build with
 # AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/ (RelWithDebInfo, without
 # the benchmarks and without the tests labelled `slow`). ASCENDO_SANITIZE=0 in the
-# environment skips the second. ccache is used when it is installed.
+# environment skips the second. Between the two, the Python package is installed with pip
+# into a virtual environment and its pytest suite run (scripts/test-python-package.sh).
+# ccache is used when it is installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -13,9 +15,11 @@ if command -v ccache >/dev/null 2>&1; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 cmake -S . -B build-tests -G Ninja -DCMAKE_BUILD_TYPE=Release -DASCENDO_BUILD_TESTS=ON \
-  -DASCENDO_BUILD_BENCHMARKS=ON "${launcher[@]}"
+  -DASCENDO_BUILD_BENCHMARKS=ON -DASCENDO_BUILD_PYTHON=ON "${launcher[@]}"
 cmake --build build-tests
 ctest --test-dir build-tests --output-on-failure --timeout 600 -j2
+# The Python package as `pip install .` makes it, in a virtual environment, and its tests.
+bash scripts/test-python-package.sh build-tests
 
 if [ "${ASCENDO_SANITIZE:-1}" != 0 ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DASCENDO_BUILD_TESTS=ON \

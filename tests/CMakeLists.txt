@@ -30,6 +30,7 @@ include(plot/tests.cmake OPTIONAL)
 include(golden/tests.cmake)
 include(reference/tests.cmake OPTIONAL)
 include(fuzz/tests.cmake OPTIONAL)
+include(python/tests.cmake OPTIONAL)
 
 # Every public header maps to the tests that check it (tests/README.md).
 find_program(ASCENDO_PYTHON NAMES python3 REQUIRED)

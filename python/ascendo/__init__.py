@@ -65,6 +65,12 @@ G0_MPS2 = 9.80665
 MissionLike = Union[None, Case, Mission, str, _os.PathLike]
 
 
+def _array(data: bytes, columns: int = 0) -> _np.ndarray:
+    """A float64 array from the bytes the extension module hands over (n, or n x columns)."""
+    a = _np.frombuffer(data, dtype=_np.float64).copy()
+    return a.reshape(-1, columns) if columns else a
+
+
 def _input_error(file: str, key: str, problem: str) -> InputError:
     """An InputError raised from Python, with the fields of the C++ one."""
     text = ": ".join(p for p in (file, key) if p)
@@ -138,7 +144,7 @@ class Trajectory(dict):
         super().__init__()
         self.name = name
         for k, v in columns.items():
-            self[k] = _np.asarray(v, dtype=object if k == "event" else float)
+            self[k] = _np.array(v, dtype=object) if k == "event" else _array(v)
         #: column -> unit
         self.units = {k: _unit(k) for k in self}
 
@@ -265,6 +271,17 @@ class OptimizeReport:
     def resimulated(self) -> SimulationResult | None:
         f = self._opt.resimulated
         return SimulationResult(f) if f is not None else None
+
+    def steering(self) -> list[dict]:
+        """The collocation points of every phase: name, t_s (n), state (n x 7: ECI position
+        [m], velocity [m/s], mass [kg]) and thrust_direction_eci (n x 3 unit vectors; n x 0
+        on a coast)."""
+        out = []
+        for ph in self._opt.steering():
+            n, nu = ph["points"], ph["controls"]
+            out.append({"name": ph["name"], "t_s": _array(ph["t_s"]), "state": _array(ph["state"], 7).reshape(n, 7),
+                        "thrust_direction_eci": _array(ph["thrust_direction_eci"]).reshape(n, nu)})
+        return out
 
     @property
     def solved(self) -> bool:

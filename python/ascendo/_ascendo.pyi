@@ -1,9 +1,6 @@
 """Type stubs of ascendo._ascendo, the C++ extension module (python/src/*.cpp)."""
 from typing import Any, Optional, Sequence
 
-import numpy as np
-import numpy.typing as npt
-
 class InputError(ValueError):
     file: str
     key: str
@@ -82,7 +79,7 @@ class AeroModel:
     def cd_source(self) -> str: ...
     def set_cd_table(self, mach: Sequence[float], cd: Sequence[float], source: str = ...) -> None: ...
     @property
-    def cd_table(self) -> Optional[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]: ...
+    def cd_table(self) -> Optional[tuple[list[float], list[float]]]: ...
 
 class Vehicle:
     stages: list[Stage]
@@ -160,7 +157,7 @@ class FlightPoint:
     mach: float
     mass_kg: float
     downrange_km: float
-    x_eci: npt.NDArray[np.float64]
+    x_eci: list[float]
     event: Optional[str]
 
 class Event:

@@ -4,7 +4,6 @@
 #include <utility>
 #include <vector>
 
-#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "ascendo/core/angles.hpp"
@@ -48,10 +47,9 @@ py::dict trajectory_columns(const BodyTrajectory& body) {
   const std::size_t n = body.samples.size();
   py::dict out;
   for (const Column& c : kColumns) {
-    py::array_t<double> a(static_cast<py::ssize_t>(n));
-    double* d = a.mutable_data();
+    std::vector<double> d(n);
     for (std::size_t i = 0; i < n; ++i) d[i] = c.get(body.samples[i]);
-    out[c.name] = a;
+    out[c.name] = to_bytes(d.data(), n);
   }
   py::list events;
   for (const FlightPoint& p : body.samples) events.append(p.event ? py::str(to_string(*p.event)) : py::str(""));
@@ -98,7 +96,7 @@ void bind_flight(py::module_& m) {
       .def_readonly("mass_kg", &FlightPoint::mass_kg)
       .def_readonly("downrange_km", &FlightPoint::downrange_km)
       .def_property_readonly("x_eci", [](const FlightPoint& p) {
-        return py::array_t<double>(7, p.x_eci.data());
+        return to_list(p.x_eci.data(), 7);
       }, "(x, y, z [m], vx, vy, vz [m/s], mass [kg]) in ECI")
       .def_property_readonly("event", [](const FlightPoint& p) -> py::object {
         return p.event ? py::object(py::str(to_string(*p.event))) : py::object(py::none());

@@ -4,7 +4,6 @@
 #include <sstream>
 #include <utility>
 
-#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "ascendo/io/case_file.hpp"
@@ -131,8 +130,7 @@ void bind_mission(py::module_& m) {
       .def_property_readonly("cd_table", [](const AeroModel& a) -> py::object {
         const CdTable* t = std::get_if<CdTable>(&a.cd_model);
         if (!t) return py::none();
-        return py::make_tuple(py::array_t<double>(t->mach().size(), t->mach().data()),
-                              py::array_t<double>(t->cd().size(), t->cd().data()));
+        return py::make_tuple(t->mach(), t->cd());
       });
 
   py::class_<Vehicle>(m, "Vehicle", "Core stages in firing order, booster groups, payload and aerodynamics")

@@ -3,7 +3,6 @@
 // (io/optimiser_fits.hpp), and the report with its re-flight.
 #include <utility>
 
-#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "ascendo/io/optimiser_fits.hpp"
@@ -157,19 +156,20 @@ void bind_optimize(py::module_& m) {
       .def_property_readonly("reflight_error", [](const Optimization& o) { return o.report.reflight_error; })
       .def("steering", [](const Optimization& o) {
         // The collocation points of every phase: times (n), states (n x 7: r, v [SI],
-        // mass) and thrust directions (n x 3, ECI; none on a coast).
+        // mass) and thrust directions (n x 3, ECI; none on a coast), as float64 bytes.
         py::list phases;
         for (const auto& ph : o.report.result.phases) {
-          const auto n = static_cast<py::ssize_t>(ph.time_s.size());
-          const py::ssize_t nu = ph.is_coast() ? 0 : static_cast<py::ssize_t>(ph.control.front().size());
-          py::array_t<double> t(n), x({n, py::ssize_t{7}}), u({n, nu});
-          for (py::ssize_t k = 0; k < n; ++k) {
-            t.mutable_at(k) = ph.time_s[static_cast<std::size_t>(k)];
-            for (py::ssize_t j = 0; j < 7; ++j) x.mutable_at(k, j) = ph.state[static_cast<std::size_t>(k)](j);
-            for (py::ssize_t j = 0; j < nu; ++j) u.mutable_at(k, j) = ph.control[static_cast<std::size_t>(k)](j);
+          const std::size_t n = ph.time_s.size();
+          const std::size_t nu = ph.is_coast() ? 0 : static_cast<std::size_t>(ph.control.front().size());
+          std::vector<double> x, u;
+          for (std::size_t k = 0; k < n; ++k) {
+            for (Eigen::Index j = 0; j < 7; ++j) x.push_back(ph.state[k](j));
+            for (std::size_t j = 0; j < nu; ++j) u.push_back(ph.control[k](static_cast<Eigen::Index>(j)));
           }
-          phases.append(py::dict(py::arg("name") = ph.name, py::arg("t_s") = t, py::arg("state") = x,
-                                 py::arg("thrust_direction_eci") = u));
+          phases.append(py::dict(py::arg("name") = ph.name, py::arg("t_s") = to_bytes(ph.time_s.data(), n),
+                                 py::arg("state") = to_bytes(x.data(), x.size()),
+                                 py::arg("thrust_direction_eci") = to_bytes(u.data(), u.size()),
+                                 py::arg("points") = n, py::arg("controls") = nu));
         }
         return phases;
       })

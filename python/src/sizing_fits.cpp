@@ -3,7 +3,6 @@
 #include <sstream>
 #include <utility>
 
-#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "ascendo/fit/atmosphere_fit.hpp"
