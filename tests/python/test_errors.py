@@ -26,7 +26,7 @@ def test_bad_value_names_file_key_and_value(repo):
     e = info.value
     assert e.file == "edited.toml"
     assert e.key == "flight.azimuth_deg"
-    assert "4500" in e.problem
+    assert "4500" in e.problem and e.value == "4500"
 
 
 def test_unset_mission_field_is_refused_by_name():
@@ -44,7 +44,7 @@ def test_unknown_option_is_an_input_error():
     assert info.value.key == "rtool"
     with pytest.raises(ascendo.InputError) as info:
         ascendo.simulate(integrator="euler")
-    assert info.value.key == "integrator" and info.value.value is None or "euler" in info.value.problem
+    assert info.value.key == "integrator" and "euler" in info.value.problem
 
 
 def test_unknown_orbit_element():
