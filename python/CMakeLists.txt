@@ -24,6 +24,9 @@ set_target_properties(ascendo_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ascendo)
 target_link_libraries(ascendo_python PRIVATE ascendo::io ascendo::opt ascendo::sim ascendo::fit)
 target_compile_options(ascendo_python PRIVATE ${ASCENDO_WARNING_FLAGS})
+# ascendo._ascendo.library_type: "SHARED" (the build tree's libraries, those of the
+# command line) or "STATIC" (a copy compiled into the module, as `pip install .` makes it).
+target_compile_definitions(ascendo_python PRIVATE ASCENDO_LIBRARY_TYPE_NAME="${ASCENDO_LIBRARY_TYPE}")
 
 # The package's Python files beside the module in the build tree, and the figure
 # tool (tools/plot/ascendo_plot.py) as ascendo/_figures.py, which ascendo.plot uses.

@@ -1,6 +1,8 @@
 """Type stubs of ascendo._ascendo, the C++ extension module (python/src/*.cpp)."""
 from typing import Any, Optional, Sequence
 
+library_type: str
+
 class InputError(ValueError):
     file: str
     key: str

@@ -48,6 +48,7 @@ void bind_errors(py::module_& m) {
 PYBIND11_MODULE(_ascendo, m) {
   m.doc() = "ascendo's C++ library: missions, simulation, optimisation, sizing and fits";
   namespace ap = ascendo::python;
+  m.attr("library_type") = ASCENDO_LIBRARY_TYPE_NAME;
   ap::bind_errors(m);
   ap::bind_mission(m);
   ap::bind_flight(m);

@@ -24,14 +24,29 @@ def same(a: float, b: float, what: str) -> None:
     assert repr(a) == repr(b), f"{what}: package {a!r}, command line {b!r}"
 
 
-def check_point(point, doc: dict, what: str) -> None:
+# The optimiser's answer is compared to the last digit when the module runs the command
+# line's own libraries (a build tree, library_type SHARED). A module that `pip install .`
+# built holds its own static copy of them, compiled separately; its Ipopt iterates end
+# within 1e-13 (relative) of the command line's (seen: the objective 1.7555706534323878
+# against 1.755570653432328), so that copy is held to 1e-12. The simulator is exact in both.
+OPT_RTOL = 0.0 if ascendo._core.library_type == "SHARED" else 1e-12
+
+
+def close(a: float, b: float, what: str) -> None:
+    if OPT_RTOL == 0.0:
+        same(a, b, what)
+    else:
+        assert a == pytest.approx(b, rel=OPT_RTOL, abs=1e-12), f"{what}: package {a!r}, command line {b!r}"
+
+
+def check_point(point, doc: dict, what: str, cmp=same) -> None:
     for attr, key in POINT.items():
-        same(getattr(point, attr), doc[key], f"{what}.{key}")
+        cmp(getattr(point, attr), doc[key], f"{what}.{key}")
 
 
-def check_orbit(orbit, doc: dict, what: str) -> None:
+def check_orbit(orbit, doc: dict, what: str, cmp=same) -> None:
     for key in ORBIT:
-        same(getattr(orbit, key), doc[key], f"{what}.{key}")
+        cmp(getattr(orbit, key), doc[key], f"{what}.{key}")
 
 
 def check_flight(flight, doc: dict) -> None:
@@ -109,17 +124,17 @@ def test_optimize_solved_and_equal_to_cli(cli):
     for attr, key in (("objective", "objective"), ("max_constraint_violation", "max_constraint_violation"),
                       ("payload_kg", "payload_kg"), ("final_mass_kg", "final_mass_kg"),
                       ("start_time_s", "start_time_s"), ("last_burn_s", "last_burn_s")):
-        same(getattr(rep, attr), doc[key], key)
-    check_orbit(rep.orbit, doc["orbit"], "orbit")
-    check_point(rep.injection, doc["injection"], "injection")
+        close(getattr(rep, attr), doc[key], key)
+    check_orbit(rep.orbit, doc["orbit"], "orbit", close)
+    check_point(rep.injection, doc["injection"], "injection", close)
     re = rep.resimulated
     assert re.outcome == doc["resimulated"]["outcome"]
-    check_point(re.injection, doc["resimulated"]["injection"], "resimulated.injection")
+    check_point(re.injection, doc["resimulated"]["injection"], "resimulated.injection", close)
     checks = {c["name"]: c for c in doc["verification"]["checks"]}
     assert [c.name for c in rep.verification] == list(checks)
     for c in rep.verification:
         assert c.passed == checks[c.name]["passed"]
-        same(c.reflown, float(checks[c.name]["reflown"]), f"verification {c.name}")
+        close(c.reflown, float(checks[c.name]["reflown"]), f"verification {c.name}")
     # The collocation's thrust directions are unit vectors.
     for phase in rep.steering():
         n = phase["thrust_direction_eci"]
@@ -132,8 +147,8 @@ def test_optimize_orbit_target_equals_cli(cli):
     rep = ascendo.optimize(target={"circular_km": 300}, maximize="payload", check=False)
     assert rep.status == doc["status"]
     assert rep.iterations == doc["iterations"]
-    same(rep.payload_kg, doc["payload_kg"], "payload_kg")
-    check_orbit(rep.orbit, doc["orbit"], "orbit")
+    close(rep.payload_kg, doc["payload_kg"], "payload_kg")
+    check_orbit(rep.orbit, doc["orbit"], "orbit", close)
 
 
 def test_size_equals_cli(cli):
