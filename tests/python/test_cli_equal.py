@@ -28,15 +28,22 @@ def same(a: float, b: float, what: str) -> None:
 # line's own libraries (a build tree, library_type SHARED). A module that `pip install .`
 # built holds its own static copy of them, compiled separately; its Ipopt iterates end
 # within 1e-13 (relative) of the command line's (seen: the objective 1.7555706534323878
-# against 1.755570653432328), so that copy is held to 1e-12. The simulator is exact in both.
-OPT_RTOL = 0.0 if ascendo._core.library_type == "SHARED" else 1e-12
+# against 1.755570653432328), so that copy is held to 1e-12. Its open-loop CVODE
+# re-flight amplifies that difference in the steering (seen: 3 cm in the injection
+# radius and altitude), so the re-flight is held to 1e-6 (0.3 m in altitude, 7 m in
+# radius, against the re-flight's own 1 km tolerance). The simulator is exact in both.
+SHARED = ascendo._core.library_type == "SHARED"
 
 
-def close(a: float, b: float, what: str) -> None:
-    if OPT_RTOL == 0.0:
+def close(a: float, b: float, what: str, rtol: float = 1e-12) -> None:
+    if SHARED:
         same(a, b, what)
     else:
-        assert a == pytest.approx(b, rel=OPT_RTOL, abs=1e-12), f"{what}: package {a!r}, command line {b!r}"
+        assert a == pytest.approx(b, rel=rtol, abs=1e-12), f"{what}: package {a!r}, command line {b!r}"
+
+
+def close_reflight(a: float, b: float, what: str) -> None:
+    close(a, b, what, rtol=1e-6)
 
 
 def check_point(point, doc: dict, what: str, cmp=same) -> None:
@@ -129,12 +136,12 @@ def test_optimize_solved_and_equal_to_cli(cli):
     check_point(rep.injection, doc["injection"], "injection", close)
     re = rep.resimulated
     assert re.outcome == doc["resimulated"]["outcome"]
-    check_point(re.injection, doc["resimulated"]["injection"], "resimulated.injection", close)
+    check_point(re.injection, doc["resimulated"]["injection"], "resimulated.injection", close_reflight)
     checks = {c["name"]: c for c in doc["verification"]["checks"]}
     assert [c.name for c in rep.verification] == list(checks)
     for c in rep.verification:
         assert c.passed == checks[c.name]["passed"]
-        close(c.reflown, float(checks[c.name]["reflown"]), f"verification {c.name}")
+        close_reflight(c.reflown, float(checks[c.name]["reflown"]), f"verification {c.name}")
     # The collocation's thrust directions are unit vectors.
     for phase in rep.steering():
         n = phase["thrust_direction_eci"]
