@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev
   nlohmann-json3-dev liberfa-dev libgeographiclib-dev
   libopenmpi-dev openmpi-bin
+  python3-dev python3-venv pybind11-dev
 )
 missing=()
 for p in "${packages[@]}"; do
