@@ -10,6 +10,7 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/core/numbers.hpp"
 #include "ascendo/io/simulation_json.hpp"
+#include "ascendo/io/table_csv.hpp"
 #include "ascendo/io/trajectory_csv.hpp"
 #include "cli_input.hpp"
 #include "commands.hpp"
@@ -30,6 +31,7 @@ struct SimArgs {
   double rtol = NAN;
   std::string azimuths = "0:90:15";
   std::string vehicle_path;
+  std::string pitch_table;
   CLI::Option* rtol_opt = nullptr;     // set when --rtol was given
   CLI::Option* azimuth_opt = nullptr;  // set when --azimuth was given
   ProgressChoice progress;             // sweep: --progress / --no-progress
@@ -43,6 +45,9 @@ void add_common(CLI::App* cmd, SimArgs& a) {
   a.rtol_opt = cmd->add_option("--rtol", a.rtol, "Relative tolerance (overrides the case)")->check(decimal_number());
   cmd->add_option("--vehicle", a.vehicle_path,
                   "TOML file whose [vehicle] table replaces the case's, key by key (e.g. from `ascendo size --toml`)");
+  cmd->add_option("--pitch-table", a.pitch_table,
+                  "CSV steering table (t_s, pitch_deg, yaw_deg[, burn]; e.g. pitch_program.csv of `optimize --csv`) "
+                  "flown instead of the gravity turn (overrides flight.pitch_table)");
 }
 
 CaseFile prepare(const SimArgs& a) {
@@ -50,6 +55,11 @@ CaseFile prepare(const SimArgs& a) {
                                        : load_case_with_vehicle(a.case_path, a.vehicle_path);
   if (!a.integrator.empty()) c.sim.integrator = integrator_from_string(a.integrator, "command line", "--integrator");
   if (a.rtol_opt->count() > 0) c.sim.rtol = a.rtol;
+  if (!a.pitch_table.empty()) {
+    const TableEnd end = c.mission.steering_table ? c.mission.steering_table->after_end : TableEnd::kHold;
+    c.mission.steering_table = read_steering_table(a.pitch_table);
+    c.mission.steering_table->after_end = end;
+  }
   c.sim.validate("command line");
   return c;
 }

@@ -13,6 +13,7 @@
 #include "ascendo/core/numbers.hpp"
 #include "ascendo/core/files.hpp"
 #include "ascendo/io/case_keys.hpp"
+#include "ascendo/io/table_csv.hpp"
 #include "io/toml_limits.hpp"
 #include "io/embedded_data.hpp"
 
@@ -309,6 +310,18 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
     if (t.has("launch_epoch_utc")) {
       c.launch_epoch = parse_utc_epoch(t.string("launch_epoch_utc"), source, t.key("launch_epoch_utc"));
     }
+    if (t.has("pitch_table")) {
+      try {
+        m.steering_table = read_steering_table(join_path(base_dir, t.string("pitch_table")));
+      } catch (const InputError& e) {
+        if (e.file() == source) throw;
+        throw InputError(source, "flight.pitch_table", e.what());
+      }
+      m.steering_table->after_end =
+          table_end_from_string(t.string_or("pitch_table_end", "hold"), source, t.key("pitch_table_end"));
+    } else if (t.has("pitch_table_end")) {
+      throw InputError(source, t.key("pitch_table_end"), "only with flight.pitch_table");
+    }
   }
   if (root.has("pitch_program")) {
     const Table t = root.table("pitch_program");
@@ -332,6 +345,37 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
       need_range(t, key, m.staging.coast_before_s[k]);
       need_duration(t, key.c_str(), m.staging.coast_before_s[k], 1e6);
     }
+  }
+  if (root.has("winds")) {
+    const Table t = root.table("winds");
+    t.allow_known_keys();
+    if (t.has("altitude_m") == t.has("file"))
+      throw InputError(source, "winds", "give exactly one of altitude_m (with east_mps, north_mps) and file");
+    WindProfile w;
+    if (t.has("file")) {
+      if (t.has("east_mps") || t.has("north_mps"))
+        throw InputError(source, t.key(t.has("east_mps") ? "east_mps" : "north_mps"), "not with winds.file");
+      try {
+        w = read_wind_profile(join_path(base_dir, t.string("file")));
+      } catch (const InputError& e) {
+        throw InputError(source, "winds.file", e.what());
+      }
+    } else {
+      w.source = source;
+      w.altitude_m = t.numbers("altitude_m");
+      w.east_mps = t.numbers("east_mps");
+      w.north_mps = t.numbers("north_mps");
+    }
+    w.scale = ranged_number_or(t, "scale");
+    w.rotation_deg = ranged_number_or(t, "rotation_deg");
+    if (!t.has("file")) {
+      try {
+        w.validate();
+      } catch (const InputError& e) {
+        throw InputError(source, t.key(e.key()), e.problem());
+      }
+    }
+    m.wind = std::move(w);
   }
   // The case format's default model (models.atmosphere in docs/case-file.md); the
   // library's Mission has none.

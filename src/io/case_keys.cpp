@@ -84,6 +84,7 @@ std::vector<CaseKey> make_rows() {
   r.push_back(Row("", "simulation", T::kTable, "integrator settings of `ascendo simulate`"));
   r.push_back(Row("", "tolerances", T::kTable, "integrator tolerances"));
   r.push_back(Row("", "output", T::kTable, "trajectory sampling"));
+  r.push_back(Row("", "winds", T::kTable, "an altitude profile of the horizontal wind, in the aerodynamics of every consumer"));
   r.push_back(Row("", "target", T::kTable, "injection state `ascendo optimize` aims at when no --target is given"));
 
   r.push_back(Row("case", "name", T::kString, "short name, used in messages and output folder names").def_text("\"\"")
@@ -120,6 +121,15 @@ std::vector<CaseKey> make_rows() {
                   "UTC of lift-off, YYYY-MM-DDThh:mm:ss[.f]Z; ties the inertial frame to GCRF for "
                   "`simulate --oem` (docs/exports.md); not used by the flight itself")
                   .example("\"2027-03-21T09:41:27Z\""));
+  r.push_back(Row("flight", "pitch_table", T::kString,
+                  "CSV steering table (columns t_s, pitch_deg, yaw_deg, optional burn; e.g. the pitch_program.csv of "
+                  "`ascendo optimize --csv`), relative to the case file, flown by `ascendo simulate` instead of the "
+                  "gravity turn (docs/model.md)")
+                  .example("\"pitch_program.csv\""));
+  r.push_back(Row("flight", "pitch_table_end", T::kString,
+                  "after a burn's last table row: hold the last pitch and yaw, or follow the Earth-relative velocity")
+                  .def_text("\"hold\"").choices({"hold", "gravity_turn"})
+                  .example("\"gravity_turn\""));
 
   const PitchProgram pitch;
   r.push_back(Row("pitch_program", "rise_duration_s", T::kNumber, "vertical rise after lift-off")
@@ -152,6 +162,23 @@ std::vector<CaseKey> make_rows() {
                   "ignites coast_before_s[k] s after stage k separates")
                   .unit("s").def_text("[]").range(0.0, 1e6).note("each entry 0, or at least 0.001 s")
                   .example("[0.0, 30.0]"));
+
+  r.push_back(Row("winds", "altitude_m", T::kNumberArray,
+                  "altitudes of the profile, strictly increasing; give exactly one of this and file")
+                  .unit("m").range(-1e6, 1e6).example("[0.0, 5000.0, 12000.0]"));
+  r.push_back(Row("winds", "east_mps", T::kNumberArray, "wind towards the east at each altitude")
+                  .unit("m/s").range(-WindProfile::kMaxSpeedMps, WindProfile::kMaxSpeedMps).example("[3.0, 12.0, 35.0]"));
+  r.push_back(Row("winds", "north_mps", T::kNumberArray, "wind towards the north at each altitude")
+                  .unit("m/s").range(-WindProfile::kMaxSpeedMps, WindProfile::kMaxSpeedMps).example("[0.0, -2.0, 5.0]"));
+  r.push_back(Row("winds", "file", T::kString,
+                  "CSV profile with columns altitude_m, east_mps, north_mps, relative to the case file; give exactly "
+                  "one of this and altitude_m")
+                  .example("\"winds.csv\""));
+  r.push_back(Row("winds", "scale", T::kNumber, "factor on the whole profile (0: still air)")
+                  .def(1.0).range(0.0, 100.0).example("1.5"));
+  r.push_back(Row("winds", "rotation_deg", T::kNumber,
+                  "turns the wind vector clockwise seen from above (from north towards east)")
+                  .unit("deg").def(0.0).range(-360.0, 360.0).example("90.0"));
 
   r.push_back(Row("models", "atmosphere", T::kString,
                   "atmosphere model (docs/model-atmosphere.md); give at most one of this and atmosphere_fit")
@@ -372,6 +399,7 @@ const std::vector<CaseKey>& case_keys() {
 const std::vector<CaseKeyGroup>& case_key_groups() {
   static const std::vector<CaseKeyGroup> groups = {
       {"models", {"atmosphere", "atmosphere_fit"}, false},
+      {"winds", {"altitude_m", "file"}, true},
       {"vehicle", {"diameter_m", "reference_area_m2"}, true},
       {"vehicle", {"cd_table", "cd_constant", "cd_fit"}, true},
       {"vehicle.stages", {"exhaust_velocity_mps", "isp_s"}, true},

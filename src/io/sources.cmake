@@ -30,6 +30,7 @@ ascendo_library(ascendo_io io
     ${PROJECT_SOURCE_DIR}/src/io/vehicle_toml.cpp
     ${PROJECT_SOURCE_DIR}/src/io/oem.cpp
     ${PROJECT_SOURCE_DIR}/src/io/kml.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/table_csv.cpp
     ${PROJECT_BINARY_DIR}/generated/embedded_data.cpp
   PUBLIC ascendo::sim ascendo::fit_models ascendo::opt nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus ascendo::fit ${CMAKE_DL_LIBS})

@@ -53,7 +53,9 @@ SimulatedStart start_from_simulation(const Mission& mission, const SimOptions& s
   SimOptions o = sim;
   o.output_step_s = sample_step_s;
   o.propagate_stages = false;
-  const SimulationResult gt = simulate(mission, o);
+  Mission turn = mission;  // the guess is the gravity turn, whatever table the case flies
+  turn.steering_table.reset();
+  const SimulationResult gt = simulate(turn, o);
 
   SimulatedStart out;
   const std::size_t n = mission.vehicle.stages.size();

@@ -150,7 +150,7 @@ FlightPoint describe_state(const Mission& mission, double t_s, const Vec7<double
       p.inertial_speed_mps > 0.0
           ? rad_to_deg(std::acos(std::clamp(r.dot(v) / (r.norm() * p.inertial_speed_mps), -1.0, 1.0)))
           : 0.0;
-  const AeroState<double> a = aero_state(earth, mission.atmosphere_model(), x);
+  const AeroState<double> a = aero_state(earth, mission.atmosphere_model(), x, mission.wind_model());
   p.dynamic_pressure_pa = a.dynamic_pressure_pa;
   p.mach = a.mach;
   p.mass_kg = x(cart::kMass);
@@ -163,7 +163,7 @@ FlightPoint describe_state(const Mission& mission, double t_s, const Vec7<double
 Vec7<double> flight_rate(const Mission& mission, const Vec7<double>& x, const Vec3<double>& thrust_dir_eci,
                          double thrust_N, double mdot_kgps) {
   return ascent_derivative(mission.earth, mission.atmosphere_model(), mission.vehicle.aero, x, thrust_dir_eci, thrust_N,
-                           mdot_kgps);
+                           mdot_kgps, mission.wind_model());
 }
 
 Vec7<double> liftoff_state(const Mission& mission) {
@@ -239,6 +239,14 @@ class FlightSystem final : public OdeSystem {
     if (atm.density_kgpm3.value() <= 0.0) return;
     Vec7<double> dx;
     if (!rhs(t, x, dx)) return;
+    if (m_.wind_model()) {
+      // In a wind q depends on the position through the wind too: dq/dt = ∇q · ẋ,
+      // one forward-mode derivative of the force model's q along ẋ.
+      Vec7<AD1> xa;
+      for (int i = 0; i < 7; ++i) xa(i) = AD1(x(i), Eigen::Matrix<double, 1, 1>(dx(i)));
+      g[kRootMaxQ] = aero_state(m_.earth, m_.atmosphere_model(), xa, m_.wind_model()).dynamic_pressure_pa.derivatives()(0);
+      return;
+    }
     const Vec3<double> vrel = relative_velocity(m_.earth, r, v);
     const Vec3<double> w_cross_v(-m_.earth.omega_radps * v(1), m_.earth.omega_radps * v(0), 0.0);
     const Vec3<double> arel = dx.segment<3>(3) - w_cross_v;
@@ -275,10 +283,31 @@ class FlightSystem final : public OdeSystem {
   double cd_, sd_, ca_, sa_;
 };
 
+// The mission's steering table (sim/steering_table.hpp) as a SteeringLaw.
+class TableSteering final : public SteeringLaw {
+ public:
+  TableSteering(const SteeringTable& table, const EarthModel& earth) : table_(table), earth_(earth) {}
+  Vec3<double> direction(double t_s, const Vec7<double>& x_eci, int phase) const override {
+    return table_.direction(earth_, t_s, x_eci, phase);
+  }
+
+ private:
+  const SteeringTable& table_;
+  const EarthModel& earth_;
+};
+
 class Runner {
  public:
   Runner(const Mission& m, const SimOptions& o, const SteeringLaw* law)
       : m_(m), o_(o), law_(law), integ_(detail::make_integrator(o)) {}
+
+  // One unpowered body from (t, x): the fall of a spent stage.
+  SimulationResult run_coast(double t, const Vec7<double>& x) {
+    fly_spent_stage({0, 0, t, x});
+    res_.bodies.front().name = "body";
+    res_.stats = integ_->stats();
+    return std::move(res_);
+  }
 
   SimulationResult run() {
     fly_vehicle();
@@ -554,6 +583,7 @@ void validate_mission(const Mission& m) {
         p.initial_flight_angle_deg < 90.0)) {
     throw InputError(f, "pitch_program.initial_flight_angle_deg", "must lie in [0, 90) degrees, got " + number_text(p.initial_flight_angle_deg));
   }
+  if (m.wind) m.wind->validate();
   const double off = m.staging.separation_offset_s;
   double shortest = m.vehicle.stages[0].burn_time_s;
   for (const Stage& s : m.vehicle.stages) shortest = std::min(shortest, s.burn_time_s);
@@ -586,8 +616,34 @@ void validate_mission(const Mission& m) {
 
 SimulationResult simulate(const Mission& mission, const SimOptions& options) {
   options.validate(mission.source);
+  if (mission.steering_table) {
+    const SteeringTable& table = *mission.steering_table;
+    table.validate();
+    Mission m = mission;
+    if (table.from_liftoff()) {  // the table replaces the rise and the kick
+      m.pitch.rise_duration_s = m.pitch.kick_duration_s = 0.0;
+      m.pitch.initial_speed_mps = m.pitch.initial_flight_angle_deg = 0.0;
+    }
+    validate_mission(m);
+    const int phases = static_cast<int>(m.vehicle.burn_phases(m.staging.separation_offset_s).size());
+    if (table.burns() != 0 && table.burns() != phases)
+      throw InputError(table.source, "column burn",
+                       "the table steers " + std::to_string(table.burns()) + " burn phases, the vehicle has " +
+                           std::to_string(phases));
+    const TableSteering law(table, m.earth);
+    return Runner(m, options, &law).run();
+  }
   validate_mission(mission);
   return Runner(mission, options, nullptr).run();
+}
+
+SimulationResult simulate_coast(const Mission& mission, const SimOptions& options, double t_s,
+                                const Vec7<double>& x_eci) {
+  options.validate(mission.source);
+  validate_mission(mission);
+  if (!(std::isfinite(t_s) && x_eci.allFinite() && x_eci(cart::kMass) > 0.0))
+    throw InputError(mission.source, "state", "a coasting body needs a finite time and state and a positive mass");
+  return Runner(mission, options, nullptr).run_coast(t_s, x_eci);
 }
 
 SimulationResult simulate(const Mission& mission, const SimOptions& options,

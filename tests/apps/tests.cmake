@@ -199,3 +199,21 @@ include(${CMAKE_CURRENT_LIST_DIR}/orbit_json.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/exponential_atmosphere.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_experience.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/mahia_case.cmake)
+
+# `simulate --pitch-table`: the optimiser's pitch_program.csv re-flown from the command
+# line (within 2 km of the optimiser's re-flight), and a bad table refused by file,
+# column and row with exit status 2 and no output files.
+if(TARGET ascendo_cli)
+  add_test(NAME cli_simulate_pitch_table_of_optimize
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:ascendo_cli> -DFITS=${PROJECT_SOURCE_DIR}/data/fits
+      -DOUT=${PROJECT_BINARY_DIR}/cli-pitch-table -DPYTHON=${ASCENDO_PYTHON}
+      -P ${CMAKE_CURRENT_LIST_DIR}/pitch_table.cmake)
+  set_tests_properties(cli_simulate_pitch_table_of_optimize PROPERTIES LABELS slow)
+  file(WRITE ${PROJECT_BINARY_DIR}/cli-pitch-table-bad.csv "t_s,pitch_deg,yaw_deg\n20,5,45\n10,6,45\n")
+  add_test(NAME cli_simulate_pitch_table_bad
+    COMMAND ${CMAKE_COMMAND}
+      "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;--pitch-table;${PROJECT_BINARY_DIR}/cli-pitch-table-bad.csv;--csv;${PROJECT_BINARY_DIR}/cli-pitch-table-bad-out"
+      -DRC=2 "-DREGEX=cli-pitch-table-bad.csv: row 2, column t_s: times must increase strictly"
+      -DABSENT=${PROJECT_BINARY_DIR}/cli-pitch-table-bad-out
+      -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+endif()

@@ -7,3 +7,5 @@ ascendo_test(test_environment_atmosphere_jet SOURCES environment/test_atmosphere
 # Smooth atmosphere from splines of known value: include/ascendo/environment/smooth_atmosphere.hpp
 ascendo_test(test_environment_smooth_atmosphere SOURCES environment/test_smooth_atmosphere.cpp
   LABELS atmosphere)
+# The wind profile: include/ascendo/environment/wind.hpp
+ascendo_test(test_environment_wind SOURCES environment/test_wind.cpp)

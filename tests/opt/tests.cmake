@@ -12,3 +12,8 @@ ascendo_test(test_opt_ascent_dynamics SOURCES opt/test_ascent_dynamics.cpp LIBS 
 # The worked example of docs/architecture.md: a user's constraint through OptimizeRequest::extend.
 ascendo_test(test_opt_architecture_example SOURCES opt/test_architecture_example.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_optimize SOURCES opt/test_optimize.cpp LIBS ascendo::opt ascendo::io)
+# The optimiser's pitch_program.csv re-flown as a steering table (paper, boosters).
+ascendo_test(test_opt_pitch_table_reflight SOURCES opt/test_pitch_table_reflight.cpp LIBS ascendo::opt ascendo::io)
+# The wind in both consumers: collocation dynamics against flight_rate, and an optimised
+# ascent through a wind against its re-flight.
+ascendo_test(test_opt_wind_dynamics SOURCES opt/test_wind_dynamics.cpp LIBS ascendo::opt ascendo::io)

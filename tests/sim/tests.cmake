@@ -32,6 +32,7 @@ ascendo_test(test_sim_serial_fallback
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
     ${PROJECT_SOURCE_DIR}/src/io/case_keys.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/table_csv.cpp
     ${ASCENDO_FALLBACK_EMBEDDED}
   LIBS ascendo::fit_models tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
     SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
@@ -41,3 +42,8 @@ target_include_directories(test_sim_serial_fallback PRIVATE ${PROJECT_SOURCE_DIR
 target_compile_definitions(test_sim_serial_fallback PRIVATE ASCENDO_FIXED_NVECTOR=0)
 # The tests' reference integrator against closed forms: include/ascendo/sim/runge_kutta.hpp
 ascendo_test(test_sim_runge_kutta SOURCES sim/test_runge_kutta.cpp)
+# Winds in the simulator: calm = still air, the drift of a falling stage against a
+# first-order estimate, the stage-1 impact downwind, max q with a wind.
+ascendo_test(test_sim_winds SOURCES sim/test_winds.cpp LIBS ascendo::io ascendo::sim)
+# Steering tables: a tabulated gravity turn re-flown, interpolation and ends, bad tables.
+ascendo_test(test_sim_steering_table SOURCES sim/test_steering_table.cpp LIBS ascendo::io ascendo::sim)

@@ -14,6 +14,7 @@
 #include "ascendo/core/types.hpp"
 #include "ascendo/dynamics/cartesian.hpp"
 #include "ascendo/environment/atmosphere.hpp"
+#include "ascendo/environment/wind.hpp"
 
 namespace ascendo {
 
@@ -39,13 +40,31 @@ struct AeroState {
   T dynamic_pressure_pa;
 };
 
+template <class T>
+void local_axes_eci(const Vec3<T>& r, Vec3<T>& up, Vec3<T>& east, Vec3<T>& north);
+
+/// The wind of `wind` at ECI position r and altitude h, as an ECI vector: its east
+/// and north components along the local east and north axes (local_axes_eci).
+template <class T>
+Vec3<T> wind_velocity_eci(const WindProfile& wind, const Vec3<T>& r, const T& altitude_m) {
+  T e, n;
+  wind.east_north(altitude_m, e, n);
+  Vec3<T> up, east, north;
+  local_axes_eci(r, up, east, north);
+  return Vec3<T>(e * east + n * north);
+}
+
+/// With `wind` (null: still air) the air moves over the rotating Earth, and v_rel is
+/// the velocity relative to the air: v − ω × r − w(r, h).
 template <class T, class Atm>
-AeroState<T> aero_state(const EarthModel& earth, const Atm& atm, const Vec7<T>& x) {
+AeroState<T> aero_state(const EarthModel& earth, const Atm& atm, const Vec7<T>& x,
+                        const WindProfile* wind = nullptr) {
   using std::sqrt;
   const Vec3<T> r = x.template head<3>();
   AeroState<T> s;
   s.altitude_m = sqrt(r.squaredNorm()) - earth.radius_m;
   s.v_rel_eci = relative_velocity(earth, r, Vec3<T>(x.template segment<3>(3)));
+  if (wind) s.v_rel_eci -= wind_velocity_eci(*wind, r, s.altitude_m);
   const T v2 = s.v_rel_eci.squaredNorm();
   // sqrt has an infinite derivative at 0: the pad state (v_rel = 0) gets speed 0
   // without differentiating through it.
@@ -60,12 +79,13 @@ AeroState<T> aero_state(const EarthModel& earth, const Atm& atm, const Vec7<T>& 
 
 /// dx/dt of the Cartesian state with thrust `thrust_N` along the unit vector
 /// `thrust_dir_eci`, mass flow `mdot_kgps`, and the aerodynamic forces of `aero`
-/// (an AeroModel or any type with `cd(mach)`, `cl` and `reference_area_m2`).
+/// (an AeroModel or any type with `cd(mach)`, `cl` and `reference_area_m2`), in
+/// the air moving with `wind` (null: still air over the rotating Earth).
 template <class T, class Atm, class Aero>
 Vec7<T> ascent_derivative(const EarthModel& earth, const Atm& atm, const Aero& aero,
                           const Vec7<T>& x, const Vec3<T>& thrust_dir_eci, const T& thrust_N,
-                          const T& mdot_kgps) {
-  const AeroState<T> s = aero_state(earth, atm, x);
+                          const T& mdot_kgps, const WindProfile* wind = nullptr) {
+  const AeroState<T> s = aero_state(earth, atm, x, wind);
   Vec3<T> force = thrust_N * thrust_dir_eci;
   if (value_of(s.speed_mps) > 0.0 && value_of(s.dynamic_pressure_pa) > 0.0) {
     const T qa = s.dynamic_pressure_pa * aero.reference_area_m2;

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "ascendo/core/constants.hpp"
@@ -49,6 +50,7 @@ struct BurnDynamics {
   SmoothAero<DragCoefficient> aero;
   double thrust_N = 0.0;
   double mass_flow_kgps = 0.0;
+  std::optional<WindProfile> wind;  ///< the mission's wind (none: still air)
 
   template <class T>
   void operator()(const T&, const T* x, const T* u, const T*, T* dx) const {
@@ -57,7 +59,7 @@ struct BurnDynamics {
     Vec7<T> xx;
     xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
     const Vec7<T> d = ascent_derivative(earth, atmosphere, aero, xx, Vec3<T>(dir / sqrt(dir.squaredNorm())),
-                                        T(thrust_N), T(mass_flow_kgps));
+                                        T(thrust_N), T(mass_flow_kgps), wind ? &*wind : nullptr);
     for (int i = 0; i < 7; ++i) dx[i] = d(i);
   }
 };
@@ -69,12 +71,14 @@ struct CoastDynamics {
   EarthModel earth;
   Atmosphere atmosphere;
   SmoothAero<DragCoefficient> aero;
+  std::optional<WindProfile> wind;  ///< the mission's wind (none: still air)
 
   template <class T>
   void operator()(const T&, const T* x, const T*, const T*, T* dx) const {
     Vec7<T> xx;
     xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
-    const Vec7<T> d = ascent_derivative(earth, atmosphere, aero, xx, Vec3<T>(Vec3<T>::Zero()), T(0.0), T(0.0));
+    const Vec7<T> d = ascent_derivative(earth, atmosphere, aero, xx, Vec3<T>(Vec3<T>::Zero()), T(0.0), T(0.0),
+                                        wind ? &*wind : nullptr);
     for (int i = 0; i < 7; ++i) dx[i] = d(i);
   }
 };

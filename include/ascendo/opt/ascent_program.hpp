@@ -266,7 +266,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
       cs.state_lower = xlo;
       cs.state_upper = xhi;
       cs.state_scale = xsc;
-      const auto c = p.add_phase(cs, Coast{earth, atmosphere_, aero});
+      const auto c = p.add_phase(cs, Coast{earth, atmosphere_, aero, mission_.wind_copy()});
       coast_before_[k] = static_cast<int>(coasts_.size());
       coasts_.push_back(c);
       PhaseGuess cg;
@@ -302,7 +302,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
     ps.control_lower = {-1.5, -1.5, -1.5};
     ps.control_upper = {1.5, 1.5, 1.5};
     ps.control_scale = {1.0, 1.0, 1.0};
-    const auto h = p.add_phase(ps, Burn{earth, atmosphere_, aero, b.thrust_N, b.mass_flow_kgps});
+    const auto h = p.add_phase(ps, Burn{earth, atmosphere_, aero, b.thrust_N, b.mass_flow_kgps, mission_.wind_copy()});
     burns_.push_back(h);
     p.set_phase_guess(h, guess.phases[k]);
     p.add_path_constraint<7, 3, 0, 1>(
@@ -452,20 +452,27 @@ void AscentProgram<A, C>::add_path_limits(const AscentPathLimits& lim) {
   const EarthModel earth = mission_.earth;
   const A atm = atmosphere_;
   const double v_ref = v_ref_;
-  // The steering reference of steering_reference(), captured by value.
-  const auto reference = [earth, v_ref](const auto* x) {
+  const std::optional<WindProfile> wind = mission_.wind_copy();
+  // The steering reference of steering_reference(), captured by value; in a wind the
+  // angle of attack is measured from the velocity relative to the air.
+  const auto reference = [earth, atm, v_ref, wind](const auto* x) {
     using T = std::decay_t<decltype(x[0])>;
     using std::sqrt;
     const Vec3<T> r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
     Vec3<T> w = relative_velocity(earth, r, v);
+    if (wind) {
+      Vec7<T> xx;
+      xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
+      w = aero_state(earth, atm, xx, &*wind).v_rel_eci;
+    }
     if (v_ref != 0.0) w += (v_ref / sqrt(r.squaredNorm())) * r;
     return w;
   };
-  const auto q_of = [earth, atm](const auto* x) {
+  const auto q_of = [earth, atm, wind](const auto* x) {
     using T = std::decay_t<decltype(x[0])>;
     Vec7<T> xx;
     xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
-    return aero_state(earth, atm, xx).dynamic_pressure_pa;
+    return aero_state(earth, atm, xx, wind ? &*wind : nullptr).dynamic_pressure_pa;
   };
   for (std::size_t k = 0; k < burns_.size(); ++k) {
     const auto h = burns_[k];
@@ -509,8 +516,11 @@ PathExtremes AscentProgram<A, C>::path_extremes(const SolveResult& result) const
     for (std::size_t j = 0; j < ph.time_s.size(); ++j) {
       const Eigen::VectorXd& x = ph.state[j];
       const Vec7<double> xx = x.head<7>();
-      const double q = aero_state(mission_.earth, atmosphere_, xx).dynamic_pressure_pa;
-      const double a = std::sqrt(angle_squared(Vec3<double>(ph.control[j].head<3>()), steering_reference(x.data())));
+      const AeroState<double> s = aero_state(mission_.earth, atmosphere_, xx, mission_.wind_model());
+      const double q = s.dynamic_pressure_pa;
+      Vec3<double> w = steering_reference(x.data());
+      if (mission_.wind_model()) w += s.v_rel_eci - relative_velocity(mission_.earth, Vec3<double>(xx.head<3>()), Vec3<double>(xx.segment<3>(3)));
+      const double a = std::sqrt(angle_squared(Vec3<double>(ph.control[j].head<3>()), w));
       e.max_dynamic_pressure_pa = std::max(e.max_dynamic_pressure_pa, q);
       e.max_q_alpha_pa_rad = std::max(e.max_q_alpha_pa_rad, q * a);
       e.max_angle_of_attack_deg = std::max(e.max_angle_of_attack_deg, a * kDegPerRad);

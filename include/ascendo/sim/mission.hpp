@@ -12,6 +12,8 @@
 #include "ascendo/core/constants.hpp"
 #include "ascendo/core/error.hpp"
 #include "ascendo/environment/atmosphere.hpp"
+#include "ascendo/environment/wind.hpp"
+#include "ascendo/sim/steering_table.hpp"
 #include "ascendo/vehicle/vehicle.hpp"
 
 namespace ascendo {
@@ -71,6 +73,20 @@ struct Mission {
   std::optional<AtmosphereModel> atmosphere;
   PitchProgram pitch;
   StagingPlan staging;
+  /// Optional: the wind of [winds], in the relative velocity of the one force model
+  /// (dynamics/ascent.hpp); none: still air over the rotating Earth.
+  std::optional<WindProfile> wind;
+  /// Optional: a steering table (flight.pitch_table) that `simulate` flies instead
+  /// of the gravity turn (sim/steering_table.hpp). The optimiser chooses its own
+  /// steering and ignores it.
+  std::optional<SteeringTable> steering_table;
+  /// The wind for the force model: null without one, and for a calm profile (scale 0
+  /// or every component 0), which is still air exactly.
+  const WindProfile* wind_model() const { return wind && !wind->calm() ? &*wind : nullptr; }
+  /// The same as a value (the optimiser's dynamics hold a copy).
+  std::optional<WindProfile> wind_copy() const {
+    return wind_model() ? wind : std::nullopt;
+  }
 
   /// Throws InputError (file `source`) naming the first required field that is
   /// unset: the Earth (every earth.* field, also range-checked), site.latitude_deg,

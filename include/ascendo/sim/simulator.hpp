@@ -215,6 +215,15 @@ class SteeringLaw {
 SimulationResult simulate(const Mission& mission, const SimOptions& options,
                           const SteeringLaw& steering);
 
+/// Follows one unpowered body of `mission` (its Earth, atmosphere, wind and the
+/// vehicle's aerodynamics, as a spent stage flies) from ECI state `x_eci` at time
+/// `t_s` to its impact, or until SimOptions::max_coast_s later: a result with that
+/// one body ("body") and its events (apogee, impact or end_of_coast). Throws
+/// InputError for an invalid mission or options, or a state that is not finite or
+/// has no positive mass.
+SimulationResult simulate_coast(const Mission& mission, const SimOptions& options, double t_s,
+                                const Vec7<double>& x_eci);
+
 /// The SUNDIALS release this library was compiled against, e.g. "6.4.1" (sundials_config.h).
 std::string sundials_version();
 

@@ -1,0 +1,138 @@
+// Readers of steering tables and wind profiles (io/table_csv.hpp).
+#include "ascendo/io/table_csv.hpp"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
+#include "ascendo/core/numbers.hpp"
+
+namespace ascendo {
+namespace {
+
+std::string trim(const std::string& s) {
+  const std::size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  const std::size_t e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string f;
+  while (std::getline(ss, f, ',')) out.push_back(trim(f));
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// The named columns of a CSV table, as numbers, with the line of every row.
+struct Columns {
+  std::map<std::string, std::vector<double>> values;
+  std::vector<int> lines;
+};
+
+Columns read_columns(const std::string& text, const std::string& source, const std::vector<std::string>& required,
+                     const std::vector<std::string>& optional) {
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  std::vector<std::string> header;
+  std::vector<int> index;  // column of each wanted name in the header, -1 if absent
+  std::vector<std::string> wanted = required;
+  wanted.insert(wanted.end(), optional.begin(), optional.end());
+  Columns c;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    const std::string where = "line " + std::to_string(line_no);
+    const std::vector<std::string> fields = split(t);
+    if (header.empty()) {
+      header = fields;
+      for (const std::string& w : wanted) {
+        int at = -1;
+        for (std::size_t i = 0; i < header.size(); ++i)
+          if (header[i] == w) at = static_cast<int>(i);
+        index.push_back(at);
+      }
+      for (std::size_t k = 0; k < required.size(); ++k)
+        if (index[k] < 0)
+          throw InputError(source, "column " + required[k],
+                           "missing: the header (" + where + ") must name the columns " + [&] {
+                             std::string l;
+                             for (const std::string& r : required) l += (l.empty() ? "" : ", ") + r;
+                             return l;
+                           }());
+      continue;
+    }
+    if (fields.size() != header.size())
+      throw InputError(source, where,
+                       "expected " + std::to_string(header.size()) + " comma-separated fields (as in the header), got " +
+                           std::to_string(fields.size()));
+    c.lines.push_back(line_no);
+    const std::string row = "row " + std::to_string(c.lines.size()) + " (" + where + ")";
+    for (std::size_t k = 0; k < wanted.size(); ++k) {
+      if (index[k] < 0) continue;
+      const std::string& f = fields[static_cast<std::size_t>(index[k])];
+      double v = 0.0;
+      std::string lower;
+      for (char ch : f) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      if (lower.find("nan") != std::string::npos)
+        throw InputError(source, row + ", column " + wanted[k], "is NaN, not a number");
+      if (!parse_decimal(f, v) || !std::isfinite(v))
+        throw InputError(source, row + ", column " + wanted[k], "expected a finite decimal number");
+      c.values[wanted[k]].push_back(v);
+    }
+  }
+  if (header.empty()) throw InputError(source, "header", "no header line: the file holds no table");
+  if (c.lines.empty()) throw InputError(source, "rows", "the table has a header but no rows");
+  return c;
+}
+
+}  // namespace
+
+SteeringTable parse_steering_table(const std::string& text, const std::string& source) {
+  const Columns c = read_columns(text, source, {"t_s", "pitch_deg", "yaw_deg"}, {"burn"});
+  SteeringTable t;
+  t.source = source;
+  t.t_s = c.values.at("t_s");
+  t.pitch_deg = c.values.at("pitch_deg");
+  t.yaw_deg = c.values.at("yaw_deg");
+  if (auto it = c.values.find("burn"); it != c.values.end()) {
+    for (std::size_t i = 0; i < it->second.size(); ++i) {
+      const double b = it->second[i];
+      if (!(b >= 1.0 && b <= 1000.0 && b == std::floor(b)))
+        throw InputError(source, "row " + std::to_string(i + 1) + " (line " + std::to_string(c.lines[i]) + "), column burn",
+                         "must be a burn phase number 1, 2, ..., got " + number_text(b));
+      t.burn.push_back(static_cast<int>(b));
+    }
+  }
+  t.validate();
+  t.unwrap_yaw();
+  return t;
+}
+
+SteeringTable read_steering_table(const std::string& path) {
+  return parse_steering_table(read_user_file(path, "steering table"), path);
+}
+
+WindProfile parse_wind_profile(const std::string& text, const std::string& source) {
+  const Columns c = read_columns(text, source, {"altitude_m", "east_mps", "north_mps"}, {});
+  WindProfile w;
+  w.source = source;
+  w.altitude_m = c.values.at("altitude_m");
+  w.east_mps = c.values.at("east_mps");
+  w.north_mps = c.values.at("north_mps");
+  w.validate();
+  return w;
+}
+
+WindProfile read_wind_profile(const std::string& path) {
+  return parse_wind_profile(read_user_file(path, "wind profile"), path);
+}
+
+}  // namespace ascendo

@@ -1,0 +1,153 @@
+// Steering tables (include/ascendo/sim/steering_table.hpp, io/table_csv.hpp): the
+// simulator flying the pitch and yaw of its own gravity turn, tabulated, lands where
+// the gravity turn does (the angle conventions against describe_state's flight angle
+// and azimuth of the Earth-relative velocity); the interpolation and the ends as
+// documented; and bad tables refused by file, column and row.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "ascendo/core/angles.hpp"
+#include "ascendo/io/case_file.hpp"
+#include "ascendo/io/table_csv.hpp"
+#include "ascendo/sim/simulator.hpp"
+
+namespace {
+
+using namespace ascendo;
+
+std::string key_of(const std::string& text) {
+  try {
+    parse_steering_table(text, "table.csv");
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "table.csv");
+    return e.key();
+  }
+  return "";
+}
+
+// The gravity turn's thrust lies along the Earth-relative velocity, whose angle from
+// the vertical and heading are describe_state's flight_angle_deg and azimuth_deg.
+// Sampled every `step` s from the end of the kick to injection into a table with
+// one block of rows per burn phase, and flown: the injection agrees with the
+// gravity turn's to the error of linear interpolation of the angles.
+TEST(SteeringTable, TabulatedGravityTurnFliesTheGravityTurn) {
+  const CaseFile c = load_default_case();
+  SimOptions o = c.sim;
+  o.output_step_s = 0.5;
+  o.propagate_stages = false;
+  const SimulationResult gt = simulate(c.mission, o);
+  ASSERT_TRUE(gt.injection);
+  const double t_kick = gt.find(EventKind::kEndOfKick)->at.t_s;
+  SteeringTable t;
+  t.source = "sampled gravity turn";
+  for (const BurnRecord& b : gt.burns) {
+    for (const FlightPoint& p : gt.bodies.front().samples) {
+      if (p.t_s < std::max(t_kick, b.begin.t_s) || p.t_s > b.end.t_s) continue;
+      if (!t.t_s.empty() && t.burn.back() == b.phase && !(p.t_s > t.t_s.back())) continue;  // event duplicates
+      t.t_s.push_back(p.t_s);
+      t.pitch_deg.push_back(p.flight_angle_deg);
+      t.yaw_deg.push_back(p.azimuth_deg);
+      t.burn.push_back(b.phase);
+    }
+  }
+  t.validate();
+  t.unwrap_yaw();
+  Mission m = c.mission;
+  m.steering_table = t;
+  const SimulationResult r = simulate(m, o);
+  ASSERT_TRUE(r.injection);
+  std::printf("table of %zu rows: injection radius %+.3f m, inertial speed %+.4f m/s, flight angle %+.5f deg\n",
+              t.t_s.size(), r.injection->r_m - gt.injection->r_m,
+              r.injection->inertial_speed_mps - gt.injection->inertial_speed_mps,
+              r.injection->inertial_flight_angle_deg - gt.injection->inertial_flight_angle_deg);
+  EXPECT_NEAR(r.injection->r_m, gt.injection->r_m, 200.0);
+  EXPECT_NEAR(r.injection->inertial_speed_mps, gt.injection->inertial_speed_mps, 0.5);
+  EXPECT_NEAR(r.injection->inertial_flight_angle_deg, gt.injection->inertial_flight_angle_deg, 0.01);
+  // The rise and the kick are the case's: the table takes over at the kick's end.
+  ASSERT_NE(r.find(EventKind::kEndOfKick), nullptr);
+  EXPECT_EQ(r.find(EventKind::kEndOfKick)->at.t_s, t_kick);
+
+  // A yaw 90 degrees off sends the vehicle elsewhere: the table is really flown.
+  for (double& y : m.steering_table->yaw_deg) y += 90.0;
+  const SimulationResult off = simulate(m, o);
+  EXPECT_GT(std::fabs(off.bodies.front().samples.back().latitude_deg - r.bodies.front().samples.back().latitude_deg) +
+                std::fabs(off.bodies.front().samples.back().longitude_deg - r.bodies.front().samples.back().longitude_deg),
+            1.0);
+}
+
+TEST(SteeringTable, InterpolationAndEnds) {
+  const EarthModel earth = EarthModel::paper();
+  SteeringTable t;
+  t.source = "t";
+  t.t_s = {10.0, 20.0, 30.0};
+  t.pitch_deg = {10.0, 30.0, 50.0};
+  t.yaw_deg = {350.0, 10.0, 30.0};  // through north
+  t.validate();
+  t.unwrap_yaw();
+  EXPECT_DOUBLE_EQ(t.yaw_deg[1], 370.0);
+  // At lat 0, lon 0 (ECI x axis at t = 0) up = x, east = y, north = z.
+  Vec7<double> x;
+  x << earth.radius_m + 1e3, 0, 0, 0, 300.0, 300.0, 1e4;
+  auto angles = [&](double time, double& pitch, double& yaw) {
+    const Vec3<double> u = t.direction(earth, time, x, 1);
+    EXPECT_NEAR(u.norm(), 1.0, 1e-14);
+    pitch = rad_to_deg(std::acos(u(0)));
+    yaw = rad_to_deg(std::atan2(u(1), u(2)));
+  };
+  double p, y;
+  angles(15.0, p, y);  // half-way: pitch 20, yaw 360 (north)
+  EXPECT_NEAR(p, 20.0, 1e-12);
+  EXPECT_NEAR(y, 0.0, 1e-12);
+  angles(5.0, p, y);  // before the first row: the first row holds
+  EXPECT_NEAR(p, 10.0, 1e-12);
+  EXPECT_NEAR(y, -10.0, 1e-12);
+  angles(40.0, p, y);  // after the last: held
+  EXPECT_NEAR(p, 50.0, 1e-12);
+  EXPECT_NEAR(y, 30.0, 1e-12);
+  t.after_end = TableEnd::kGravityTurn;  // or along the Earth-relative velocity
+  const Vec3<double> u = t.direction(earth, 40.0, x, 1);
+  const Vec3<double> vr = relative_velocity(earth, Vec3<double>(x.head<3>()), Vec3<double>(x.segment<3>(3)));
+  EXPECT_LT((u - vr.normalized()).norm(), 1e-14);
+}
+
+TEST(SteeringTable, BadTablesNameFileColumnAndRow) {
+  EXPECT_EQ(key_of("t_s,pitch_deg\n0,1\n"), "column yaw_deg");
+  EXPECT_EQ(key_of("# c\nt_s,pitch_deg,yaw_deg\n0,1,2\n5,2,3\n5,3,4\n"), "row 3, column t_s");
+  EXPECT_EQ(key_of("t_s,pitch_deg,yaw_deg\n0,1,2\n5,nan,3\n"), "row 2 (line 3), column pitch_deg");
+  EXPECT_EQ(key_of("t_s,pitch_deg,yaw_deg\n0,1,2\n5,x,3\n"), "row 2 (line 3), column pitch_deg");
+  EXPECT_EQ(key_of("t_s,pitch_deg,yaw_deg\n0,1,2\n5,2\n"), "line 3");
+  EXPECT_EQ(key_of("t_s,pitch_deg,yaw_deg\n"), "rows");
+  EXPECT_EQ(key_of("t_s,burn,pitch_deg,yaw_deg\n0,1,1,2\n5,3,2,3\n"), "row 2, column burn");
+  EXPECT_EQ(key_of("t_s,burn,pitch_deg,yaw_deg\n0,1,1,2\n5,1.5,2,3\n"), "row 2 (line 3), column burn");
+  EXPECT_EQ(key_of("t_s,pitch_deg,yaw_deg\n0,1,2\n5,200,3\n"), "row 2, column pitch_deg");
+  // Rows shared by two burns: the same time ends one and starts the next.
+  EXPECT_EQ(key_of("t_s,burn,pitch_deg,yaw_deg\n0,1,1,2\n5,1,2,3\n5,2,2,3\n9,2,4,3\n"), "");
+
+  // A table of two burns for the paper's three.
+  CaseFile c = load_default_case();
+  c.mission.steering_table = parse_steering_table("t_s,burn,pitch_deg,yaw_deg\n20,1,10,45\n140,2,60,45\n", "two.csv");
+  try {
+    simulate(c.mission, c.sim);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "two.csv");
+    EXPECT_EQ(e.key(), "column burn");
+  }
+}
+
+// A table from t = 0 replaces the vertical rise and the kick: the first row steers
+// from lift-off.
+TEST(SteeringTable, TableFromLiftoffReplacesRiseAndKick) {
+  CaseFile c = load_default_case();
+  c.sim.propagate_stages = false;
+  c.mission.steering_table = parse_steering_table("t_s,pitch_deg,yaw_deg\n0,0,45\n20,5,45\n600,85,45\n", "lift.csv");
+  const SimulationResult r = simulate(c.mission, c.sim);
+  EXPECT_EQ(r.find(EventKind::kEndOfRise), nullptr);
+  EXPECT_EQ(r.find(EventKind::kEndOfKick), nullptr);
+  EXPECT_GT(r.bodies.front().samples.size(), 10u);
+}
+
+}  // namespace
