@@ -125,7 +125,7 @@ std::vector<CaseKey> make_rows() {
                   "CSV steering table (columns t_s, pitch_deg, yaw_deg, optional burn; e.g. the pitch_program.csv of "
                   "`ascendo optimize --csv`), relative to the case file, flown by `ascendo simulate` instead of the "
                   "gravity turn (docs/model.md)")
-                  .example("\"pitch_program.csv\""));
+                  .example("\"paper_pitch_program.csv\""));
   r.push_back(Row("flight", "pitch_table_end", T::kString,
                   "after a burn's last table row: hold the last pitch and yaw, or follow the Earth-relative velocity")
                   .def_text("\"hold\"").choices({"hold", "gravity_turn"})
@@ -165,15 +165,15 @@ std::vector<CaseKey> make_rows() {
 
   r.push_back(Row("winds", "altitude_m", T::kNumberArray,
                   "altitudes of the profile, strictly increasing; give exactly one of this and file")
-                  .unit("m").range(-1e6, 1e6).example("[0.0, 5000.0, 12000.0]"));
+                  .unit("m").range(-1e6, 1e6).example("[0.0, 12000.0]"));
   r.push_back(Row("winds", "east_mps", T::kNumberArray, "wind towards the east at each altitude")
-                  .unit("m/s").range(-WindProfile::kMaxSpeedMps, WindProfile::kMaxSpeedMps).example("[3.0, 12.0, 35.0]"));
+                  .unit("m/s").range(-WindProfile::kMaxSpeedMps, WindProfile::kMaxSpeedMps).example("[3.0, 35.0]"));
   r.push_back(Row("winds", "north_mps", T::kNumberArray, "wind towards the north at each altitude")
-                  .unit("m/s").range(-WindProfile::kMaxSpeedMps, WindProfile::kMaxSpeedMps).example("[0.0, -2.0, 5.0]"));
+                  .unit("m/s").range(-WindProfile::kMaxSpeedMps, WindProfile::kMaxSpeedMps).example("[0.0, 5.0]"));
   r.push_back(Row("winds", "file", T::kString,
                   "CSV profile with columns altitude_m, east_mps, north_mps, relative to the case file; give exactly "
                   "one of this and altitude_m")
-                  .example("\"winds.csv\""));
+                  .example("\"example_winds.csv\""));
   r.push_back(Row("winds", "scale", T::kNumber, "factor on the whole profile (0: still air)")
                   .def(1.0).range(0.0, 100.0).example("1.5"));
   r.push_back(Row("winds", "rotation_deg", T::kNumber,

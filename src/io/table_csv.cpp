@@ -13,6 +13,8 @@
 namespace ascendo {
 namespace {
 
+constexpr double kVerticalPitchDeg = 1e-3;
+
 std::string trim(const std::string& s) {
   const std::size_t b = s.find_first_not_of(" \t\r");
   if (b == std::string::npos) return {};
@@ -112,6 +114,26 @@ SteeringTable parse_steering_table(const std::string& text, const std::string& s
     }
   }
   t.validate();
+  // A thrust within 1e-3 deg of the vertical has no heading to speak of (the
+  // optimiser's file prints whatever atan2 gave, e.g. 230 deg at the end of a small
+  // kick): it takes the yaw of the nearest steeper row of its burn, so that the
+  // interpolation does not swing the thrust through the undefined heading.
+  const auto same_burn = [&](std::size_t i, std::size_t j) { return t.burn.empty() || t.burn[i] == t.burn[j]; };
+  const std::size_t n = t.t_s.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (t.pitch_deg[i] >= kVerticalPitchDeg) continue;
+    for (std::size_t d = 1; d < n; ++d) {
+      if (i + d < n && same_burn(i, i + d) && t.pitch_deg[i + d] >= kVerticalPitchDeg) {
+        t.yaw_deg[i] = t.yaw_deg[i + d];
+        break;
+      }
+      if (d <= i && same_burn(i, i - d) && t.pitch_deg[i - d] >= kVerticalPitchDeg) {
+        t.yaw_deg[i] = t.yaw_deg[i - d];
+        break;
+      }
+      if ((i + d >= n || !same_burn(i, i + d)) && (d > i || !same_burn(i, i - d))) break;
+    }
+  }
   t.unwrap_yaw();
   return t;
 }

@@ -66,6 +66,11 @@ std::string case_with(const CaseKey& key, const std::string& value, bool raw = f
     if (member)
       for (const std::string& k : g.keys) s[key.section].erase(k);
   }
+  if (key.section == "winds") {  // a complete two-node profile; a file replaces its arrays
+    s["winds"] = {{"altitude_m", "[0.0, 1000.0]"}, {"east_mps", "[0.0, 1.0]"}, {"north_mps", "[0.0, 1.0]"}};
+    if (key.name == "file") s["winds"] = {};
+  }
+  if (key.name == "pitch_table_end") s["flight"]["pitch_table"] = "\"paper_pitch_program.csv\"";
   if (key.name == "exponential_rho0_kgpm3" || key.name == "exponential_scale_height_m" ||
       key.name == "exponential_temperature_K") {
     s["models"]["atmosphere"] = "\"exponential\"";
