@@ -34,6 +34,7 @@ ascendo_test(test_sim_serial_fallback
     ${PROJECT_SOURCE_DIR}/src/io/case_file.cpp
     ${PROJECT_SOURCE_DIR}/src/io/case_keys.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/table_csv.cpp
     ${ASCENDO_FALLBACK_EMBEDDED}
   LIBS ascendo::fit_models tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
     SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
@@ -51,3 +52,8 @@ ascendo_test(test_sim_earth_shape SOURCES sim/test_earth_shape.cpp LIBS ascendo:
 # Dispersions, the ordered thread executor and the streaming statistics:
 # include/ascendo/sim/dispersion.hpp, sample_executor.hpp, dispersion_statistics.hpp
 ascendo_test(test_sim_dispersion SOURCES sim/test_dispersion.cpp LIBS ascendo::io ascendo::sim)
+# Winds in the simulator: calm = still air, the drift of a falling stage against a
+# first-order estimate, the stage-1 impact downwind, max q with a wind.
+ascendo_test(test_sim_winds SOURCES sim/test_winds.cpp LIBS ascendo::io ascendo::sim)
+# Steering tables: a tabulated gravity turn re-flown, interpolation and ends, bad tables.
+ascendo_test(test_sim_steering_table SOURCES sim/test_steering_table.cpp LIBS ascendo::io ascendo::sim)
