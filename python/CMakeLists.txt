@@ -16,7 +16,8 @@ pybind11_add_module(ascendo_python MODULE NO_EXTRAS
   ${CMAKE_CURRENT_LIST_DIR}/src/mission.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/flight.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/optimize.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/src/sizing_fits.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/src/sizing_fits.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/disperse.cpp)
 set_target_properties(ascendo_python PROPERTIES
   OUTPUT_NAME _ascendo
   CXX_VISIBILITY_PRESET hidden

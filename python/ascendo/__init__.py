@@ -51,7 +51,8 @@ from ._ascendo import (  # noqa: F401  (the bound C++ types, re-exported)
 )
 
 __all__ = [
-    "load_case", "default_case", "parse_case", "simulate", "optimize", "size", "fit",
+    "load_case", "default_case", "parse_case", "simulate", "optimize", "size", "fit", "disperse",
+    "DispersionResult",
     "SimulationResult", "Trajectory", "OptimizeReport", "SizingResult", "FitResult",
     "InputError", "SolveError", "VerificationError",
     "Case", "Mission", "Vehicle", "Stage", "BoosterGroup", "AeroModel", "EarthModel", "LaunchSite",
@@ -490,5 +491,55 @@ def __getattr__(name: str):
     raise AttributeError(f"module 'ascendo' has no attribute {name!r}")
 
 
-# A binding added later (e.g. dispersions) is a function here over a _core call and a
-# result class like SimulationResult; the C++ side adds one bind_* file (python/src).
+# ---------------------------------------------------------------------------------
+# Dispersions
+
+
+class DispersionResult:
+    """A Monte Carlo run (`ascendo disperse`): `statistics` is the --json document as a
+    dict (orbit_probability, injection statistics, impacts with their ellipses and land
+    fractions); `samples` the per-sample records as NumPy columns named as samples.csv
+    names them (NaN where a body does not impact), with `outcome` as strings."""
+
+    def __init__(self, out: "_core.DisperseOutput"):
+        self._json = out.statistics_json
+        self.statistics = _json.loads(out.statistics_json)
+        names = out.columns.split(",")
+        table = _array(out.records, out.record_length)
+        self.samples = {"sample": _np.arange(table.shape[0])}
+        self.samples["outcome"] = _np.array(out.outcomes)
+        for k, name in enumerate(names[2:], start=1):
+            self.samples[name] = table[:, k]
+
+    @property
+    def orbit_probability(self) -> float:
+        return self.statistics["orbit_probability"]
+
+    @property
+    def impacts(self) -> list[dict]:
+        return self.statistics["impacts"]
+
+    def json(self) -> str:
+        """The statistics exactly as `ascendo disperse --json` prints them."""
+        return self._json
+
+
+def disperse(case: Union[None, str, _os.PathLike, Case] = None, *, samples: int, seed: int = 1, threads: int = 0,
+             dispersions: Union[None, str, _os.PathLike] = None, min_perigee_km: float = 150.0,
+             territories: Union[None, str, _os.PathLike] = None) -> DispersionResult:
+    """Monte Carlo dispersions of a case (`ascendo disperse`): `samples` flights with the
+    case's [dispersions] (or those of the file `dispersions`) drawn from the generator
+    keyed by (seed, sample), on `threads` threads (0: every core; the result does not
+    depend on it). territories: a territory polygon file for land fractions, "none" for
+    none (default the Caribbean extract of data/geo)."""
+    if case is None:
+        c = default_case()
+    elif isinstance(case, Case):
+        c = case
+    else:
+        c = load_case(case)
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 1:
+        raise _input_error("disperse()", "samples", f"must be a positive integer, got {samples!r}")
+    out = _core.disperse(c, None if dispersions is None else _os.fspath(dispersions), samples, int(seed),
+                         int(threads), float(min_perigee_km), None if territories is None else _os.fspath(territories))
+    return DispersionResult(out)

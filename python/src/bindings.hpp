@@ -46,5 +46,6 @@ void bind_mission(py::module_& m);
 void bind_flight(py::module_& m);
 void bind_optimize(py::module_& m);
 void bind_sizing_and_fits(py::module_& m);
+void bind_disperse(py::module_& m);
 
 }  // namespace ascendo::python

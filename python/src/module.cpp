@@ -54,4 +54,5 @@ PYBIND11_MODULE(_ascendo, m) {
   ap::bind_flight(m);
   ap::bind_optimize(m);
   ap::bind_sizing_and_fits(m);
+  ap::bind_disperse(m);
 }

@@ -270,7 +270,7 @@ DispersedParameter read_dispersed_parameter(const Table& s) {
   DispersedParameter p;
   const std::string q = s.string("quantity");
   bool known = false;
-  for (int k = 0; k <= static_cast<int>(DispersedQuantity::kAzimuth); ++k) {
+  for (int k = 0; k <= static_cast<int>(DispersedQuantity::kWindDirection); ++k) {
     if (q == to_string(static_cast<DispersedQuantity>(k))) {
       p.quantity = static_cast<DispersedQuantity>(k);
       known = true;

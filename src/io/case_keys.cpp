@@ -299,7 +299,9 @@ std::vector<CaseKey> make_rows() {
                   "time x (1 + x), same thrust), structure_mass, cd_scale (every Cd x (1 + x)), density_scale (air "
                   "density x (1 + x) at all altitudes). Absolute, added to the nominal: kick_angle_deg [deg], "
                   "kick_time_s (start of the kick) [s], separation_time_s [s], ignition_time_s (a booster group's "
-                  "ignition delay, or the coast before stage 2 and above) [s], azimuth_deg [deg]")
+                  "ignition delay, or the coast before stage 2 and above) [s], azimuth_deg [deg]; with a [winds] "
+                  "profile, wind_scale (relative: the profile's scale x (1 + x)) and wind_direction_deg (absolute: "
+                  "added to its rotation, clockwise from above) [deg]")
                   .required().choices(quantities).example("\"thrust\""));
   r.push_back(Row("dispersions.parameters", "stage", T::kInteger,
                   "the core stage of a per-motor quantity (thrust, exhaust_velocity, propellant_mass, structure_mass, "

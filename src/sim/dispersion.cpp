@@ -73,6 +73,8 @@ constexpr QuantityName kQuantities[] = {
     {DispersedQuantity::kSeparationTime, "separation_time_s", false, false},
     {DispersedQuantity::kIgnitionTime, "ignition_time_s", false, true},
     {DispersedQuantity::kAzimuth, "azimuth_deg", false, false},
+    {DispersedQuantity::kWindScale, "wind_scale", true, false},
+    {DispersedQuantity::kWindDirection, "wind_direction_deg", false, false},
 };
 const QuantityName& entry(DispersedQuantity q) {
   for (const QuantityName& e : kQuantities)
@@ -187,6 +189,10 @@ void validate_dispersions(const std::vector<DispersedParameter>& parameters, con
       throw InputError(file, k + (p.stage > 0 ? "stage" : "booster"),
                        std::string(to_string(p.quantity)) + " belongs to the whole flight: give no stage or booster");
     }
+    const bool wind = p.quantity == DispersedQuantity::kWindScale || p.quantity == DispersedQuantity::kWindDirection;
+    if (wind && !mission.wind)
+      throw InputError(file, k + "quantity",
+                       std::string(to_string(p.quantity)) + " varies the [winds] profile, and the case has none");
     const bool normal = d.kind != DistributionKind::kUniform;
     const bool bounded = d.kind != DistributionKind::kNormal;
     if (normal && !(d.sigma > 0.0 && std::isfinite(d.sigma)))
@@ -250,6 +256,12 @@ Mission perturbed_mission(const Mission& nominal, const std::vector<DispersedPar
         m.azimuth_deg = az;
         break;
       }
+      case DispersedQuantity::kWindScale:
+        if (m.wind) m.wind->scale = std::min(m.wind->scale * (1.0 + x), 100.0);
+        break;
+      case DispersedQuantity::kWindDirection:
+        if (m.wind) m.wind->rotation_deg = std::remainder(m.wind->rotation_deg + x, 360.0);
+        break;
     }
   }
   return m;

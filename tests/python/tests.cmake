@@ -3,7 +3,7 @@
 # entry per test file. scripts/test-python-package.sh runs the same suite on the
 # package that `pip install .` makes.
 if(ASCENDO_BUILD_PYTHON AND TARGET ascendo_cli)
-  foreach(part cli_equal errors trajectory threads plot docs)
+  foreach(part cli_equal errors trajectory threads plot docs disperse)
     add_test(NAME python_${part}
       COMMAND ${ASCENDO_PYTHON_MODULE_INTERPRETER} -m pytest -q -p no:cacheprovider
         ${CMAKE_CURRENT_LIST_DIR}/test_${part}.py)

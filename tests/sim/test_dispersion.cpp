@@ -217,6 +217,37 @@ TEST(Dispersion, PerturbedMissionChangesWhatEachQuantitySays) {
   EXPECT_NEAR(m.vehicle.aero.cd(2.0) / nom.vehicle.aero.cd(2.0), 0.9, 1e-14);
 }
 
+// The wind quantities scale and turn the one profile the force model reads: a 10 m/s
+// wind towards the east, scaled by 1.5 and turned 90 degrees clockwise seen from above,
+// blows 15 m/s towards the south.
+TEST(Dispersion, WindScaleAndDirectionTurnTheProfile) {
+  Mission nom = load_default_case().mission;
+  WindProfile w;
+  w.altitude_m = {0.0, 20000.0};
+  w.east_mps = {10.0, 10.0};
+  w.north_mps = {0.0, 0.0};
+  nom.wind = w;
+  DispersedParameter scale, turn;
+  scale.quantity = DispersedQuantity::kWindScale;
+  turn.quantity = DispersedQuantity::kWindDirection;
+  scale.distribution = turn.distribution = {DistributionKind::kNormal, 0.01, 0.0, 0.0};
+  const Mission m = perturbed_mission(nom, {scale, turn}, {0.5, 90.0});
+  ASSERT_NE(m.wind_model(), nullptr);
+  double east = 0.0, north = 0.0;
+  m.wind_model()->east_north(5000.0, east, north);
+  EXPECT_NEAR(east, 0.0, 1e-12);
+  EXPECT_NEAR(north, -15.0, 1e-12);
+  EXPECT_NEAR(std::remainder(perturbed_mission(nom, {turn}, {350.0}).wind->rotation_deg, 360.0), -10.0, 1e-12);
+  // Without a [winds] profile there is nothing to vary: refused by name.
+  try {
+    validate_dispersions({scale}, load_default_case().mission, "d.toml", "dispersions.parameters");
+    ADD_FAILURE() << "a wind dispersion without [winds] was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "dispersions.parameters[0].quantity");
+    EXPECT_NE(e.problem().find("[winds]"), std::string::npos) << e.problem();
+  }
+}
+
 // The InputError `text` (a case with [dispersions]) raises, as "key: problem".
 std::string refusal(const std::string& dispersions) {
   const std::string base = R"(

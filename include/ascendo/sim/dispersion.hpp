@@ -55,10 +55,12 @@ enum class DispersedQuantity {
   kSeparationTime,    ///< absolute, s, added to staging.separation_offset_s
   kIgnitionTime,      ///< absolute, s: a booster group's ignition_delay_s, or the coast before a stage (>= 2)
   kAzimuth,           ///< absolute, deg, added to flight.azimuth_deg
+  kWindScale,         ///< relative; the [winds] profile's scale x (1 + x)
+  kWindDirection,     ///< absolute, deg, added to the [winds] profile's rotation (clockwise from above)
 };
 /// The case-file name: "thrust", "exhaust_velocity", "propellant_mass", "structure_mass",
 /// "cd_scale", "density_scale", "kick_angle_deg", "kick_time_s", "separation_time_s",
-/// "ignition_time_s", "azimuth_deg".
+/// "ignition_time_s", "azimuth_deg", "wind_scale", "wind_direction_deg".
 const char* to_string(DispersedQuantity q);
 /// The quantities in the order of the enum, as case-file names.
 std::vector<std::string> dispersed_quantity_names();
