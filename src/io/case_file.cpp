@@ -421,25 +421,62 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
                        v.has("cd_fit") ? "vehicle.cd_fit" : v.has("cd_table") ? "vehicle.cd_table" : "vehicle.cd_constant",
                        e.what());
     }
-    // The motor of a stage or of a booster: masses, exhaust velocity (or Isp), burn time.
-    const auto read_motor = [&](const Table& s, double& propellant, double& structure, double& ve, double& burn) {
+    // The motor of a stage or of a booster: masses, exhaust velocity (or Isp), burn
+    // time (or vacuum thrust per engine), the nozzle exit area of all its engines.
+    const auto read_motor = [&](const Table& s, double& propellant, double& structure, double& ve, double& burn,
+                                double& exit_area, int& engines) {
       propellant = s.number("propellant_kg");
       structure = s.number("structure_kg");
-      if (s.has("exhaust_velocity_mps") == s.has("isp_s")) {
-        throw InputError(source, s.key("exhaust_velocity_mps"), "give exactly one of exhaust_velocity_mps and isp_s");
+      if (int(s.has("exhaust_velocity_mps")) + int(s.has("isp_s")) + int(s.has("isp_vac_s")) != 1) {
+        throw InputError(source, s.key("exhaust_velocity_mps"),
+                         s.has("isp_vac_s") || s.has("isp_sl_s") || s.has("nozzle_exit_area_m2")
+                             ? "give exactly one of exhaust_velocity_mps, isp_s and isp_vac_s"
+                             : "give exactly one of exhaust_velocity_mps and isp_s");
       }
-      const char* ve_key = s.has("isp_s") ? "isp_s" : "exhaust_velocity_mps";
+      const char* ve_key = s.has("isp_vac_s") ? "isp_vac_s" : s.has("isp_s") ? "isp_s" : "exhaust_velocity_mps";
       const double ve_in = s.number(ve_key);
-      burn = s.number("burn_time_s");
+      const long n_engines = s.integer_or("engines");
+      need_range(s, "engines", static_cast<double>(n_engines));
+      engines = static_cast<int>(n_engines);
+      // The sea-level side of the engine: a sea-level Isp or the exit area of one engine.
+      double isp_sl = 0.0, area_per_engine = 0.0;
+      for (const char* k : {"isp_sl_s", "nozzle_exit_area_m2"}) {
+        if (!s.has(k)) continue;
+        (std::string(k) == "isp_sl_s" ? isp_sl : area_per_engine) = s.number(k);
+        need_range(s, k, s.number(k));
+        if (!s.has("isp_vac_s"))
+          throw InputError(source, s.key(k), "needs isp_vac_s: the pressure term is defined against the vacuum Isp");
+      }
+      if (s.has("isp_sl_s") && s.has("nozzle_exit_area_m2"))
+        throw InputError(source, s.key("isp_sl_s"), "give at most one of isp_sl_s and nozzle_exit_area_m2");
+      if (s.has("isp_sl_s") && !(isp_sl <= ve_in))
+        throw InputError(source, s.key("isp_sl_s"), "is " + number_text(isp_sl) + " s, more than isp_vac_s (" +
+                                                        number_text(ve_in) + " s): a nozzle delivers least at sea level");
+      if (s.has("burn_time_s") == s.has("thrust_vac_n"))
+        throw InputError(source, s.key("burn_time_s"), "give exactly one of burn_time_s and thrust_vac_n");
       need_positive(s, "propellant_kg", propellant);
       need_positive(s, "structure_kg", structure);
       need_positive(s, ve_key, ve_in);
-      need_positive(s, "burn_time_s", burn);
       need_range(s, "propellant_kg", propellant);
       need_range(s, "structure_kg", structure);
       need_range(s, ve_key, ve_in);
-      need_range(s, "burn_time_s", burn);
-      ve = s.has("isp_s") ? ve_in * kG0_mps2 : ve_in;
+      ve = s.has("isp_s") || s.has("isp_vac_s") ? ve_in * kG0_mps2 : ve_in;
+      if (s.has("thrust_vac_n")) {
+        // Mass flow T_vac / (g0 Isp_vac) per engine; the propellant lasts propellant / mdot.
+        const double thrust_vac = s.number("thrust_vac_n");
+        need_positive(s, "thrust_vac_n", thrust_vac);
+        need_range(s, "thrust_vac_n", thrust_vac);
+        burn = propellant * ve / (engines * thrust_vac);
+        if (!(burn >= 1e-3 && burn <= 1e6))
+          throw InputError(source, s.key("thrust_vac_n"), "gives a full-thrust burn time (propellant_kg x g0 Isp / (engines x thrust_vac_n)) of " +
+                                                              number_text(burn) + " s, outside [0.001, 1e6] s");
+      } else {
+        burn = s.number("burn_time_s");
+        need_positive(s, "burn_time_s", burn);
+        need_range(s, "burn_time_s", burn);
+      }
+      // A_e from the two Isp values: T_vac - T_sl = p_sl A_e with T = g0 Isp mdot (engine.hpp).
+      exit_area = s.has("isp_sl_s") ? exit_area_from_isp_m2(ve_in, isp_sl, propellant / burn) : engines * area_per_engine;
       // Thrust = ve * propellant / burn time, derived here: name the key it came from.
       const double thrust = ve * propellant / burn;
       if (!(std::isfinite(thrust) && thrust <= kMaxThrustN)) {
@@ -455,7 +492,33 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
       s.allow_known_keys();
       Stage st;
       st.name = s.string_or("name", std::to_string(i + 1));
-      read_motor(s, st.propellant_kg, st.structure_kg, st.exhaust_velocity_mps, st.burn_time_s);
+      read_motor(s, st.propellant_kg, st.structure_kg, st.exhaust_velocity_mps, st.burn_time_s, st.exit_area_m2, st.engines);
+      if (s.has("throttle") || s.has("throttle_t_s")) {
+        // The schedule, then the burn time: the propellant of burn_time_s seconds at
+        // full throttle lasts until the throttle's integral reaches that.
+        const char* missing = s.has("throttle") ? "throttle_t_s" : "throttle";
+        if (!s.has(missing)) throw InputError(source, s.key(missing), "throttle and throttle_t_s go together");
+        const std::vector<double> f = s.numbers("throttle"), tt = s.numbers("throttle_t_s");
+        if (f.size() != tt.size() || f.empty())
+          throw InputError(source, s.key("throttle_t_s"), "needs one time per throttle entry (" + std::to_string(f.size()) +
+                                                              "), got " + std::to_string(tt.size()));
+        std::vector<std::pair<double, double>> points;
+        for (std::size_t j = 0; j < f.size(); ++j) {
+          if (!(f[j] > 0.0 && f[j] <= 1.0))
+            throw InputError(source, s.key("throttle[" + std::to_string(j) + "]"),
+                             "must lie in (0, 1] (a fraction of full thrust), got " + number_text(f[j]));
+          if (j == 0 && tt[j] != 0.0)
+            throw InputError(source, s.key("throttle_t_s[0]"), "must be 0 (the ignition), got " + number_text(tt[j]));
+          if (j > 0 && !(tt[j] > tt[j - 1]))
+            throw InputError(source, s.key("throttle_t_s[" + std::to_string(j) + "]"),
+                             "must be later than the time before it (" + number_text(tt[j - 1]) + " s), got " + number_text(tt[j]));
+          if (!(tt[j] <= 1e6))
+            throw InputError(source, s.key("throttle_t_s[" + std::to_string(j) + "]"), "must be at most 1e6 s, got " + number_text(tt[j]));
+          points.emplace_back(tt[j], f[j]);
+        }
+        st.throttle = ThrottleSchedule(std::move(points), source, s.key("throttle"));
+        st.burn_time_s = st.throttle.time_for_integral(st.burn_time_s);
+      }
       m.vehicle.stages.push_back(st);
     }
     if (v.has("boosters")) {
@@ -468,7 +531,8 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
         const long count = s.integer_or("count");
         need_range(s, "count", static_cast<double>(count));
         b.count = static_cast<int>(count);
-        read_motor(s, b.propellant_kg, b.structure_kg, b.exhaust_velocity_mps, b.burn_time_s);
+        int engines = 1;
+        read_motor(s, b.propellant_kg, b.structure_kg, b.exhaust_velocity_mps, b.burn_time_s, b.exit_area_m2, engines);
         const long stage = s.integer_or("stage");
         if (stage < 1 || stage > static_cast<long>(m.vehicle.stages.size()))
           throw InputError(source, s.key("stage"), "must name a core stage, 1 to " +
@@ -477,6 +541,40 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
         b.ignition_delay_s = ranged_number_or(s, "ignition_delay_s");
         need_duration(s, "ignition_delay_s", b.ignition_delay_s, 1e6);
         m.vehicle.boosters.push_back(b);
+      }
+    }
+    if (v.has("jettison")) {
+      const toml::array* drops = v.array_of_tables("jettison");
+      for (std::size_t i = 0; i < drops->size(); ++i) {
+        const Table s(*drops->get(i)->as_table(), "vehicle.jettison[" + std::to_string(i) + "]", "vehicle.jettison", source);
+        s.allow_known_keys();
+        Jettison j;
+        j.name = s.string_or("name", std::to_string(i + 1));
+        j.mass_kg = s.number("mass_kg");
+        need_range(s, "mass_kg", j.mass_kg);
+        const char* trigger = nullptr;
+        for (const char* k : {"time_s", "altitude_m", "dynamic_pressure_below_pa"})
+          if (s.has(k)) {
+            if (trigger)
+              throw InputError(source, s.key(k), "give exactly one of time_s, altitude_m and dynamic_pressure_below_pa");
+            trigger = k;
+          }
+        if (!trigger)
+          throw InputError(source, s.key("time_s"), "give exactly one of time_s, altitude_m and dynamic_pressure_below_pa");
+        j.value = s.number(trigger);
+        need_range(s, trigger, j.value);
+        const std::string t = trigger;
+        j.trigger = t == "time_s" ? Jettison::Trigger::kTime
+                    : t == "altitude_m" ? Jettison::Trigger::kAltitude : Jettison::Trigger::kDynamicPressureBelow;
+        if (s.has("stage") && j.trigger != Jettison::Trigger::kTime)
+          throw InputError(source, s.key("stage"), "goes with time_s only (an altitude or a pressure needs no clock)");
+        const long stage = s.integer_or("stage");
+        need_range(s, "stage", static_cast<double>(stage));
+        if (stage > static_cast<long>(m.vehicle.stages.size()))
+          throw InputError(source, s.key("stage"), "must name a core stage, 1 to " + std::to_string(m.vehicle.stages.size()) +
+                                                      ", got " + std::to_string(stage));
+        j.stage = static_cast<int>(stage);
+        m.vehicle.jettisons.push_back(j);
       }
     }
   }

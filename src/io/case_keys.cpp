@@ -55,15 +55,37 @@ void add_motor_rows(std::vector<CaseKey>& rows, const char* s) {
   rows.push_back(Row(s, "structure_kg", T::kNumber, "dry mass (tanks, engines, interstage), dropped at separation")
                      .required().unit("kg").range(1e-2, 1e9).example(booster ? "400.0" : "850.0"));
   rows.push_back(Row(s, "exhaust_velocity_mps", T::kNumber,
-                     "effective exhaust velocity; give exactly one of this and isp_s")
+                     "effective exhaust velocity; give exactly one of this, isp_s and isp_vac_s")
                      .unit("m/s").min(0.0, true).max(max_ve).example(booster ? "2400.0" : "2991.0"));
   rows.push_back(Row(s, "isp_s", T::kNumber,
-                     "specific impulse, flown as isp_s x 9.80665 m/s^2; give exactly one of this and exhaust_velocity_mps")
+                     "specific impulse, flown as isp_s x 9.80665 m/s^2 (no pressure term); give exactly one of this, isp_vac_s and exhaust_velocity_mps")
                      .unit("s").min(0.0, true).max(max_ve / kG0_mps2).example(booster ? "245.0" : "305.0"));
   rows.push_back(Row(s, "burn_time_s", T::kNumber,
-                     "burn duration at constant thrust; thrust = ve x propellant_kg / burn_time_s, at most " +
-                         number_text(Vehicle::kMaxThrustN) + " N")
-                     .required().unit("s").range(1e-3, 1e6).example(booster ? "45.0" : "150.0"));
+                     std::string("burn duration at full thrust; thrust = ve x propellant_kg / burn_time_s, at most ") +
+                         number_text(Vehicle::kMaxThrustN) + " N; give exactly one of this and thrust_vac_n" +
+                         (booster ? "" : " (with a throttle schedule the burn lasts until the propellant is exhausted)"))
+                     .unit("s").range(1e-3, 1e6).example(booster ? "45.0" : "150.0"));
+  // Engines (vehicle/engine.hpp): vacuum Isp with a sea-level Isp or a nozzle exit
+  // area, thrust T = T_vac - p_a A_e.
+  rows.push_back(Row(s, "isp_vac_s", T::kNumber,
+                     "vacuum specific impulse; give exactly one of this, isp_s and exhaust_velocity_mps; with isp_sl_s or "
+                     "nozzle_exit_area_m2 the thrust falls with the ambient pressure, T = T_vac - p_a A_e")
+                     .unit("s").min(0.0, true).max(max_ve / kG0_mps2).example(booster ? "265.0" : "311.0"));
+  rows.push_back(Row(s, "isp_sl_s", T::kNumber,
+                     "sea-level specific impulse (at 101325 Pa), at most isp_vac_s; sets the exit area "
+                     "A_e = (isp_vac_s - isp_sl_s) g0 mdot / 101325 Pa; needs isp_vac_s, give at most one of this and nozzle_exit_area_m2")
+                     .unit("s").min(0.0, true).max(max_ve / kG0_mps2).example(booster ? "240.0" : "282.0"));
+  rows.push_back(Row(s, "nozzle_exit_area_m2", T::kNumber,
+                     "nozzle exit area of one engine; needs isp_vac_s, give at most one of this and isp_sl_s")
+                     .unit("m^2").min(0.0, true).max(1e3).example(booster ? "0.05" : "0.3"));
+  rows.push_back(Row(s, "engines", T::kInteger,
+                     booster ? "engines per booster (thrust_vac_n and nozzle_exit_area_m2 are per engine)"
+                             : "engines of the stage (thrust_vac_n and nozzle_exit_area_m2 are per engine)")
+                     .def(1).range(1, 1000).example("9"));
+  rows.push_back(Row(s, "thrust_vac_n", T::kNumber,
+                     "vacuum thrust of one engine at full throttle; sets the mass flow engines x thrust_vac_n / (g0 Isp_vac) "
+                     "and the burn time; give exactly one of this and burn_time_s")
+                     .unit("N").min(0.0, true).max(Vehicle::kMaxThrustN).example(booster ? "20000.0" : "24000.0"));
 }
 
 std::vector<CaseKey> make_rows() {
@@ -198,9 +220,19 @@ std::vector<CaseKey> make_rows() {
                   .example("\"../fits/cd_paper.json\""));
   r.push_back(Row("vehicle", "stages", T::kArrayOfTables, "the core stages, first to burn first; at least one").required());
   r.push_back(Row("vehicle", "boosters", T::kArrayOfTables, "groups of strap-on boosters burning beside a core stage"));
+  r.push_back(Row("vehicle", "jettison", T::kArrayOfTables,
+                  "masses dropped in flight (a payload fairing, ...): at a time, an altitude or a falling dynamic pressure"));
 
   r.push_back(Row("vehicle.stages", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ...").example("\"core-1\""));
   add_motor_rows(r, "vehicle.stages");
+  r.push_back(Row("vehicle.stages", "throttle", T::kNumberArray,
+                  "throttle schedule: fractions of full thrust and mass flow, each in (0, 1], at the times of throttle_t_s "
+                  "(linear between them, the last held); the burn ends when the propellant is exhausted")
+                  .example("[1.0, 1.0, 0.7, 0.7, 1.0]"));
+  r.push_back(Row("vehicle.stages", "throttle_t_s", T::kNumberArray,
+                  "times of the throttle points after the stage's ignition: the first 0, strictly increasing; "
+                  "one per throttle entry")
+                  .unit("s").example("[0.0, 30.0, 40.0, 60.0, 70.0]"));
 
   r.push_back(Row("vehicle.boosters", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ...").example("\"ground-lit\""));
   r.push_back(Row("vehicle.boosters", "count", T::kInteger, "identical boosters in the group").def(1).range(1, 1000).example("2"));
@@ -209,6 +241,22 @@ std::vector<CaseKey> make_rows() {
                   .def(1).min(1).note("at most the number of stages").example("1"));
   r.push_back(Row("vehicle.boosters", "ignition_delay_s", T::kNumber, "ignition after that stage's ignition (0: lit with it)")
                   .unit("s").def(0.0).range(0.0, 1e6).note(kDurationNote).example("45.0"));
+
+  r.push_back(Row("vehicle.jettison", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ...").example("\"fairing\""));
+  r.push_back(Row("vehicle.jettison", "mass_kg", T::kNumber, "mass dropped, part of the vehicle until then")
+                  .required().unit("kg").min(0.0, true).max(1e9).example("120.0"));
+  r.push_back(Row("vehicle.jettison", "time_s", T::kNumber,
+                  "dropped this long after the ignition of `stage`, within its burn; give exactly one of time_s, "
+                  "altitude_m and dynamic_pressure_below_pa")
+                  .unit("s").range(1e-3, 1e6).example("100.0"));
+  r.push_back(Row("vehicle.jettison", "stage", T::kInteger, "with time_s: the core stage whose ignition starts the clock (1: lift-off)")
+                  .def(1).min(1).note("at most the number of stages").example("1"));
+  r.push_back(Row("vehicle.jettison", "altitude_m", T::kNumber,
+                  "dropped when the vehicle climbs through this altitude (simulator only; the optimiser refuses it)")
+                  .unit("m").min(0.0, true).max(1e7).example("110000.0"));
+  r.push_back(Row("vehicle.jettison", "dynamic_pressure_below_pa", T::kNumber,
+                  "dropped when the dynamic pressure falls through this value (simulator only; the optimiser refuses it)")
+                  .unit("Pa").min(0.0, true).max(1e7).example("50.0"));
 
   r.push_back(Row("simulation", "integrator", T::kString, "adams: CVODE Adams; bdf: CVODE BDF; ida: IDA (DAE form)")
                   .def_text("\"adams\"").choices({"adams", "bdf", "ida"})
@@ -374,8 +422,13 @@ const std::vector<CaseKeyGroup>& case_key_groups() {
       {"models", {"atmosphere", "atmosphere_fit"}, false},
       {"vehicle", {"diameter_m", "reference_area_m2"}, true},
       {"vehicle", {"cd_table", "cd_constant", "cd_fit"}, true},
-      {"vehicle.stages", {"exhaust_velocity_mps", "isp_s"}, true},
-      {"vehicle.boosters", {"exhaust_velocity_mps", "isp_s"}, true},
+      {"vehicle.stages", {"exhaust_velocity_mps", "isp_s", "isp_vac_s"}, true},
+      {"vehicle.boosters", {"exhaust_velocity_mps", "isp_s", "isp_vac_s"}, true},
+      {"vehicle.stages", {"burn_time_s", "thrust_vac_n"}, true},
+      {"vehicle.boosters", {"burn_time_s", "thrust_vac_n"}, true},
+      {"vehicle.stages", {"isp_sl_s", "nozzle_exit_area_m2"}, false},
+      {"vehicle.boosters", {"isp_sl_s", "nozzle_exit_area_m2"}, false},
+      {"vehicle.jettison", {"time_s", "altitude_m", "dynamic_pressure_below_pa"}, true},
   };
   return groups;
 }

@@ -134,6 +134,20 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
     boosters.push_back(s);
   }
   j["boosters"] = boosters;
+  // Jettisoned masses: when and where each was dropped (only for vehicles with any).
+  if (!m.vehicle.jettisons.empty()) {
+    json drops = json::array();
+    for (std::size_t e = 0; e < m.vehicle.jettisons.size(); ++e) {
+      const Jettison& jt = m.vehicle.jettisons[e];
+      json d{{"jettison", static_cast<int>(e) + 1}, {"name", jt.name}, {"mass_kg", jt.mass_kg}};
+      const FlightEvent* ev = nullptr;
+      for (const FlightEvent& f : r.events)
+        if (f.kind == EventKind::kJettison && f.jettison == static_cast<int>(e) + 1) ev = &f;
+      d["at"] = ev ? flight_point_json(ev->at) : json(nullptr);
+      drops.push_back(d);
+    }
+    j["jettisons"] = drops;
+  }
   j["integrator"] = {{"steps", r.stats.steps}, {"rhs_evaluations", r.stats.rhs_evaluations},
                      {"segments", r.stats.segments}};
   return j;

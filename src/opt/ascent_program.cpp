@@ -77,6 +77,25 @@ void ProgramOptions::validate(const Mission& mission) const {
 std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOptions& options, double start_time_s) {
   const Vehicle& veh = mission.vehicle;
   const std::vector<BurnPhase> phases = veh.burn_phases();
+  for (std::size_t e = 0; e < veh.jettisons.size(); ++e)
+    if (veh.jettisons[e].trigger != Jettison::Trigger::kTime)
+      throw InputError(mission.source,
+                       "vehicle.jettison[" + std::to_string(e) + "]." +
+                           (veh.jettisons[e].trigger == Jettison::Trigger::kAltitude ? "altitude_m" : "dynamic_pressure_below_pa"),
+                       "the optimiser drops masses at fixed times only: give time_s (the simulator flies this trigger)");
+  // A throttle schedule runs on the clock of its stage's ignition, which must then be
+  // a fixed time of the program: no free coast or early cut-off up to that stage.
+  bool ignition_free = false;
+  std::vector<double> ignition_s(veh.stages.size(), 0.0);
+  for (std::size_t k = 0; k < veh.stages.size(); ++k) {
+    if (k > 0) ignition_s[k] = ignition_s[k - 1] + veh.stages[k - 1].burn_time_s;
+    ignition_free = ignition_free || options.coast_max_of(k) > 0.0;
+    if (!veh.stages[k].throttle.empty() && (ignition_free || options.cutoff_min_of(k) > 0.0))
+      throw InputError(mission.source, "vehicle.stages[" + std::to_string(k) + "].throttle",
+                       "the optimiser flies a throttle schedule only on a stage whose ignition and burn time it does not "
+                       "choose: no free coast before it or an earlier stage, no early cut-off of it or an earlier stage");
+    ignition_free = ignition_free || options.cutoff_min_of(k) > 0.0;
+  }
   std::vector<ProgramBurn> out;
   for (std::size_t j = 0; j < phases.size(); ++j) {
     const BurnPhase& bp = phases[j];
@@ -84,6 +103,8 @@ std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOpti
     b.stage = bp.stage;
     b.thrust_N = bp.thrust_N;
     b.mass_flow_kgps = bp.mdot_kgps;
+    b.engine = bp;
+    b.ignition_time_s = ignition_s[static_cast<std::size_t>(bp.stage - 1)];
     b.nominal_duration_s = bp.duration_s() - (j == 0 ? start_time_s : 0.0);
     b.dropped_kg = j + 1 < phases.size() ? veh.dropped_after_kg(phases, j) : 0.0;
     b.starts_stage = j == 0 || phases[j - 1].stage != bp.stage;

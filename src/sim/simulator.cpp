@@ -50,6 +50,7 @@ const char* to_string(EventKind k) {
     case EventKind::kInjection: return "injection";
     case EventKind::kEndOfCoast: return "end_of_coast";
     case EventKind::kStepLimit: return "step_limit";
+    case EventKind::kJettison: return "jettison";
   }
   return "?";
 }
@@ -161,9 +162,9 @@ FlightPoint describe_state(const Mission& mission, double t_s, const Vec7<double
 }
 
 Vec7<double> flight_rate(const Mission& mission, const Vec7<double>& x, const Vec3<double>& thrust_dir_eci,
-                         double thrust_N, double mdot_kgps) {
+                         double thrust_N, double mdot_kgps, double exit_area_m2) {
   return ascent_derivative(mission.earth, mission.atmosphere_model(), mission.vehicle.aero, x, thrust_dir_eci, thrust_N,
-                           mdot_kgps);
+                           mdot_kgps, exit_area_m2);
 }
 
 Vec7<double> liftoff_state(const Mission& mission) {
@@ -202,24 +203,57 @@ class FlightSystem final : public OdeSystem {
     sa_ = std::sin(az);
   }
 
+  // A burn phase: its throttle schedule (the clock starts at the stage's ignition
+  // `t_ignition_s`) and its nozzle exit area replace the constant thrust.
+  void set_burn(const BurnPhase* burn, double t_ignition_s) {
+    burn_ = burn;
+    t_ig_ = t_ignition_s;
+  }
+  // Watch the altitude- and pressure-triggered jettisons not yet `dropped` (one flag
+  // per Vehicle::jettisons entry): each is a root from kNumRoots on.
+  void watch_jettisons(const std::vector<char>* dropped) {
+    dropped_ = dropped;
+    untimed_.clear();
+    for (std::size_t e = 0; e < m_.vehicle.jettisons.size(); ++e)
+      if (m_.vehicle.jettisons[e].trigger != Jettison::Trigger::kTime) untimed_.push_back(static_cast<int>(e));
+  }
+  // The Vehicle::jettisons entry of root i (>= kNumRoots).
+  int jettison_of_root(int i) const { return untimed_[static_cast<std::size_t>(i - kNumRoots)]; }
+
   bool rhs(double t, const Vec7<double>& x, Vec7<double>& dx) const override {
     // A trial state from a diverging step: let the integrator retry with a smaller one.
     if (!x.allFinite() || !(x(cart::kMass) > 0.0)) return false;
     const Vec3<double> u = steering_ == Steering::kExternal ? law_->direction(t, x, phase_) : thrust_direction(x);
     if (!u.allFinite()) return false;
-    dx = flight_rate(m_, x, u, thrust_, mdot_);
+    double thrust = thrust_, mdot = mdot_;
+    if (burn_) burn_->vacuum_thrust_at(t - t_ig_, thrust, mdot);
+    dx = flight_rate(m_, x, u, thrust, mdot, burn_ ? burn_->exit_area_m2 : 0.0);
     return true;
   }
-  int num_roots() const override { return kNumRoots; }
+  int num_roots() const override { return kNumRoots + static_cast<int>(untimed_.size()); }
   void root_directions(int* dirs) const override {
     dirs[kRootMaxQ] = -1;    // dq/dt falls through zero at a maximum of q
     dirs[kRootApogee] = -1;  // r-dot falls through zero at apogee
     dirs[kRootImpact] = -1;  // altitude falls through zero
+    for (std::size_t i = 0; i < untimed_.size(); ++i)  // climbing through an altitude, q falling through a value
+      dirs[kNumRoots + i] = m_.vehicle.jettisons[static_cast<std::size_t>(untimed_[i])].trigger ==
+                                    Jettison::Trigger::kAltitude ? 1 : -1;
   }
   void roots(double t, const Vec7<double>& x, double* g) const override {
+    for (std::size_t i = 0; i < untimed_.size(); ++i) g[kNumRoots + i] = 1.0;
     if (!x.allFinite()) {  // not a crossing; the step will be rejected by rhs()
       g[kRootMaxQ] = g[kRootApogee] = g[kRootImpact] = 1.0;
       return;
+    }
+    for (std::size_t i = 0; i < untimed_.size(); ++i) {
+      const std::size_t e = static_cast<std::size_t>(untimed_[i]);
+      if ((*dropped_)[e]) continue;  // already dropped: a constant, no crossing
+      const Jettison& j = m_.vehicle.jettisons[e];
+      if (j.trigger == Jettison::Trigger::kAltitude) {
+        g[kNumRoots + i] = x.head<3>().norm() - m_.earth.radius_m - j.value;
+      } else {
+        g[kNumRoots + i] = aero_state(m_.earth, m_.atmosphere_model(), x).dynamic_pressure_pa - j.value;
+      }
     }
     const Vec3<double> r = x.head<3>(), v = x.segment<3>(3);
     const double rn = r.norm();
@@ -269,6 +303,10 @@ class FlightSystem final : public OdeSystem {
   const Mission& m_;
   Steering steering_;
   double thrust_, mdot_;
+  const BurnPhase* burn_ = nullptr;
+  double t_ig_ = 0.0;
+  const std::vector<char>* dropped_ = nullptr;
+  std::vector<int> untimed_;
   const SteeringLaw* law_;
   int phase_;
   bool watch_max_q_;
@@ -296,7 +334,7 @@ class Runner {
     double t;
     Vec7<double> x;
   };
-  enum class SegmentEnd { kReached, kImpact, kStepLimit };
+  enum class SegmentEnd { kReached, kImpact, kStepLimit, kJettison };
 
   void add_event(EventKind k, int body, int stage, double t, const Vec7<double>& x, int booster = 0) {
     FlightEvent e{k, body, stage, describe_state(m_, t, x), booster};
@@ -343,12 +381,37 @@ class Runner {
         }
         if (found[kRootApogee]) add_event(EventKind::kApogee, body, stage, t, x);
         if (found[kRootMaxQ]) add_event(EventKind::kMaxDynamicPressure, body, stage, t, x);
+        for (std::size_t i = kNumRoots; i < found.size(); ++i)
+          if (found[i]) {
+            fired_ = sys.jettison_of_root(static_cast<int>(i));
+            return SegmentEnd::kJettison;
+          }
         continue;
       }
       if (st == AdvanceStatus::kReachedStop || t >= t_end) {
         t = t_end;
         return SegmentEnd::kReached;
       }
+    }
+  }
+
+  // The vehicle drops Vehicle::jettisons entry e at (t, x).
+  void drop_jettison(int e, int stage, double t, Vec7<double>& x) {
+    const Jettison& j = m_.vehicle.jettisons[static_cast<std::size_t>(e)];
+    add_event(EventKind::kJettison, 0, stage, t, x);
+    res_.events.back().jettison = e + 1;
+    x(cart::kMass) -= j.mass_kg;
+    dropped_[static_cast<std::size_t>(e)] = 1;
+  }
+
+  // A segment of the vehicle: the altitude- and pressure-triggered jettisons are
+  // watched, each drop restarts the integration at the event.
+  SegmentEnd fly(int stage, FlightSystem& sys, double& t, Vec7<double>& x, double t_end) {
+    sys.watch_jettisons(&dropped_);
+    while (true) {
+      const SegmentEnd end = segment(0, stage, sys, t, x, t_end);
+      if (end != SegmentEnd::kJettison) return end;
+      drop_jettison(fired_, stage, t, x);
     }
   }
 
@@ -381,14 +444,15 @@ class Runner {
     const double off = m_.staging.separation_offset_s;
     const Steering turn = law_ ? Steering::kExternal : Steering::kGravityTurn;
 
+    dropped_.assign(veh.jettisons.size(), 0);
     std::size_t ph = 0;  // next burn phase
     for (std::size_t k = 0; k < n; ++k) {
       const Stage& st = veh.stages[k];
       const int sn = static_cast<int>(k) + 1;
       const bool last = k + 1 == n;
       if (k > 0 && m_.staging.coast_before(k) > 0.0) {  // coast after the last separation
-        const FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, true);
-        if (!flew_on(segment(0, sn, coast, t, x, t + m_.staging.coast_before(k)), t,
+        FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, true);
+        if (!flew_on(fly(sn, coast, t, x, t + m_.staging.coast_before(k)), t,
                      "before igniting stage " + std::to_string(sn)))
           return;
       }
@@ -419,8 +483,9 @@ class Runner {
             s = Steering::kKick;
             if (t_kick_end <= t1) { t_end = t_kick_end; end = EventKind::kEndOfKick; }
           }
-          const FlightSystem sys(m_, s, bp.thrust_N, bp.mdot_kgps, true, law_, pn);
-          if (!flew_on(segment(0, sn, sys, t, x, t_end), t, "during the burn of stage " + std::to_string(sn)))
+          FlightSystem sys(m_, s, bp.thrust_N, bp.mdot_kgps, true, law_, pn);
+          sys.set_burn(&bp, t_ig);
+          if (!flew_on(fly(sn, sys, t, x, t_end), t, "during the burn of stage " + std::to_string(sn)))
             return;
           t = t_end;
           if (end) add_event(*end, 0, sn, t, x);
@@ -437,16 +502,18 @@ class Runner {
           x(cart::kMass) -= b.dropped_kg();
           pending_.push_back({sn, g + 1, t, xb});
         }
+        for (int e : bp.jettisons) drop_jettison(e, sn, t, x);
       }
       if (t_bo <= t_sep) add_event(EventKind::kBurnout, 0, sn, t, x);
       if (last) break;
       if (t_sep > t_bo) {  // coast with the burnt-out stage still attached
-        const FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, true);
-        if (!flew_on(segment(0, sn, coast, t, x, t_sep), t, "before separating stage " + std::to_string(sn)))
+        FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, true);
+        if (!flew_on(fly(sn, coast, t, x, t_sep), t, "before separating stage " + std::to_string(sn)))
           return;
       }
       // Separation: the spent stage (structure + unburnt propellant) leaves.
-      const double unburnt = st.mdot_kgps() * std::max(0.0, t_bo - t_sep);
+      const double unburnt = st.throttle.empty() ? st.mdot_kgps() * std::max(0.0, t_bo - t_sep)
+                                                 : st.propellant_kg - st.propellant_burnt_kg(std::min(t_bo, t_sep) - t_ig);
       Vec7<double> xs = x;
       xs(cart::kMass) = st.structure_kg + unburnt;
       add_event(EventKind::kSeparation, 0, sn, t, x);
@@ -496,6 +563,8 @@ class Runner {
       case SegmentEnd::kStepLimit:
         flew_on(SegmentEnd::kStepLimit, t, "falling after the last burnout");
         break;
+      case SegmentEnd::kJettison:  // the fall watches no jettison
+        break;
     }
   }
 
@@ -523,6 +592,8 @@ class Runner {
   std::unique_ptr<OdeIntegrator> integ_;
   SimulationResult res_;
   std::vector<Pending> pending_;
+  std::vector<char> dropped_;  // per Vehicle::jettisons entry: dropped already
+  int fired_ = -1;             // the jettison whose root ended the last segment
   long samples_ = 0;  // trajectory samples recorded on the output grid, all bodies
 };
 

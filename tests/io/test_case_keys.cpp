@@ -37,7 +37,7 @@ Sections base_case() {
 std::string text_of(const Sections& s) {
   std::string out;
   for (const auto& [section, keys] : s) {
-    const bool array = section == "vehicle.stages" || section == "vehicle.boosters";
+    const bool array = section == "vehicle.stages" || section == "vehicle.boosters" || section == "vehicle.jettison";
     out += (array ? "[[" : "[") + section + (array ? "]]\n" : "]\n");
     for (const auto& [k, v] : keys) out += k + " = " + v + "\n";
     if (section == "vehicle.stages") {
@@ -56,6 +56,15 @@ std::string case_with(const CaseKey& key, const std::string& value, bool raw = f
     s["vehicle.boosters"] = {{"propellant_kg", "100.0"}, {"structure_kg", "20.0"},
                              {"exhaust_velocity_mps", "2500.0"}, {"burn_time_s", "20.0"}};
   }
+  if (key.section == "vehicle.jettison") s["vehicle.jettison"] = {{"mass_kg", "50.0"}, {"time_s", "100.0"}};
+  // The sea-level side of an engine is given against its vacuum Isp; a throttle table
+  // comes with its times.
+  if (key.name == "isp_sl_s" || key.name == "nozzle_exit_area_m2") {
+    s[key.section].erase("exhaust_velocity_mps");
+    s[key.section]["isp_vac_s"] = "311.0";
+  }
+  if (key.name == "throttle") s[key.section]["throttle_t_s"] = "[0.0, 30.0, 40.0, 60.0, 70.0]";
+  if (key.name == "throttle_t_s") s[key.section]["throttle"] = "[1.0, 1.0, 0.7, 0.7, 1.0]";
   if (key.section == "target") {
     s["target"] = {{"radius_km", "6700.0"}, {"inertial_speed_mps", "7800.0"}, {"inertial_flight_angle_deg", "90.0"}};
   }
@@ -103,6 +112,7 @@ std::optional<ascendo::InputError> error_of(const std::string& text, const std::
 std::string where(const CaseKey& k) {
   const std::string section = k.section == "vehicle.stages"     ? "vehicle.stages[0]"
                               : k.section == "vehicle.boosters" ? "vehicle.boosters[0]"
+                              : k.section == "vehicle.jettison" ? "vehicle.jettison[0]"
                                                                 : k.section;
   return (section.empty() ? "" : section + ".") + k.name + (k.type == CaseKeyType::kNumberArray ? "[1]" : "");
 }

@@ -14,6 +14,7 @@
 #include "ascendo/environment/gravity.hpp"
 #include "ascendo/io/case_file.hpp"
 #include "ascendo/opt/ascent_dynamics.hpp"
+#include "ascendo/opt/ascent_program.hpp"
 #include "ascendo/sim/simulator.hpp"
 #include "ascendo/vehicle/smooth_cd.hpp"
 
@@ -109,6 +110,76 @@ TEST(AscentDynamics, DragAndLiftByHand) {
   EXPECT_EQ(d(6), 0.0);
   // Lift points up (towards the local vertical) for CL > 0 at a climbing state.
   EXPECT_GT((Vec3<double>(d.segment<3>(3)) - g).dot(normal), 0.0);
+}
+
+// A throttled engine with a nozzle exit area: the collocation's burn dynamics and the
+// simulator's right-hand side fed the same phase (Vehicle::burn_phases) agree, and the
+// thrust is tau T_vac - p A_e at the state's pressure.
+TEST(AscentDynamics, ThrottledEngineWithExitAreaAgrees) {
+  Models m;
+  Stage& s1 = m.mission.vehicle.stages[0];
+  s1.exit_area_m2 = 0.05;
+  s1.throttle = ThrottleSchedule({{0.0, 1.0}, {20.0, 0.7}}, "test", "throttle");
+  const BurnPhase bp = m.mission.vehicle.burn_phases().front();
+  auto burn = m.burn(bp.thrust_N, bp.mdot_kgps);
+  burn.engine = bp;
+  burn.ignition_time_s = 0.0;
+  for (double t : {5.0, 14.0, 30.0}) {
+    const Vec7<double> x = state(m.mission, 1000.0 * t, 30.0 * t, 10.0, 90.0, 11.0, -72.0, 40000.0);
+    double vac = 0.0, mdot = 0.0;
+    bp.vacuum_thrust_at(t, vac, mdot);
+    const double tau = t < 20.0 ? 1.0 - 0.3 * t / 20.0 : 0.7;
+    EXPECT_NEAR(vac, tau * bp.thrust_N, 1e-9 * bp.thrust_N);
+    EXPECT_NEAR(mdot, tau * bp.mdot_kgps, 1e-12 * bp.mdot_kgps);
+    const Vec3<double> u = x.segment<3>(3).normalized();
+    Vec7<double> d;
+    const double* none = nullptr;
+    burn(t, x.data(), u.data(), none, d.data());
+    const Vec7<double> sim = flight_rate(m.mission, x, u, vac, mdot, bp.exit_area_m2);
+    expect_close(d, sim, 1e-12);
+    // The pressure term alone: the same state with and without the exit area.
+    const Vec7<double> bare = flight_rate(m.mission, x, u, vac, mdot);
+    const double p = m.atm.at(x.head<3>().norm() - m.mission.earth.radius_m).pressure_Pa;
+    EXPECT_NEAR((bare - sim).segment<3>(3).dot(u) * x(6), p * 0.05, 1e-6 * p * 0.05 + 1e-9);
+  }
+}
+
+// The optimiser sees a timed jettison as a mass step at a phase boundary; it refuses
+// altitude and pressure triggers, and a throttle on a stage whose ignition it chooses.
+TEST(AscentProgramEngines, JettisonAndThrottleInTheProgram) {
+  Mission m = load_default_case().mission;
+  Jettison j;
+  j.name = "fairing";
+  j.mass_kg = 20.0;
+  j.value = 10.0;
+  j.stage = 2;
+  m.vehicle.jettisons.push_back(j);
+  const auto plain = opt::program_burns(load_default_case().mission, opt::ProgramOptions{}, 0.0);
+  const auto burns = opt::program_burns(m, opt::ProgramOptions{}, 0.0);
+  ASSERT_EQ(burns.size(), plain.size() + 1);
+  EXPECT_NEAR(burns[1].nominal_duration_s, 10.0, 1e-12);
+  EXPECT_NEAR(burns[1].dropped_kg, 20.0, 1e-12);
+  EXPECT_NEAR(burns[1].nominal_duration_s + burns[2].nominal_duration_s, plain[1].nominal_duration_s, 1e-9);
+  m.vehicle.jettisons[0].trigger = Jettison::Trigger::kAltitude;
+  m.vehicle.jettisons[0].value = 1e5;
+  try {
+    (void)opt::program_burns(m, opt::ProgramOptions{}, 0.0);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "vehicle.jettison[0].altitude_m");
+  }
+  Mission t = load_default_case().mission;
+  t.vehicle.stages[1].throttle = ThrottleSchedule({{0.0, 0.8}}, "test", "throttle");
+  const auto tb = opt::program_burns(t, opt::ProgramOptions{}, 0.0);
+  EXPECT_NEAR(tb[1].ignition_time_s, t.vehicle.stages[0].burn_time_s, 1e-12);
+  opt::ProgramOptions coast;
+  coast.coast_max_s = {0.0, 30.0, 0.0};
+  try {
+    (void)opt::program_burns(t, coast, 0.0);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "vehicle.stages[1].throttle");
+  }
 }
 
 }  // namespace

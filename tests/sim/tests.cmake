@@ -1,5 +1,7 @@
 ascendo_test(test_sim_simulator SOURCES sim/test_simulator.cpp LIBS ascendo::io ascendo::sim)
 ascendo_test(test_sim_boosters SOURCES sim/test_boosters.cpp LIBS ascendo::io ascendo::sim)
+# Throttled burns and jettisons in flight: include/ascendo/vehicle/vehicle.hpp
+ascendo_test(test_sim_engine_flight SOURCES sim/test_engine_flight.cpp LIBS ascendo::io ascendo::sim)
 # Required fields of a mission: include/ascendo/sim/mission.hpp
 ascendo_test(test_sim_mission SOURCES sim/test_mission.cpp LIBS ascendo::io ascendo::sim)
 # The fixed-size N_Vector against the installed serial vector, where it is compiled in

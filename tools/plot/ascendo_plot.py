@@ -404,7 +404,8 @@ def fig_speed(runs: dict[float, Run], azimuths: list[float], out_dir: Path, form
     return save_figure(fig, out_dir, "fig08_speed", "t_s", "speed_kmps", formats)
 
 
-EVENT_LABELS = {"burnout": "burnout", "injection": "injection", "apogee": "apogee", "impact": "impact"}
+EVENT_LABELS = {"burnout": "burnout", "injection": "injection", "apogee": "apogee", "impact": "impact",
+                "jettison": "jettison"}
 
 
 def fig_altitude(run: Run, out_dir: Path, formats: list[str]):

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// The ascent force model on the Cartesian ECI state: J2 gravity, thrust along a
-/// given unit direction, drag D = q·Cd(M)·A along −v_rel and lift L = q·CL·A
+/// given unit direction (less the ambient pressure times the nozzle exit area,
+/// vehicle/engine.hpp), drag D = q·Cd(M)·A along −v_rel and lift L = q·CL·A
 /// normal to v_rel in the vertical plane (CL = 0 in the paper). Templated on the
 /// scalar and on the atmosphere and aerodynamic models, so the simulator (tables)
 /// and the optimiser (smooth fits, AD scalars) share one source.
@@ -14,6 +15,7 @@
 #include "ascendo/core/types.hpp"
 #include "ascendo/dynamics/cartesian.hpp"
 #include "ascendo/environment/atmosphere.hpp"
+#include "ascendo/vehicle/engine.hpp"
 
 namespace ascendo {
 
@@ -37,6 +39,7 @@ struct AeroState {
   T speed_of_sound_mps;
   T mach;
   T dynamic_pressure_pa;
+  T pressure_pa;  ///< ambient static pressure (the nozzle's back pressure)
 };
 
 template <class T, class Atm>
@@ -55,18 +58,21 @@ AeroState<T> aero_state(const EarthModel& earth, const Atm& atm, const Vec7<T>& 
   s.speed_of_sound_mps = a.speed_of_sound_mps;
   s.mach = s.speed_mps / a.speed_of_sound_mps;
   s.dynamic_pressure_pa = 0.5 * a.density_kgpm3 * v2;
+  s.pressure_pa = a.pressure_Pa;
   return s;
 }
 
-/// dx/dt of the Cartesian state with thrust `thrust_N` along the unit vector
+/// dx/dt of the Cartesian state with vacuum thrust `thrust_N` along the unit vector
 /// `thrust_dir_eci`, mass flow `mdot_kgps`, and the aerodynamic forces of `aero`
-/// (an AeroModel or any type with `cd(mach)`, `cl` and `reference_area_m2`).
+/// (an AeroModel or any type with `cd(mach)`, `cl` and `reference_area_m2`). With a
+/// nozzle exit area `exit_area_m2` > 0 the thrust is thrust_N − p_a·A_e at the
+/// ambient pressure of the state (0: thrust_N itself).
 template <class T, class Atm, class Aero>
 Vec7<T> ascent_derivative(const EarthModel& earth, const Atm& atm, const Aero& aero,
                           const Vec7<T>& x, const Vec3<T>& thrust_dir_eci, const T& thrust_N,
-                          const T& mdot_kgps) {
+                          const T& mdot_kgps, double exit_area_m2 = 0.0) {
   const AeroState<T> s = aero_state(earth, atm, x);
-  Vec3<T> force = thrust_N * thrust_dir_eci;
+  Vec3<T> force = thrust_at_pressure(thrust_N, exit_area_m2, s.pressure_pa) * thrust_dir_eci;
   if (value_of(s.speed_mps) > 0.0 && value_of(s.dynamic_pressure_pa) > 0.0) {
     const T qa = s.dynamic_pressure_pa * aero.reference_area_m2;
     const Vec3<T> along = s.v_rel_eci / s.speed_mps;

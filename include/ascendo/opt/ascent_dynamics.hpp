@@ -23,6 +23,7 @@
 #include "ascendo/dynamics/ascent.hpp"
 #include "ascendo/dynamics/cartesian.hpp"
 #include "ascendo/opt/problem.hpp"
+#include "ascendo/vehicle/vehicle.hpp"
 
 namespace ascendo::opt {
 
@@ -39,8 +40,10 @@ struct SmoothAero {
   }
 };
 
-/// Equations of motion of one burn phase: constant thrust and mass flow, the thrust
-/// along u/|u|.
+/// Equations of motion of one burn phase: vacuum thrust and mass flow `thrust_N`
+/// and `mass_flow_kgps`, the thrust along u/|u|. With the phase's engines in
+/// `engine` (Vehicle::burn_phases) the thrust loses p_a·A_e and follows the stage's
+/// throttle schedule from `ignition_time_s`, as in the simulator (BurnPhase::vacuum_thrust_at).
 template <class Atmosphere, class DragCoefficient>
 struct BurnDynamics {
   static constexpr int kStates = 7, kControls = 3, kParams = 0;
@@ -49,15 +52,19 @@ struct BurnDynamics {
   SmoothAero<DragCoefficient> aero;
   double thrust_N = 0.0;
   double mass_flow_kgps = 0.0;
+  BurnPhase engine{};           ///< exit area and throttle (default: neither)
+  double ignition_time_s = 0.0; ///< the stage's ignition, on the program's clock
 
   template <class T>
-  void operator()(const T&, const T* x, const T* u, const T*, T* dx) const {
+  void operator()(const T& t, const T* x, const T* u, const T*, T* dx) const {
     using std::sqrt;
     const Vec3<T> dir(u[0], u[1], u[2]);
     Vec7<T> xx;
     xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
+    T thrust = T(thrust_N), mdot = T(mass_flow_kgps);
+    if (!engine.throttle.empty()) engine.vacuum_thrust_at(T(t - ignition_time_s), thrust, mdot);
     const Vec7<T> d = ascent_derivative(earth, atmosphere, aero, xx, Vec3<T>(dir / sqrt(dir.squaredNorm())),
-                                        T(thrust_N), T(mass_flow_kgps));
+                                        thrust, mdot, engine.exit_area_m2);
     for (int i = 0; i < 7; ++i) dx[i] = d(i);
   }
 };

@@ -123,6 +123,8 @@ struct ProgramBurn {
   bool starts_stage = false, ends_stage = false;
   double coast_max_s = 0.0;   ///< free coast before it (0: none)
   double min_duration_s = 0.0;  ///< > 0: may cut off after this long (from the phase start)
+  BurnPhase engine;           ///< the vehicle's phase: exit area, throttle schedule
+  double ignition_time_s = 0.0;  ///< its stage's ignition (fixed when the stage is throttled)
 };
 
 /// What a solution of the program says, in the mission's terms.
@@ -302,7 +304,10 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
     ps.control_lower = {-1.5, -1.5, -1.5};
     ps.control_upper = {1.5, 1.5, 1.5};
     ps.control_scale = {1.0, 1.0, 1.0};
-    const auto h = p.add_phase(ps, Burn{earth, atmosphere_, aero, b.thrust_N, b.mass_flow_kgps});
+    Burn burn{earth, atmosphere_, aero, b.thrust_N, b.mass_flow_kgps};
+    burn.engine = b.engine;
+    burn.ignition_time_s = b.ignition_time_s;
+    const auto h = p.add_phase(ps, burn);
     burns_.push_back(h);
     p.set_phase_guess(h, guess.phases[k]);
     p.add_path_constraint<7, 3, 0, 1>(

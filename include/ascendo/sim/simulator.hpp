@@ -68,9 +68,10 @@ struct SimOptions {
 
 enum class EventKind { kLiftoff, kEndOfRise, kEndOfKick, kBurnout, kSeparation, kIgnition,
                        kMaxDynamicPressure, kApogee, kImpact, kInjection, kEndOfCoast,
-                       kStepLimit };
+                       kStepLimit, kJettison };
 /// "liftoff", ..., "end_of_coast"; kStepLimit is "step_limit": the body's flight was
-/// stopped after SimOptions::max_steps integrator steps in one segment.
+/// stopped after SimOptions::max_steps integrator steps in one segment; kJettison is
+/// "jettison": the vehicle dropped one of Vehicle::jettisons (FlightEvent::jettison).
 const char* to_string(EventKind k);
 
 /// How the vehicle's flight ended. The vehicle is followed from lift-off through
@@ -116,6 +117,8 @@ struct FlightEvent {
   /// 1-based booster group (Vehicle::boosters) for the ignition, burnout and
   /// separation of strap-on boosters; 0 for events of a core stage or of a body.
   int booster = 0;
+  /// 1-based Vehicle::jettisons entry of a kJettison event (0 otherwise).
+  int jettison = 0;
 };
 
 /// One flying body: the vehicle (body 0), a spent stage or a dropped booster group.
@@ -189,10 +192,11 @@ Vec7<double> liftoff_state(const Mission& mission);
 /// The equations of motion the simulator integrates for a flying body: the one
 /// force model (dynamics/ascent.hpp, ascent_derivative) with the mission's Earth,
 /// atmosphere and aerodynamics, thrust `thrust_N` along the unit vector
-/// `thrust_dir_eci` and mass flow `mdot_kgps` (0 and 0 on a coast). The optimiser's
-/// collocation dynamics call the same function (opt/ascent_dynamics.hpp).
+/// `thrust_dir_eci` and mass flow `mdot_kgps` (0 and 0 on a coast); `thrust_N` is
+/// the vacuum thrust, less the ambient pressure times `exit_area_m2` (vehicle/engine.hpp). The
+/// optimiser's collocation dynamics call the same function (opt/ascent_dynamics.hpp).
 Vec7<double> flight_rate(const Mission& mission, const Vec7<double>& x_eci, const Vec3<double>& thrust_dir_eci,
-                         double thrust_N, double mdot_kgps);
+                         double thrust_N, double mdot_kgps, double exit_area_m2 = 0.0);
 
 /// Simulates the mission. Throws InputError for an invalid mission or options and
 /// SolveError when the integrator itself fails (a SUNDIALS error); every flight

@@ -23,20 +23,37 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/core/numbers.hpp"
 #include "ascendo/vehicle/aero.hpp"
+#include "ascendo/vehicle/engine.hpp"
 
 namespace ascendo {
 
-/// A core stage of a vehicle: propellant burnt at a constant rate over
-/// `burn_time_s`, the structure dropped at separation. The one stage type of the
-/// library: the simulator, the optimiser and the sizing (staging.hpp) all read it.
+/// A core stage of a vehicle: propellant burnt over `burn_time_s`, the structure
+/// dropped at separation. The one stage type of the library: the simulator, the
+/// optimiser and the sizing (staging.hpp) all read it.
+///
+/// Engines (vehicle/engine.hpp): `exhaust_velocity_mps` is the vacuum value and
+/// `exit_area_m2` the total nozzle exit area of the stage's engines, so the thrust at
+/// ambient pressure p is τ·thrust_N() − p·exit_area_m2 (0: the paper's motors, no
+/// pressure term). With a throttle schedule τ(t) the mass flow is τ·mdot_kgps():
+/// `burn_time_s` is then the time after ignition at which the propellant is exhausted,
+/// mdot_kgps() the full-throttle mass flow that burns it exactly in that time.
 struct Stage {
   std::string name;
   double propellant_kg = 0.0;
   double structure_kg = 0.0;
-  double exhaust_velocity_mps = 0.0;  ///< ve = Isp·g0 (no pressure thrust)
+  double exhaust_velocity_mps = 0.0;  ///< ve = Isp_vac·g0
   double burn_time_s = 0.0;
+  double exit_area_m2 = 0.0;          ///< all its engines together
+  int engines = 1;                    ///< engine count (reports; thrust and area are the stage's)
+  ThrottleSchedule throttle{};        ///< empty: full throttle
 
-  double mdot_kgps() const { return propellant_kg / burn_time_s; }
+  double mdot_kgps() const {
+    return throttle.empty() ? propellant_kg / burn_time_s : propellant_kg / throttle.integral(burn_time_s);
+  }
+  /// Propellant burnt `t_s` seconds after ignition.
+  double propellant_burnt_kg(double t_s) const {
+    return throttle.empty() ? mdot_kgps() * t_s : mdot_kgps() * throttle.integral(t_s);
+  }
   double thrust_N() const { return exhaust_velocity_mps * mdot_kgps(); }
   double isp_s() const { return exhaust_velocity_mps / kG0_mps2; }
   double mass_kg() const { return propellant_kg + structure_kg; }
@@ -56,12 +73,26 @@ struct BoosterGroup {
   double burn_time_s = 0.0;
   int stage = 1;                      ///< core stage it is strapped to (1-based)
   double ignition_delay_s = 0.0;      ///< after the core stage's ignition
+  double exit_area_m2 = 0.0;          ///< nozzle exit area per motor (0: no pressure term)
 
   double mdot_kgps() const { return count * propellant_kg / burn_time_s; }  ///< whole group
   double thrust_N() const { return exhaust_velocity_mps * mdot_kgps(); }    ///< whole group
   double mass_kg() const { return count * (propellant_kg + structure_kg); } ///< whole group
   double dropped_kg() const { return count * structure_kg; }                ///< whole group, at burnout
   double burnout_s() const { return ignition_delay_s + burn_time_s; }       ///< after the core's ignition
+};
+
+/// A mass the vehicle drops in flight (a payload fairing, an interstage skirt): at a
+/// time after the ignition of a core stage, within that stage's burn (`stage` 1:
+/// after lift-off), at an altitude reached climbing, or when the dynamic pressure
+/// falls below a value. It is part of the vehicle's mass until then.
+struct Jettison {
+  enum class Trigger { kTime, kAltitude, kDynamicPressureBelow };
+  std::string name;
+  double mass_kg = 0.0;
+  Trigger trigger = Trigger::kTime;
+  double value = 0.0;  ///< s after the stage's ignition, m of altitude, or Pa
+  int stage = 1;       ///< kTime: the core stage whose ignition starts the clock
 };
 
 /// An interval of constant thrust and mass flow (see the file comment). Times are
@@ -73,9 +104,36 @@ struct BurnPhase {
   double mdot_kgps = 0.0;
   std::vector<int> ignites;      ///< booster groups (0-based) lit at begin_s (air-lit only)
   std::vector<int> burns_out;    ///< booster groups that burn out and are dropped at end_s
+  std::vector<int> jettisons;    ///< time-triggered Vehicle::jettisons (0-based) dropped at end_s
+  double exit_area_m2 = 0.0;     ///< nozzle exit area of everything burning (thrust = T_vac − p·A_e)
+  /// The core stage's throttle; thrust_N and mdot_kgps are full-throttle values, of
+  /// which the stage's share (stage_thrust_N, stage_mdot_kgps) is scaled by it.
+  ThrottleSchedule throttle;
+  double stage_thrust_N = 0.0, stage_mdot_kgps = 0.0;
   double duration_s() const { return end_s - begin_s; }
   /// Mass-flow-weighted exhaust velocity, thrust / ṁ.
   double exhaust_velocity_mps() const { return thrust_N / mdot_kgps; }
+
+  /// Vacuum thrust and mass flow `t_since_ignition_s` after the stage's ignition: the
+  /// full values without a throttle schedule, otherwise the boosters' plus τ times the
+  /// stage's. The thrust at ambient pressure is thrust_at_pressure(vacuum, exit_area_m2, p).
+  template <class T>
+  void vacuum_thrust_at(const T& t_since_ignition_s, T& vacuum_thrust_N, T& mass_flow_kgps) const {
+    if (throttle.empty()) {
+      vacuum_thrust_N = T(thrust_N);
+      mass_flow_kgps = T(mdot_kgps);
+      return;
+    }
+    const T tau = throttle.at(t_since_ignition_s);
+    vacuum_thrust_N = tau * stage_thrust_N + (thrust_N - stage_thrust_N);
+    mass_flow_kgps = tau * stage_mdot_kgps + (mdot_kgps - stage_mdot_kgps);
+  }
+  /// Propellant burnt over the phase (the throttle integrated).
+  double propellant_burnt_kg() const {
+    if (throttle.empty()) return mdot_kgps * duration_s();
+    return stage_mdot_kgps * (throttle.integral(end_s) - throttle.integral(begin_s)) +
+           (mdot_kgps - stage_mdot_kgps) * duration_s();
+  }
 };
 
 struct Vehicle {
@@ -83,14 +141,18 @@ struct Vehicle {
   std::vector<BoosterGroup> boosters;  ///< strap-on groups (empty: the paper's serial rocket)
   double payload_kg = 0.0;
   AeroModel aero;
+  std::vector<Jettison> jettisons;  ///< masses dropped in flight (empty: none)
 
   /// Mass at ignition of stage k: that stage and its boosters, every stage above it
-  /// with its boosters, and the payload.
+  /// with its boosters, the payload, the jettisoned masses dropped during stage k or
+  /// later (time-triggered) and, at lift-off, every altitude- or pressure-triggered one.
   double ignition_mass_kg(std::size_t k) const {
     double m = payload_kg;
     for (std::size_t j = k; j < stages.size(); ++j) m += stages[j].mass_kg();
     for (const BoosterGroup& b : boosters)
       if (static_cast<std::size_t>(b.stage) >= k + 1) m += b.mass_kg();
+    for (const Jettison& e : jettisons)
+      if (e.trigger == Jettison::Trigger::kTime ? static_cast<std::size_t>(e.stage) >= k + 1 : k == 0) m += e.mass_kg;
     return m;
   }
   double liftoff_mass_kg() const { return ignition_mass_kg(0); }
@@ -116,6 +178,8 @@ struct Vehicle {
         cuts.push_back(b.ignition_delay_s);
         cuts.push_back(std::min(b.burnout_s(), end));
       }
+      for (const Jettison& e : jettisons)
+        if (e.trigger == Jettison::Trigger::kTime && e.stage == sn) cuts.push_back(e.value);
       std::sort(cuts.begin(), cuts.end());
       std::vector<double> u;
       for (double c : cuts)
@@ -128,6 +192,10 @@ struct Vehicle {
         p.end_s = u[i + 1];
         p.thrust_N = stages[k].thrust_N();
         p.mdot_kgps = stages[k].mdot_kgps();
+        p.exit_area_m2 = stages[k].exit_area_m2;
+        p.throttle = stages[k].throttle;
+        p.stage_thrust_N = p.thrust_N;
+        p.stage_mdot_kgps = p.mdot_kgps;
         for (std::size_t g = 0; g < boosters.size(); ++g) {
           const BoosterGroup& b = boosters[g];
           if (b.stage != sn) continue;
@@ -135,12 +203,17 @@ struct Vehicle {
           if (lit) {
             p.thrust_N += b.thrust_N();
             p.mdot_kgps += b.mdot_kgps();
+            p.exit_area_m2 += b.count * b.exit_area_m2;
           }
           if (b.ignition_delay_s > kMergeS && std::fabs(b.ignition_delay_s - p.begin_s) <= kMergeS)
             p.ignites.push_back(static_cast<int>(g));
           if (std::fabs(std::min(b.burnout_s(), end) - p.end_s) <= kMergeS)
             p.burns_out.push_back(static_cast<int>(g));
         }
+        for (std::size_t e = 0; e < jettisons.size(); ++e)
+          if (jettisons[e].trigger == Jettison::Trigger::kTime && jettisons[e].stage == sn &&
+              std::fabs(jettisons[e].value - p.end_s) <= kMergeS)
+            p.jettisons.push_back(static_cast<int>(e));
         out.push_back(std::move(p));
       }
     }
@@ -154,6 +227,7 @@ struct Vehicle {
     const BurnPhase& p = phases.at(j);
     double m = 0.0;
     for (int g : p.burns_out) m += boosters[static_cast<std::size_t>(g)].dropped_kg();
+    for (int e : p.jettisons) m += jettisons[static_cast<std::size_t>(e)].mass_kg;
     if (j + 1 < phases.size() && phases[j + 1].stage != p.stage)
       m += stages[static_cast<std::size_t>(p.stage - 1)].structure_kg;
     return m;
@@ -168,7 +242,7 @@ struct Vehicle {
     const std::vector<BurnPhase> phases = burn_phases();
     for (std::size_t i = 0; i < phases.size(); ++i) {
       const BurnPhase& p = phases[i];
-      const double dm = p.mdot_kgps * p.duration_s();
+      const double dm = p.throttle.empty() ? p.mdot_kgps * p.duration_s() : p.propellant_burnt_kg();
       dv += p.exhaust_velocity_mps() * std::log(m / (m - dm));
       m -= dm + dropped_after_kg(phases, i);
     }
@@ -192,7 +266,11 @@ struct Vehicle {
       positive(stages[k].structure_kg, p + "structure_kg");
       positive(stages[k].exhaust_velocity_mps, p + "exhaust_velocity_mps");
       positive(stages[k].burn_time_s, p + "burn_time_s");
+      stages[k].throttle.validate(file, p + "throttle");
       derived_thrust(file, stages[k].thrust_N(), p);
+      sea_level_thrust(file, stages[k].throttle.minimum() * stages[k].thrust_N(), stages[k].exit_area_m2, p);
+      if (stages[k].engines < 1)
+        throw InputError(file, p + "engines", "must be at least 1, got " + std::to_string(stages[k].engines));
     }
     for (std::size_t g = 0; g < boosters.size(); ++g) {
       const BoosterGroup& b = boosters[g];
@@ -203,6 +281,7 @@ struct Vehicle {
       positive(b.exhaust_velocity_mps, p + "exhaust_velocity_mps");
       positive(b.burn_time_s, p + "burn_time_s");
       derived_thrust(file, b.thrust_N(), p);
+      sea_level_thrust(file, b.thrust_N() / b.count, b.exit_area_m2, p);
       if (b.stage < 1 || b.stage > static_cast<int>(stages.size()))
         throw InputError(file, p + "stage", "must name a core stage, 1 to " + std::to_string(stages.size()) +
                                                 ", got " + std::to_string(b.stage));
@@ -214,15 +293,32 @@ struct Vehicle {
                          "a group on the last stage must burn out before it does (at " + number_text(b.burnout_s()) +
                              " s against " + number_text(bt) + " s): it would be dropped after injection");
     }
+    for (std::size_t e = 0; e < jettisons.size(); ++e) {
+      const Jettison& j = jettisons[e];
+      const std::string p = "vehicle.jettison[" + std::to_string(e) + "].";
+      positive(j.mass_kg, p + "mass_kg");
+      if (j.trigger == Jettison::Trigger::kTime) {
+        if (j.stage < 1 || j.stage > static_cast<int>(stages.size()))
+          throw InputError(file, p + "stage", "must name a core stage, 1 to " + std::to_string(stages.size()) +
+                                                  ", got " + std::to_string(j.stage));
+        if (!(std::isfinite(j.value) && j.value > kMinGapS))
+          throw InputError(file, p + "time_s", "must be finite and more than 1 ms after the ignition, got " + number_text(j.value));
+      } else {
+        positive(j.value, p + (j.trigger == Jettison::Trigger::kAltitude ? "altitude_m" : "dynamic_pressure_below_pa"));
+      }
+    }
     validate_timeline(file, 0.0);
     if (!(std::isfinite(payload_kg) && payload_kg >= 0.0)) {
       throw InputError(file, "vehicle.payload_kg", "must be non-negative and finite, got " + number_text(payload_kg));
     }
     aero.validate(file);
-    // Thrust at lift-off: stage 1 and every booster lit with it.
-    double thrust = stages[0].thrust_N();
+    // Thrust at lift-off: stage 1 and every booster lit with it (at sea-level
+    // pressure where a nozzle exit area is given).
+    double thrust = thrust_at_pressure(stages[0].throttle.at(0.0) * stages[0].thrust_N(), stages[0].exit_area_m2,
+                                       kIspSeaLevelPressure_Pa);
     for (const BoosterGroup& b : boosters)
-      if (b.stage == 1 && b.ignition_delay_s <= kMergeS) thrust += b.thrust_N();
+      if (b.stage == 1 && b.ignition_delay_s <= kMergeS)
+        thrust += thrust_at_pressure(b.thrust_N(), b.count * b.exit_area_m2, kIspSeaLevelPressure_Pa);
     const double tw = thrust / (liftoff_mass_kg() * kG0_mps2);
     if (!std::isfinite(liftoff_mass_kg()) || !std::isfinite(tw)) {
       throw InputError(file, "vehicle", "the lift-off mass (" + number_text(liftoff_mass_kg()) + " kg) or thrust-to-weight ratio (" +
@@ -248,6 +344,19 @@ struct Vehicle {
                        "gives a thrust (exhaust_velocity_mps x propellant_kg / burn_time_s) of " + number_text(thrust_N) +
                            " N, more than the limit of " + number_text(kMaxThrustN) + " N");
     }
+  }
+
+  /// A nozzle exit area must be finite, not negative, and leave a positive thrust at
+  /// sea-level pressure at the smallest throttle (`thrust_N`: that vacuum thrust).
+  static void sea_level_thrust(const std::string& file, double thrust_N, double exit_area_m2, const std::string& prefix) {
+    if (!(std::isfinite(exit_area_m2) && exit_area_m2 >= 0.0))
+      throw InputError(file, prefix + "nozzle_exit_area_m2", "must be finite and not negative, got " + number_text(exit_area_m2));
+    const double t_sl = thrust_at_pressure(thrust_N, exit_area_m2, kIspSeaLevelPressure_Pa);
+    if (!(t_sl > 0.0))
+      throw InputError(file, prefix + "nozzle_exit_area_m2",
+                       "leaves a thrust of " + number_text(t_sl) + " N at sea-level pressure (vacuum thrust " +
+                           number_text(thrust_N) + " N less 101325 Pa x " + number_text(exit_area_m2) +
+                           " m^2): the engine would not run at sea level");
   }
 
   static constexpr double kMergeS = 1e-6;  ///< phase boundaries closer than this are one
@@ -279,6 +388,18 @@ struct Vehicle {
         const std::string p = "vehicle.boosters[" + std::to_string(g) + "]";
         ev.push_back({boosters[g].ignition_delay_s, "the ignition of " + p});
         ev.push_back({boosters[g].burnout_s(), "the burnout of " + p});
+      }
+      for (std::size_t e = 0; e < jettisons.size(); ++e) {
+        const Jettison& j = jettisons[e];
+        if (j.trigger != Jettison::Trigger::kTime || j.stage != static_cast<int>(k) + 1) continue;
+        const std::string p = "vehicle.jettison[" + std::to_string(e) + "]";
+        const bool last = k + 1 == stages.size();
+        if (j.value > thrust_end_s(k, separation_offset_s) + (last ? -kMinGapS : kMergeS))
+          throw InputError(file, p + ".time_s",
+                           "at " + number_text(j.value) + " s after the ignition of stage " + std::to_string(k + 1) +
+                               ", after that stage stops thrusting (" + number_text(thrust_end_s(k, separation_offset_s)) +
+                               " s): a timed jettison lies within its stage's burn (before the last stage's burnout)");
+        ev.push_back({j.value, "the jettison of " + p});
       }
       for (std::size_t i = 0; i < ev.size(); ++i)
         for (std::size_t j = 0; j < i; ++j) {
