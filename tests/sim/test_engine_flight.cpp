@@ -156,7 +156,9 @@ TEST(EngineFlight, AltitudeAndPressureTriggersFireOnTheirValues) {
   for (const FlightEvent& e : r.events) {
     if (e.kind != EventKind::kJettison) continue;
     ++seen;
-    if (e.jettison == 1) EXPECT_NEAR(e.at.altitude_m, 80000.0, 1e-3);
+    if (e.jettison == 1) {
+      EXPECT_NEAR(e.at.altitude_m, 80000.0, 1e-3);
+    }
     if (e.jettison == 2) {
       EXPECT_NEAR(e.at.dynamic_pressure_pa, 5000.0, 1e-3);
       EXPECT_GT(e.at.t_s, mq->at.t_s);  // falling through the value, after max q
