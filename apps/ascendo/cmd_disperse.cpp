@@ -12,6 +12,7 @@
 #include "ascendo/core/numbers.hpp"
 #include "ascendo/io/data_path.hpp"
 #include "ascendo/io/dispersion_json.hpp"
+#include "ascendo/io/footprint_kml.hpp"
 #include "ascendo/io/territories.hpp"
 #include "ascendo/sim/dispersion_run.hpp"
 #include "commands.hpp"
@@ -35,6 +36,7 @@ struct DisperseArgs {
   double min_perigee_km = 150.0;
   std::string territories;
   std::string dispersions_path;
+  std::string kml_path;
   ProgressChoice progress;
 };
 
@@ -103,6 +105,7 @@ void add_disperse_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)")->check(CLI::Range(1u, 1024u));
   cmd->add_flag("--json", a->json, "Print the statistics as one JSON document on stdout");
   cmd->add_option("--out", a->out_dir, "Write samples.csv and statistics.json into this directory");
+  cmd->add_option("--kml", a->kml_path, "Write the impact footprints (sampled impacts, 1/2/3-sigma ellipses) as KML");
   cmd->add_option("--min-perigee-km", a->min_perigee_km, "An orbit counts with its perigee at least this high (default 150)");
   cmd->add_option("--territories", a->territories,
                   "Territory polygons for land fractions (default data/geo/territories_caribbean.txt; none: no land)");
@@ -113,9 +116,16 @@ void add_disperse_command(CLI::App& app) {
     const DispersionSetup setup = make_setup(*a, map);
     const SampleFlight flight(setup);  // flies the nominal mission: invalid input stops here
     const Processes procs;
-    std::unique_ptr<PendingFile> csv;
+    std::unique_ptr<PendingFile> csv, kml;
     std::optional<InputError> out_error;
-    if (!a->out_dir.empty() && procs.root()) {
+    if (!a->kml_path.empty() && procs.root()) {
+      try {
+        kml = std::make_unique<PendingFile>(a->kml_path);
+      } catch (const InputError& e) {
+        out_error = e;
+      }
+    }
+    if (!a->out_dir.empty() && procs.root() && !out_error) {
       try {
         std::error_code ec;
         fs::create_directories(a->out_dir, ec);
@@ -129,13 +139,19 @@ void add_disperse_command(CLI::App& app) {
     }
     if (!procs.all(!out_error)) {
       if (out_error) throw *out_error;
-      throw InputError(a->out_dir, "", "the first process cannot write the output directory");
+      throw InputError(a->out_dir.empty() ? a->kml_path : a->out_dir, "", "the first process cannot write its output");
     }
     ProgressChoice shown = a->progress;
     if (!procs.root()) shown = ProgressChoice{false, true};
     ProgressLine progress(shown, "ascendo disperse");
     const std::size_t every = std::max<std::size_t>(1, setup.samples / 100);
+    // The sampled impact points of every body, kept only for --kml.
+    std::vector<std::vector<GroundPoint>> impacts(a->kml_path.empty() ? 0 : flight.bodies().size());
     auto row = [&](std::size_t i, const double* rec) {
+      for (std::size_t b = 0; b < impacts.size(); ++b) {
+        const double lat = rec[record::kFields + 3 * b], lon = rec[record::kFields + 3 * b + 1];
+        if (std::isfinite(lat) && std::isfinite(lon)) impacts[b].push_back({lat, lon});
+      }
       if (csv) csv->stream() << samples_csv_row(i, rec, flight.record_length()) << "\n";
       if ((i + 1) % every == 0 || i + 1 == setup.samples) progress.show("sample %zu of %zu", i + 1, setup.samples);
     };
@@ -143,6 +159,14 @@ void add_disperse_command(CLI::App& app) {
     progress.finish();
     if (!procs.root()) return;
     const std::string text = json_text(dispersion_json(s));
+    if (!a->kml_path.empty()) {
+      std::vector<ImpactFootprint> footprints = impact_footprints(nlohmann::json::parse(text), "statistics");
+      for (ImpactFootprint& f : footprints)
+        for (std::size_t b = 0; b < impacts.size(); ++b)
+          if (flight.bodies()[b].name == f.body) f.impacts = impacts[b];
+      kml->stream() << footprint_kml_text(s.case_name + " impact footprints", setup.nominal.earth.radius_m, footprints);
+      kml->commit();
+    }
     if (csv) {
       PendingFile stats(fs::path(a->out_dir) / "statistics.json");
       stats.stream() << text << "\n";
@@ -154,6 +178,7 @@ void add_disperse_command(CLI::App& app) {
     } else {
       print_summary(s);
       if (csv) std::printf("\n  samples.csv and statistics.json written to %s/\n", a->out_dir.c_str());
+      if (kml) std::printf("  impact footprints written to %s\n", a->kml_path.c_str());
     }
   });
 }

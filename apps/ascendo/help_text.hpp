@@ -39,6 +39,7 @@ inline constexpr const char* kDisperseHelp =
     "  impact mean, east/north covariance and 1/2/3-sigma ellipses (Mahalanobis radius k: 39.3/86.5/98.9 % of a\n"
     "  2-D normal) with the fraction inside, and the fraction on land per territory (--territories).\n"
     "--out DIR: samples.csv (one row per sample, written as they come) and statistics.json, each under a\n"
-    "  temporary name until the run ends. See docs/dispersions.md.";
+    "  temporary name until the run ends. --kml FILE: every body's sampled impacts, nominal and mean impact and\n"
+    "  1/2/3-sigma ellipses as KML polygons, cut at 180 degrees. See docs/dispersions.md.";
 
 }  // namespace ascendo::cli

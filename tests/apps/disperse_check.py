@@ -8,6 +8,7 @@ key, and leaves no output file.
 """
 import json
 import shutil
+import xml.etree.ElementTree as ET
 import subprocess
 import sys
 from pathlib import Path
@@ -48,6 +49,32 @@ def main() -> int:
     r = run(ascendo, "disperse", "--dispersions", dispersions, "--samples", n, "--seed", 3, "--threads", 2, "--json")
     assert r.returncode == 0 and json.loads(r.stdout) == stats, r.stderr
 
+    # --kml: per body the sampled impacts of samples.csv (every point, same coordinates)
+    # and three ellipse polygons around the mean of statistics.json.
+    kml = work / "footprints.kml"
+    r = run(ascendo, "disperse", "--dispersions", dispersions, "--samples", n, "--seed", 3, "--threads", 2,
+            "--kml", kml, "--no-progress")
+    assert r.returncode == 0 and kml.is_file() and not kml.with_name(kml.name + ".partial").exists(), r.stderr
+    ns = {"k": "http://www.opengis.net/kml/2.2"}
+    folders = {f.find("k:name", ns).text.split()[0]: f for f in ET.parse(kml).getroot().iter(f"{{{ns['k']}}}Folder")}
+    for imp in stats["impacts"]:
+        body = imp["body"]
+        f = folders[body]
+        lat_c, lon_c = header.index(f"{body}_impact_lat_deg"), header.index(f"{body}_impact_lon_deg")
+        want = [(float(x.split(",")[lon_c]), float(x.split(",")[lat_c])) for x in rows[1:] if x.split(",")[lat_c]]
+        assert len(want) == imp["count"], (body, len(want), imp["count"])
+        marks = {p.find("k:name", ns).text: p for p in f.findall("k:Placemark", ns)}
+        sampled = next(p for name, p in marks.items() if "sampled" in name)
+        got = [tuple(float(v) for v in c.text.split(",")[:2]) for c in sampled.iter(f"{{{ns['k']}}}coordinates")]
+        assert len(got) == len(want), (body, len(got), len(want))
+        for (a_lon, a_lat), (b_lon, b_lat) in zip(got, want):
+            assert abs(a_lon - b_lon) < 2e-6 and abs(a_lat - b_lat) < 2e-6, (body, a_lon, b_lon, a_lat, b_lat)
+        ellipses = [name for name in marks if "sigma ellipse" in name]
+        assert len(ellipses) == 3, (body, ellipses)
+    # An output the first process cannot write: refused before any flight, nothing written.
+    r = run(ascendo, "disperse", "--dispersions", dispersions, "--samples", n, "--kml", work / "no" / "dir" / "f.kml")
+    assert r.returncode == 2 and "f.kml" in r.stderr and not (work / "no").exists(), (r.returncode, r.stderr)
+
     # Bad input: a sigma out of range in a dispersions file.
     bad = work / "bad.toml"
     bad.write_text('[[dispersions.parameters]]\nquantity = "thrust"\nstage = 1\nsigma = 0.5\n')
@@ -62,7 +89,7 @@ def main() -> int:
     assert r.returncode == 2 and "dispersions.parameters[0].stage" in r.stderr and not out.exists(), r.stderr
     r = run(ascendo, "disperse", "--samples", 5, "--out", out)
     assert r.returncode == 2 and "dispersions.parameters" in r.stderr and not out.exists(), r.stderr
-    print("disperse: threads 1 and 2 identical; bad input refused with status 2")
+    print("disperse: threads 1 and 2 identical; KML footprints of the samples; bad input refused with status 2")
     return 0
 
 
