@@ -51,7 +51,7 @@ from ._ascendo import (  # noqa: F401  (the bound C++ types, re-exported)
 )
 
 __all__ = [
-    "load_case", "default_case", "parse_case", "simulate", "optimize", "size", "fit", "disperse",
+    "load_case", "default_case", "parse_case", "simulate", "optimize", "size", "fit", "disperse", "data_file",
     "DispersionResult",
     "SimulationResult", "Trajectory", "OptimizeReport", "SizingResult", "FitResult",
     "InputError", "SolveError", "VerificationError",
@@ -522,6 +522,16 @@ class DispersionResult:
     def json(self) -> str:
         """The statistics exactly as `ascendo disperse --json` prints them."""
         return self._json
+
+
+def data_file(relative: str) -> _Path:
+    """The path of one of ascendo's data files (data/ of the repository, installed with
+    the package), e.g. "dispersions/paper_guajira.toml", found on the search path the
+    command line uses (docs/data-files.md). InputError when it is not there."""
+    path = _core.find_data_file(str(relative))
+    if not path:
+        raise _input_error(str(relative), "", "is not on the data search path (docs/data-files.md)")
+    return _Path(path)
 
 
 def disperse(case: Union[None, str, _os.PathLike, Case] = None, *, samples: int, seed: int = 1, threads: int = 0,

@@ -70,6 +70,8 @@ void bind_disperse(py::module_& m) {
   m.def("disperse", &run, py::arg("case"), py::arg("dispersions_path"), py::arg("samples"), py::arg("seed"),
         py::arg("threads"), py::arg("min_perigee_km"), py::arg("territories"),
         py::call_guard<py::gil_scoped_release>(), "The `ascendo disperse` run of a case");
+  m.def("find_data_file", &find_data_file, py::arg("relative"),
+        "The path of a data file (e.g. dispersions/paper_guajira.toml) on the data search path, or ''");
 }
 
 }  // namespace ascendo::python

@@ -59,3 +59,10 @@ def test_bad_input_names_the_file(tmp_path):
     with pytest.raises(ascendo.InputError) as e:
         ascendo.disperse(samples=0)
     assert e.value.key == "samples"
+
+
+def test_data_file_finds_the_shipped_dispersions(dispersions):
+    assert ascendo.data_file("dispersions/paper_guajira.toml").read_bytes() == dispersions.read_bytes()
+    with pytest.raises(ascendo.InputError) as e:
+        ascendo.data_file("dispersions/no_such_file.toml")
+    assert e.value.file == "dispersions/no_such_file.toml"
