@@ -9,6 +9,7 @@
 #include <string>
 
 #include "ascendo/core/error.hpp"
+#include "ascendo/core/files.hpp"
 #include "ascendo/core/numbers.hpp"
 #include "ascendo/io/data_path.hpp"
 #include "ascendo/io/dispersion_json.hpp"
@@ -17,6 +18,7 @@
 #include "ascendo/sim/dispersion_run.hpp"
 #include "commands.hpp"
 #include "disperse_processes.hpp"
+#include "exports.hpp"
 #include "help_text.hpp"
 #include "progress.hpp"
 #include "report.hpp"
@@ -116,11 +118,11 @@ void add_disperse_command(CLI::App& app) {
     const DispersionSetup setup = make_setup(*a, map);
     const SampleFlight flight(setup);  // flies the nominal mission: invalid input stops here
     const Processes procs;
-    std::unique_ptr<PendingFile> csv, kml;
+    std::unique_ptr<PendingFile> csv;
     std::optional<InputError> out_error;
     if (!a->kml_path.empty() && procs.root()) {
       try {
-        kml = std::make_unique<PendingFile>(a->kml_path);
+        check_output_path(a->kml_path, "--kml");
       } catch (const InputError& e) {
         out_error = e;
       }
@@ -164,8 +166,9 @@ void add_disperse_command(CLI::App& app) {
       for (ImpactFootprint& f : footprints)
         for (std::size_t b = 0; b < impacts.size(); ++b)
           if (flight.bodies()[b].name == f.body) f.impacts = impacts[b];
-      kml->stream() << footprint_kml_text(s.case_name + " impact footprints", setup.nominal.earth.radius_m, footprints);
-      kml->commit();
+      write_user_file(a->kml_path, footprint_kml_text(s.case_name + " impact footprints", setup.nominal.earth.radius_m,
+                                                      footprints),
+                      "KML file");
     }
     if (csv) {
       PendingFile stats(fs::path(a->out_dir) / "statistics.json");
@@ -178,7 +181,7 @@ void add_disperse_command(CLI::App& app) {
     } else {
       print_summary(s);
       if (csv) std::printf("\n  samples.csv and statistics.json written to %s/\n", a->out_dir.c_str());
-      if (kml) std::printf("  impact footprints written to %s\n", a->kml_path.c_str());
+      if (!a->kml_path.empty()) std::printf("  impact footprints written to %s\n", a->kml_path.c_str());
     }
   });
 }

@@ -20,9 +20,6 @@ void add_export_options(CLI::App* cmd, ExportArgs& a) {
                   "UTC instant of lift-off, YYYY-MM-DDThh:mm:ssZ (overrides the case's flight.launch_epoch_utc)");
 }
 
-namespace {
-// The refusals write_user_file would make after the flight, made before it: the path
-// is a directory or a device, or its directory does not exist.
 void check_output_path(const std::string& path, const char* option) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
@@ -35,7 +32,6 @@ void check_output_path(const std::string& path, const char* option) {
     throw InputError("command line", option, "cannot write '" + path + "': the directory '" + dir + "' does not exist");
   }
 }
-}  // namespace
 
 void check_exports(const ExportArgs& a, CaseFile& c) {
   std::string epoch_file = c.mission.source, epoch_key = "flight.launch_epoch_utc";

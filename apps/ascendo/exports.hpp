@@ -19,6 +19,10 @@ struct ExportArgs {
 /// Registers --oem, --kml and --epoch on `cmd`.
 void add_export_options(CLI::App* cmd, ExportArgs& a);
 
+/// The refusals write_user_file (core/files.hpp) would make after a run, made before
+/// it: the path of `option` is a directory or a device, or its directory does not exist.
+void check_output_path(const std::string& path, const char* option);
+
 /// Checks the export options against the case (before the simulation): --epoch
 /// replaces the case's flight.launch_epoch_utc; --oem needs an epoch and a build
 /// with ERFA; an output path must not be a directory or a device, and the two
