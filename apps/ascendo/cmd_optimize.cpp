@@ -26,7 +26,7 @@ namespace {
 struct OptimizeArgs {
   std::string case_path, hessian = "exact", csv_dir, fits_dir, export_guess, maximize, guess_dir;
   std::string steer_from = "kick";
-  int segments = 20, max_iterations = 500, aoa_stages = 0, mesh_max_passes = 6;
+  int segments = 20, max_iterations = 500, aoa_stages = 0, mesh_max_passes = 6, limit_backoff = 3;
   double mesh_tol = 0.0;
   bool json = false, allow_yaw = false;
   ProgressChoice progress;
@@ -73,6 +73,7 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
   rq.limits.max_angle_of_attack_deg = a.max_aoa_deg;
   rq.limits.aoa_stages = a.aoa_stages;
   rq.limits.max_pitch_rate_dps = a.max_pitch_rate_dps;
+  rq.max_backoff_solves = a.limit_backoff;
   if (a.aoa_stages > 0 && !(a.max_aoa_deg > 0.0))
     throw InputError("command line", "--aoa-stages", "restricts the --max-aoa-deg bound, which is not given");
   for (const auto& [key, value] : key_values(a.reflight_tols, "--reflight-tol")) {
@@ -153,6 +154,10 @@ void run(const OptimizeArgs& a) {
   if (rep.status == "mesh_tolerance_unmet")
     throw SolveError("the mesh refinement stopped with a segment error of " + number_text(rep.mesh->max_error) +
                      " above the tolerance " + number_text(rep.mesh->tolerance) + ": stopped by " + rep.mesh->stopped_by);
+  if (rep.status == "path_limit_exceeded")
+    throw VerificationError("the CVODE re-flight exceeds a path limit (status path_limit_exceeded): " +
+                            rep.path_check->failures() +
+                            (rep.backoff.stopped_by.empty() ? "" : "; back-off stopped by " + rep.backoff.stopped_by));
   if (!rep.verified())
     throw VerificationError("the CVODE re-flight misses the target (status reflight_mismatch): " +
                             (rep.verification ? rep.verification->failures() : rep.reflight_error));
@@ -204,6 +209,9 @@ void add_optimize_command(CLI::App& app) {
                   "stage)")->check(integer_in(0, 1000));
   cmd->add_option("--max-pitch-rate-dps", a->max_pitch_rate_dps, "Turn-rate limit of the thrust direction in every burn, "
                   "between consecutive collocation points and from the kick's attitude [deg/s]")->check(decimal_number());
+  cmd->add_option("--limit-backoff", a->limit_backoff, "Re-solves at most with a bound tightened by the re-flown "
+                  "excess when the CVODE re-flight exceeds a path limit (default 3; 0: none); a re-flight still beyond "
+                  "a limit is path_limit_exceeded (exit 4)")->check(integer_in(0, 10));
   cmd->add_option("--cutoff-min", a->cutoff_min_s, "Let the last stage cut off early (liquid), after at least this many "
                   "seconds of burn")->check(decimal_number());
   cmd->add_option("--cutoff", a->cutoffs, "STAGE=MIN_S, repeatable: let that stage (1-based) cut off early (liquid) after at "
@@ -214,7 +222,8 @@ void add_optimize_command(CLI::App& app) {
                 d.speed_mps, d.flight_angle_deg, d.altitude_m / 1e3, d.eccentricity, d.angle_deg, d.arg_perigee_deg);
   cmd->add_option("--reflight-tol", a->reflight_tols,
                   std::string("KEY=VALUE, repeatable: how far the CVODE re-flight may land from the target before the answer "
-                              "counts as wrong (status reflight_mismatch, exit 4); keys ") +
+                              "counts as wrong (status reflight_mismatch, exit 4; aoa_deg and q_rel: how far the re-flight may "
+                              "exceed the path limits, status path_limit_exceeded); keys ") +
                       opt::kReflightToleranceKeys + defaults + " (docs/optimizer.md)");
   cmd->footer(kOptimizeHelp);
   cmd->callback([a] { run(*a); });

@@ -45,7 +45,8 @@ std::string exit_status_text(const std::string& command) {
       "  2  bad input: a case file, table, fit file, option or command (the message names the file and key)\n"
       "  3  solver failure: " + solver_failure;
   if (command.empty() || command == "optimize")
-    text += "\n  4  verification failure: optimize's re-flight misses the target (status reflight_mismatch)";
+    text += "\n  4  verification failure: optimize's re-flight misses the target (status reflight_mismatch) or exceeds a "
+            "path limit (status path_limit_exceeded)";
   return text;
 }
 

@@ -112,6 +112,24 @@ json verification_json(const opt::ReflightCheck& check) {
           {"passed", check.passed()}, {"checks", checks}};
 }
 
+json path_check_json(const opt::OptimizeReport& rep) {
+  json checks = json::array();
+  if (rep.path_check)
+    for (const opt::PathLimitCheckItem& c : rep.path_check->checks)
+      checks.push_back({{"name", c.name}, {"limit", c.limit}, {"reflown", c.reflown}, {"excess", c.excess},
+                        {"tolerance", c.tolerance}, {"t_s", c.t_s}, {"burn", c.burn}, {"stage", c.stage},
+                        {"coast", c.coast}, {"passed", c.passed}});
+  json imposed = json::array();
+  for (const opt::AscentPathLimits& l : rep.backoff.imposed)
+    imposed.push_back({{"max_q_kpa", l.max_dynamic_pressure_pa / 1e3},
+                       {"max_q_alpha_kpa_deg", l.max_q_alpha_pa_rad / 1e3 * kDegPerRad},
+                       {"max_angle_of_attack_deg", l.max_angle_of_attack_deg}});
+  return {{"what", "CVODE re-flight samples against the requested limits"},
+          {"passed", rep.path_check ? rep.path_check->passed() : false},
+          {"checks", checks},
+          {"backoff", {{"solves", rep.backoff.solves}, {"imposed", imposed}, {"stopped_by", rep.backoff.stopped_by}}}};
+}
+
 std::string line(const char* format, ...) __attribute__((format(printf, 1, 2)));
 std::string line(const char* format, ...) {
   char buf[512];
@@ -254,6 +272,7 @@ json optimize_json(const std::string& case_name, const opt::OptimizeRequest& rq,
   j["max_turn_rate_dps"] = max_turn_rate_dps(r);
   if (rep.collocation_injection) j["injection"] = flight_point_json(*rep.collocation_injection);
   if (rep.verification) j["verification"] = verification_json(*rep.verification);
+  if (rep.path_check) j["path_limits"] = path_check_json(rep);
   if (!rep.reflight_error.empty()) j["reflight_error"] = rep.reflight_error;
   if (rep.resimulated)
     j["resimulated"] = {{"outcome", to_string(rep.resimulated->simulation.outcome)},
@@ -380,6 +399,22 @@ std::string optimize_summary(const std::string& case_name, const opt::OptimizeRe
     for (const opt::ReflightCheckItem& c : check.checks)
       out += line("  %-26s %16.6f %16.6f %12.6f %10.4g  %s\n", c.name.c_str(), c.target, c.reflown, c.difference,
                   c.tolerance, c.passed ? "ok" : "MISMATCH");
+  }
+  if (rep.path_check) {
+    const opt::PathLimitBackoff& b = rep.backoff;
+    out += line("\n  path limits (CVODE re-flight against the requested limits): %s, %d back-off re-solve%s%s\n",
+                rep.path_check->passed() ? "passed" : "EXCEEDED", b.solves, b.solves == 1 ? "" : "s",
+                b.stopped_by.empty() ? "" : (", stopped by " + b.stopped_by).c_str());
+    out += line("  %-26s %12s %12s %10s %10s %9s  %s\n", "limit", "limit", "re-flown", "excess", "tolerance", "t [s]", "phase");
+    for (const opt::PathLimitCheckItem& c : rep.path_check->checks)
+      out += line("  %-26s %12.4f %12.4f %10.4f %10.4g %9.2f  %s %d (stage %d)  %s\n", c.name.c_str(), c.limit,
+                  c.reflown, c.excess, c.tolerance, c.t_s, c.coast ? "coast before burn" : "burn", c.burn, c.stage,
+                  c.passed ? "ok" : "EXCEEDED");
+    if (b.solves > 0) {
+      const opt::AscentPathLimits& l = b.imposed.back();
+      out += line("  bounds imposed in the last solve: q %.4g kPa, q-alpha %.4g kPa deg, angle of attack %.4f deg\n",
+                  l.max_dynamic_pressure_pa / 1e3, l.max_q_alpha_pa_rad / 1e3 * kDegPerRad, l.max_angle_of_attack_deg);
+    }
   }
   return out;
 }

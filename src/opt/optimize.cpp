@@ -160,10 +160,83 @@ void refine(const Mission& mission, const Atmosphere& atm, const OptimiserModels
   }
 }
 
+// Steps 3–6 of the pipeline for `rq` (its limits as imposed): the payload's fixed
+// point from `warm` (else the request's or the simulated guess) and the mesh
+// refinement. Returns the mission with the solved payload and coasts; the report holds
+// the last solve (not converged: the run stops there).
+template <class Atmosphere>
+Mission solve_program(Mission m, const Atmosphere& atm, const OptimiserModels& models, const OptimizeRequest& rq,
+                      std::optional<AscentGuess> warm, OptimizeReport& rep) {
+  const SteerFrom from = rq.program.steer_from;
+  for (int k = 0; k < rq.max_solves; ++k) {
+    const SimulatedStart s = start_from_simulation(m, rq.sim, from, rq.guess_sample_step_s);
+    rep.guess_injection = s.guess_injection;
+    solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep);
+    // The previous payload's solution usually starts the next solve close to its answer;
+    // where Ipopt does not converge from it, the simulated gravity turn of this payload
+    // is the independent second start.
+    if (!rep.result.solved() && warm) solve_once(m, atm, models, rq, s.start, s.guess, rep);
+    if (!rep.result.solved()) return m;
+    const double change = rep.solution.payload_kg - m.vehicle.payload_kg;
+    m.vehicle.payload_kg = rep.solution.payload_kg;
+    if (!rq.program.coast_max_s.empty()) m.staging.coast_before_s = rep.solution.coast_s;
+    // A lift-off start does not depend on the payload: one solve is exact.
+    if (from == SteerFrom::kLiftoff || std::fabs(change) < rq.payload_tolerance_kg) break;
+    warm = warm_guess(rep.result, rep.burn_stage.size());
+  }
+  if (rq.mesh.tolerance > 0.0) refine(m, atm, models, rq, rep);
+  return m;
+}
+
+// Step 7: the solution re-flown and judged against the target. False when the
+// re-flight has no injection (the status is then set).
+bool fly_back(Mission m, const OptimizeRequest& rq, OptimizeReport& rep) {
+  // A stage that cut off is re-flown with the burn it made; its unburnt propellant
+  // counts as structure (it separates with the stage, or stays in the final mass).
+  for (std::size_t k = 0; k < m.vehicle.stages.size(); ++k) {
+    if (!(rq.program.cutoff_min_of(k) > 0.0)) continue;
+    Stage& st = m.vehicle.stages[k];
+    const double burn = rep.solution.stage_burn_s.at(k);
+    const double unburnt = st.mdot_kgps() * (st.burn_time_s - burn);
+    st.propellant_kg -= unburnt;
+    st.structure_kg += unburnt;
+    st.burn_time_s = burn;
+  }
+  rep.mission = steered_mission(m, rq.program.steer_from);
+  rep.collocation_injection = collocation_injection(rep.mission, rep.result);
+  rep.resimulated.reset();
+  rep.verification.reset();
+  rep.path_check.reset();
+  try {
+    rep.resimulated = resimulate(rep.mission, rq.sim, rep.result);
+  } catch (const VerificationError& e) {
+    rep.reflight_error = e.what();
+    rep.status = "reflight_mismatch";
+    return false;
+  }
+  rep.verification = rq.injection ? verify_reflight(*rq.injection, rep.resimulated->injection, rq.tolerances)
+                                  : verify_reflight(rq.orbit, m.earth, rep.resimulated->orbit, rq.tolerances);
+  if (rq.injection) rep.verification->checks.push_back(reached_orbit_check(rep.resimulated->simulation));
+  return true;
+}
+
+// Step 8: the imposed limits tightened by each failed check's excess plus its
+// tolerance (the excess is over the requested limit, so a structural overshoot of
+// the interpolation between points is taken off the bound once).
+AscentPathLimits backed_off(AscentPathLimits imposed, const PathLimitCheck& check) {
+  for (const PathLimitCheckItem& c : check.checks) {
+    if (c.passed) continue;
+    const double by = c.excess + c.tolerance;
+    if (c.name == "q_kpa") imposed.max_dynamic_pressure_pa -= by * 1e3;
+    else if (c.name == "q_alpha_kpa_deg") imposed.max_q_alpha_pa_rad -= by * 1e3 * kRadPerDeg;
+    else if (c.name == "angle_of_attack_deg") imposed.max_angle_of_attack_deg -= by;
+  }
+  return imposed;
+}
+
 template <class Atmosphere>
 void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& models, const OptimizeRequest& rq,
          OptimizeReport& rep) {
-  const SteerFrom from = rq.program.steer_from;
   Mission m = input;
   const std::size_t n_stages = m.vehicle.stages.size();
   // The guess flies each free coast at a quarter of its bound (at most 60 s: a long
@@ -173,50 +246,52 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
     for (std::size_t k = 1; k < n_stages; ++k)
       m.staging.coast_before_s[k] = std::min(0.25 * rq.program.coast_max_s[k], 60.0);
   }
+  OptimizeRequest imposed = rq;
   std::optional<AscentGuess> warm;
-  for (int k = 0; k < rq.max_solves; ++k) {
-    const SimulatedStart s = start_from_simulation(m, rq.sim, from, rq.guess_sample_step_s);
-    rep.guess_injection = s.guess_injection;
-    solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep);
-    // The previous payload's solution usually starts the next solve close to its answer;
-    // where Ipopt does not converge from it, the simulated gravity turn of this payload
-    // is the independent second start.
-    if (!rep.result.solved() && warm) solve_once(m, atm, models, rq, s.start, s.guess, rep);
-    if (!rep.result.solved()) {
-      rep.mission = m;
+  std::optional<OptimizeReport> before;  // the answer before a back-off solve
+  rep.backoff.imposed = {rq.limits};
+  for (;;) {
+    const Mission solved = solve_program(m, atm, models, imposed, warm, rep);
+    const bool flown = rep.result.solved() && fly_back(solved, imposed, rep);
+    if (!flown && before) {  // a failed back-off solve leaves the previous answer reported
+      const std::string why = "the back-off solve " + std::to_string(rep.backoff.solves) + " (" +
+                              (rep.result.solved() ? std::string("its re-flight failed") : to_string(rep.result.status)) +
+                              ")";
+      const int solves = rep.solves;
+      PathLimitBackoff b = rep.backoff;
+      rep = std::move(*before);
+      rep.solves = solves;
+      rep.backoff = std::move(b);
+      rep.backoff.stopped_by = why;
       return;
     }
-    const double change = rep.solution.payload_kg - m.vehicle.payload_kg;
-    m.vehicle.payload_kg = rep.solution.payload_kg;
-    if (!rq.program.coast_max_s.empty()) m.staging.coast_before_s = rep.solution.coast_s;
-    // A lift-off start does not depend on the payload: one solve is exact.
-    if (from == SteerFrom::kLiftoff || std::fabs(change) < rq.payload_tolerance_kg) break;
+    if (!flown) {
+      if (!rep.result.solved()) rep.mission = solved;
+      return;
+    }
+    if (!rq.limits.any()) return;
+    rep.path_check = verify_path_limits(rq.limits, *rep.resimulated, rq.tolerances);
+    if (rep.path_check->passed() || !rep.verification->passed()) return;
+    if (rep.backoff.solves >= rq.max_backoff_solves) {
+      rep.backoff.stopped_by = "the back-off limit (" + std::to_string(rq.max_backoff_solves) + " re-solves)";
+      return;
+    }
+    const AscentPathLimits next = backed_off(imposed.limits, *rep.path_check);
+    const auto spent = [](double requested, double tightened) { return requested > 0.0 && !(tightened > 0.0); };
+    if (spent(rq.limits.max_dynamic_pressure_pa, next.max_dynamic_pressure_pa) ||
+        spent(rq.limits.max_q_alpha_pa_rad, next.max_q_alpha_pa_rad) ||
+        spent(rq.limits.max_angle_of_attack_deg, next.max_angle_of_attack_deg)) {
+      rep.backoff.stopped_by = "a bound tightened to zero";
+      return;
+    }
+    before = rep;
+    imposed.limits = next;
+    ++rep.backoff.solves;
+    rep.backoff.imposed.push_back(next);
+    rep.mesh.reset();
     warm = warm_guess(rep.result, rep.burn_stage.size());
+    m = solved;
   }
-  if (rq.mesh.tolerance > 0.0) refine(m, atm, models, rq, rep);
-  // A stage that cut off is re-flown with the burn it made; its unburnt propellant
-  // counts as structure (it separates with the stage, or stays in the final mass).
-  for (std::size_t k = 0; k < n_stages; ++k) {
-    if (!(rq.program.cutoff_min_of(k) > 0.0)) continue;
-    Stage& st = m.vehicle.stages[k];
-    const double burn = rep.solution.stage_burn_s.at(k);
-    const double unburnt = st.mdot_kgps() * (st.burn_time_s - burn);
-    st.propellant_kg -= unburnt;
-    st.structure_kg += unburnt;
-    st.burn_time_s = burn;
-  }
-  rep.mission = steered_mission(m, from);
-  rep.collocation_injection = collocation_injection(rep.mission, rep.result);
-  try {
-    rep.resimulated = resimulate(rep.mission, rq.sim, rep.result);
-  } catch (const VerificationError& e) {
-    rep.reflight_error = e.what();
-    rep.status = "reflight_mismatch";
-    return;
-  }
-  rep.verification = rq.injection ? verify_reflight(*rq.injection, rep.resimulated->injection, rq.tolerances)
-                                  : verify_reflight(rq.orbit, m.earth, rep.resimulated->orbit, rq.tolerances);
-  if (rq.injection) rep.verification->checks.push_back(reached_orbit_check(rep.resimulated->simulation));
 }
 
 OptimiserModels models_for(const Mission& mission, const OptimizeRequest& rq) {
@@ -242,6 +317,8 @@ void OptimizeRequest::validate(const Mission& mission) const {
   if (!(std::isfinite(steering_regularisation) && steering_regularisation >= 0.0))
     throw InputError(f, "steering_regularisation", "must be finite and not negative");
   if (max_solves < 1) throw InputError(f, "max_solves", "at least one solve");
+  if (max_backoff_solves < 0 || max_backoff_solves > 10)
+    throw InputError(f, "max_backoff_solves", "must lie in [0, 10]");
   if (!(payload_tolerance_kg > 0.0)) throw InputError(f, "payload_tolerance_kg", "must be positive");
   if (!(guess_sample_step_s > 0.0)) throw InputError(f, "guess_sample_step_s", "must be positive");
   mesh.validate();
@@ -278,6 +355,7 @@ OptimizeReport optimize(const Mission& mission, const OptimizeRequest& request) 
   if (rep.status.empty())
     rep.status = rep.verification ? verified_status(rep.result, *rep.verification) : to_string(rep.result.status);
   if (rep.status == "solved" && rep.mesh && !rep.mesh->tolerance_met) rep.status = "mesh_tolerance_unmet";
+  if (rep.status == "solved" && rep.path_check && !rep.path_check->passed()) rep.status = "path_limit_exceeded";
   if (rep.resimulated)
     rep.warnings = path_warnings(rep.resimulated->path, "CVODE re-flight");
   else if (rep.converged())

@@ -1,7 +1,9 @@
 // Judging the re-flight of an optimised ascent (opt/verify.hpp).
 #include "ascendo/opt/verify.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <cstdio>
 
 #include "ascendo/core/angles.hpp"
@@ -42,6 +44,8 @@ void ReflightTolerances::validate() const {
   need(eccentricity, "eccentricity");
   need(angle_deg, "angle_deg");
   need(arg_perigee_deg, "arg_perigee_deg");
+  need(angle_of_attack_deg, "angle_of_attack_deg");
+  need(path_relative, "path_relative");
 }
 
 void ReflightTolerances::set(const std::string& key, double value) {
@@ -54,6 +58,8 @@ void ReflightTolerances::set(const std::string& key, double value) {
   else if (key == "e") eccentricity = value;
   else if (key == "angle_deg") angle_deg = value;
   else if (key == "argp_deg") arg_perigee_deg = value;
+  else if (key == "aoa_deg") angle_of_attack_deg = value;
+  else if (key == "q_rel") path_relative = value;
   else throw InputError(kWhere, key, std::string("unknown tolerance (") + kReflightToleranceKeys + ")");
 }
 
@@ -80,6 +86,99 @@ std::string ReflightCheck::failures() const {
 const char* verified_status(const SolveResult& result, const ReflightCheck& check) {
   if (result.solved() && !check.passed()) return "reflight_mismatch";
   return to_string(result.status);
+}
+
+bool PathLimitCheck::passed() const {
+  for (const PathLimitCheckItem& c : checks)
+    if (!c.passed) return false;
+  return true;
+}
+
+std::string PathLimitCheck::failures() const {
+  std::string s;
+  char buf[320];
+  for (const PathLimitCheckItem& c : checks) {
+    if (c.passed) continue;
+    std::snprintf(buf, sizeof buf, "%s%s: re-flown %.6g at t = %.2f s (%s %d, stage %d), limit %.6g, excess %.4g exceeds %.4g",
+                  s.empty() ? "" : "; ", c.name.c_str(), c.reflown, c.t_s, c.coast ? "coast before burn" : "burn", c.burn,
+                  c.stage, c.limit, c.excess, c.tolerance);
+    s += buf;
+  }
+  return s;
+}
+
+PathLimitCheck verify_path_limits(const AscentPathLimits& lim, const Resimulation& reflight,
+                                  const ReflightTolerances& tol) {
+  tol.validate();
+  lim.validate();
+  PathLimitCheck out;
+  const PathExtremes& e = reflight.path;
+  const auto stage_of = [&e](int burn) {
+    for (const PhaseExtremes& p : e.phases)
+      if (!p.coast && p.burn == burn) return p.stage;
+    return 0;
+  };
+  const auto at = [](PathLimitCheckItem& c, const PhaseExtremes* p, double t) {
+    c.t_s = t;
+    if (!p) return;
+    c.burn = p->burn;
+    c.stage = p->stage;
+    c.coast = p->coast;
+  };
+  if (lim.max_dynamic_pressure_pa > 0.0) {
+    PathLimitCheckItem c;
+    c.name = "q_kpa";
+    c.limit = lim.max_dynamic_pressure_pa / 1e3;
+    c.reflown = e.max_dynamic_pressure_pa / 1e3;
+    c.tolerance = tol.path_relative * c.limit;
+    const PhaseExtremes* p = e.where_max_q();
+    at(c, p, p ? p->max_q_t_s : 0.0);
+    out.checks.push_back(c);
+  }
+  if (lim.max_q_alpha_pa_rad > 0.0) {
+    PathLimitCheckItem c;
+    c.name = "q_alpha_kpa_deg";
+    c.limit = lim.max_q_alpha_pa_rad / 1e3 * kDegPerRad;
+    c.reflown = e.max_q_alpha_pa_rad / 1e3 * kDegPerRad;
+    c.tolerance = tol.path_relative * c.limit;
+    const PhaseExtremes* p = e.where_max_q_alpha();
+    at(c, p, p ? p->max_q_alpha_t_s : 0.0);
+    out.checks.push_back(c);
+  }
+  if (lim.max_angle_of_attack_deg > 0.0) {
+    // The bound as the program imposes it: cos α <= w cos α_max − (1 − w), w = 1 − exp(−q/q_fade).
+    PathLimitCheckItem c;
+    c.name = "angle_of_attack_deg";
+    c.limit = lim.max_angle_of_attack_deg;
+    c.excess = -HUGE_VAL;
+    c.tolerance = tol.angle_of_attack_deg;
+    const double cos_max = std::cos(lim.max_angle_of_attack_deg * kRadPerDeg);
+    for (const ReflownAttitude& a : reflight.attitude) {
+      const int stage = stage_of(a.burn);
+      if (!lim.bounds_aoa_of_stage(stage)) continue;
+      double bound = lim.max_angle_of_attack_deg;
+      if (lim.aoa_fade_q_pa > 0.0) {
+        const double w = 1.0 - std::exp(-a.dynamic_pressure_pa / lim.aoa_fade_q_pa);
+        bound = std::acos(std::clamp(w * cos_max - (1.0 - w), -1.0, 1.0)) * kDegPerRad;
+      }
+      const double x = a.angle_of_attack_deg - bound;
+      if (x > c.excess) {
+        c.excess = x;
+        c.limit = bound;
+        c.reflown = a.angle_of_attack_deg;
+        c.t_s = a.t_s;
+        c.burn = a.burn;
+        c.stage = stage;
+      }
+    }
+    if (c.excess == -HUGE_VAL) c.excess = c.reflown - c.limit;  // no bounded sample
+    out.checks.push_back(c);
+  }
+  for (PathLimitCheckItem& c : out.checks) {
+    if (c.name != "angle_of_attack_deg") c.excess = c.reflown - c.limit;
+    c.passed = std::isfinite(c.excess) && c.excess <= c.tolerance;
+  }
+  return out;
 }
 
 ReflightCheck verify_reflight(const InjectionTarget& target, const FlightPoint& reflown,

@@ -7,20 +7,24 @@ Checks, each from the files the commands write and not from their summaries:
   - `ascendo optimize` exits 0 with status "solved" (the CVODE re-flight verified);
   - the re-flight's perigee and apogee altitudes lie within 1 km of 400 km;
   - the re-flown dynamic pressure (column q_pa of resimulated_vehicle.csv) stays
-    below 45 kPa;
-  - the re-flown angle of attack stays below 5 deg wherever the optimiser steers
-    stage 1 (the bound applies there): it is recomputed here from the re-flown ECI
-    states and the thrust direction of pitch_program.csv (pitch from the geodetic
-    vertical and heading, the quadratic through each segment's nodes and midpoint),
-    against the velocity relative to the air (Earth rotation and the case's wind
-    profile, data/cases/example_winds.csv, with its quintic smoothstep);
+    within 45 kPa (+0.2 %, the verification's tolerance) on every phase, burns and coasts;
+  - the re-flown angle of attack stays within 5 deg (+0.01 deg, the verification's
+    tolerance) wherever q exceeds 1 kPa under the optimiser's steering, on every burn
+    phase (the bound applies to every stage; above 1 kPa its fade relaxes it by less
+    than 1e-8 deg): it is recomputed here from the re-flown ECI states and the thrust
+    direction of pitch_program.csv (pitch from the geodetic vertical and heading, the
+    quadratic through each segment's nodes and midpoint), against the velocity
+    relative to the air (Earth rotation and the case's wind profile,
+    data/cases/example_winds.csv, with its quintic smoothstep);
+  - the JSON's path_limits verdict passed, and the back-off re-solves it reports;
   - `ascendo simulate CASE --pitch-table DIR/pitch_program.csv` flies the table's
     payload and reaches perigee and apogee within 2 km of the optimiser's re-flight.
 
-The limits hold at the collocation points (nodes and midpoints); between them the
-re-flown trajectory may exceed them a little: 0.5 % of q and 0.2 deg of angle of
-attack are allowed (at 20 segments per burn the re-flight reaches 5.13 deg where the
-points hold 5.000 deg).
+The limits are imposed at the collocation points (nodes and midpoints); between them
+the quadratic control overshoots the bound at the end of the bounded arc (5.127 deg
+where the points hold 5.000). The pipeline re-flies the answer, tightens the bound by
+the excess and re-solves (docs/liquid-launcher.md), so the re-flight holds the limits
+within the tolerances checked here.
 
 Usage: liquid_kourou_check.py ASCENDO CASE OUTDIR. Exit status 1 with a message on a
 failure; the measured figures are printed.
@@ -36,7 +40,7 @@ import sys
 OMEGA = 7.292115e-5  # WGS 84 rotation rate, rad/s
 TARGET_KM, ORBIT_TOL_KM, TABLE_TOL_KM = 400.0, 1.0, 2.0
 MAX_Q_PA, MAX_AOA_DEG = 45000.0, 5.0
-Q_SLACK, AOA_SLACK_DEG = 0.005, 0.2
+Q_SLACK, AOA_SLACK_DEG, LOADED_Q_PA = 0.002, 0.01, 1000.0
 
 
 def rows(path):
@@ -89,8 +93,17 @@ def main():
         print("optimize exited %d: %s" % (opt.returncode, opt.stderr.strip()))
         return 1
     j = json.loads(opt.stdout)
-    print("status %s, payload %.3f kg, %d iterations, %.2f s total wall" %
-          (j["status"], j["payload_kg"], j["iterations"], j.get("total_wall_s", float("nan"))))
+    print("status %s, payload %.3f kg, %d iterations in the last of %d solves, %.2f s total wall" %
+          (j["status"], j["payload_kg"], j["iterations"], j["solves"], j.get("total_wall_s", float("nan"))))
+    pl = j.get("path_limits")
+    if not pl:
+        failures.append("no path_limits verdict in the JSON")
+    else:
+        print("path limits %s after %d back-off re-solves; imposed angle-of-attack bounds %s deg" %
+              ("passed" if pl["passed"] else "EXCEEDED", pl["backoff"]["solves"],
+               ", ".join("%.4f" % b["max_angle_of_attack_deg"] for b in pl["backoff"]["imposed"])))
+        if not pl["passed"]:
+            failures.append("the JSON's path_limits verdict failed")
     if j["status"] != "solved":
         failures.append("status %s, expected solved" % j["status"])
     orbit = j["resimulated"]["orbit"]
@@ -101,7 +114,8 @@ def main():
 
     flown = rows(os.path.join(out, "resimulated_vehicle.csv"))
     q_max = max(float(r["q_pa"]) for r in flown)
-    print("re-flown max q: %.1f Pa" % q_max)
+    q_at = next(float(r["t_s"]) for r in flown if float(r["q_pa"]) == q_max)
+    print("re-flown max q: %.1f Pa at t = %.1f s (%d samples, every phase)" % (q_max, q_at, len(flown)))
     if not q_max <= MAX_Q_PA * (1.0 + Q_SLACK):
         failures.append("re-flown max q %.1f Pa above %g Pa" % (q_max, MAX_Q_PA))
 
@@ -111,16 +125,15 @@ def main():
     for r in pitch:
         burns.setdefault(int(r["burn"]), []).append((float(r["t_s"]), float(r["pitch_deg"]), float(r["yaw_deg"])))
     events = rows(os.path.join(out, "resimulated_events.csv"))
-    sep1 = next(float(e["t_s"]) for e in events if e["body"] == "vehicle" and e["event"] == "separation"
-                and e["stage"] == "1")
     wind = wind_profile(os.path.join(os.path.dirname(case), "example_winds.csv"))
     steer_from = burns[1][0][0]
-    aoa_max, aoa_at, samples = 0.0, float("nan"), 0
+    steer_to = max(b[-1][0] for b in burns.values())
+    aoa_max, samples = {}, 0
     for r in flown:
         t = float(r["t_s"])
-        if not (steer_from <= t <= sep1) or r["event"]:
-            continue  # stage 1 under the optimiser's steering (event rows sit on phase boundaries)
-        rows_b = next(b for b in sorted(burns.values()) if b[0][0] <= t <= b[-1][0])
+        if not (steer_from <= t <= steer_to) or r["event"] or float(r["q_pa"]) <= LOADED_Q_PA:
+            continue  # under load and the optimiser's steering (event rows sit on phase boundaries)
+        burn, rows_b = next((k, b) for k, b in sorted(burns.items()) if b[0][0] <= t <= b[-1][0])
         # Rows 2i, 2i+1, 2i+2 of a burn are the nodes and the midpoint of segment i:
         # the quadratic through them, as the optimiser's control interpolant.
         i = min(max(k for k in range(0, len(rows_b) - 1, 2) if rows_b[k][0] <= t), len(rows_b) - 3)
@@ -138,14 +151,15 @@ def main():
         vrel = [v[k] - rot[k] - we * east[k] - wn * north[k] for k in range(3)]
         a = angle_deg(u, vrel)
         samples += 1
-        if a > aoa_max:
-            aoa_max, aoa_at = a, t
-    print("re-flown max angle of attack under the optimised steering of stage 1: %.3f deg at t = %.1f s (%d samples)"
-          % (aoa_max, aoa_at, samples))
+        if a > aoa_max.get(burn, (0.0, 0.0))[0]:
+            aoa_max[burn] = (a, t)
+    for burn, (a, t) in sorted(aoa_max.items()):
+        print("re-flown max angle of attack where q > %g kPa, burn phase %d: %.4f deg at t = %.1f s"
+              % (LOADED_Q_PA / 1e3, burn, a, t))
+        if not a <= MAX_AOA_DEG + AOA_SLACK_DEG:
+            failures.append("re-flown angle of attack %.4f deg in burn phase %d above %g deg" % (a, burn, MAX_AOA_DEG))
     if samples < 20:
-        failures.append("only %d re-flown samples in stage 1" % samples)
-    if not aoa_max <= MAX_AOA_DEG + AOA_SLACK_DEG:
-        failures.append("re-flown angle of attack %.3f deg above %g deg" % (aoa_max, MAX_AOA_DEG))
+        failures.append("only %d re-flown samples under load" % samples)
 
     sim = subprocess.run([cli, "simulate", case, "--json", "--pitch-table", os.path.join(out, "pitch_program.csv")],
                          capture_output=True, text=True)

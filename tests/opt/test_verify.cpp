@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "ascendo/core/angles.hpp"
 #include "ascendo/io/case_file.hpp"
@@ -287,6 +289,144 @@ TEST(Verify, OrbitRunChoosesItsChecks) {
   EXPECT_FALSE(cut.verified());
   EXPECT_EQ(cut.status, to_string(cut.result.status));
   EXPECT_NE(cut.status, "solved");
+}
+
+// ---- the requested path limits on the re-flight ----------------------------------
+
+// A constructed re-flight: stage 1 at 30 kPa with 5.1 deg, stage 2 at 10 Pa with 20 deg
+// (where the bound fades), q up to 45.05 kPa in a coast.
+Resimulation constructed_reflight() {
+  Resimulation r;
+  PhaseExtremes b1, c2, b2;
+  b1.burn = 1;
+  b1.stage = 1;
+  c2.coast = true;
+  c2.burn = 2;
+  c2.stage = 2;
+  b2.burn = 2;
+  b2.stage = 2;
+  r.attitude = {{10.0, 1, Vec3<double>::UnitX(), 30e3, 4.9}, {11.0, 1, Vec3<double>::UnitX(), 30e3, 5.1},
+                {200.0, 2, Vec3<double>::UnitX(), 10.0, 20.0}};
+  for (const ReflownAttitude& a : r.attitude) (a.burn == 1 ? b1 : b2).add(a.t_s, a.dynamic_pressure_pa, deg_to_rad(a.angle_of_attack_deg), UsualPathValues::kLoadedQ_pa);
+  c2.add(150.0, 45.05e3, 0.0, UsualPathValues::kLoadedQ_pa);
+  r.path.phases = {b1, c2, b2};
+  r.path.finish();
+  return r;
+}
+
+TEST(Verify, PathLimitsJudgedOnTheReflownSamples) {
+  const Resimulation r = constructed_reflight();
+  AscentPathLimits lim;
+  lim.max_angle_of_attack_deg = 5.0;
+  lim.max_dynamic_pressure_pa = 45e3;
+  const PathLimitCheck c = verify_path_limits(lim, r);
+  ASSERT_EQ(c.checks.size(), 2u);
+  EXPECT_FALSE(c.passed());
+  // q: 45.05 kPa in the coast before burn 2, 0.11 % above: within the 0.2 % tolerance.
+  EXPECT_EQ(c.checks[0].name, "q_kpa");
+  EXPECT_NEAR(c.checks[0].excess, 0.05, 1e-12);
+  EXPECT_NEAR(c.checks[0].tolerance, 0.09, 1e-12);
+  EXPECT_TRUE(c.checks[0].passed);
+  EXPECT_TRUE(c.checks[0].coast);
+  // α: 0.1 deg above at t = 11 s in stage 1 (q = 30 kPa: the faded bound is 5 deg to
+  // 1e-12); the 20 deg at 10 Pa in stage 2 lie within the faded bound there,
+  // acos(w cos 5° − (1 − w)) = 129.6 deg with w = 1 − exp(−10/50).
+  const PathLimitCheckItem& a = c.checks[1];
+  EXPECT_EQ(a.name, "angle_of_attack_deg");
+  EXPECT_FALSE(a.passed);
+  EXPECT_NEAR(a.excess, 0.1, 1e-9);
+  EXPECT_DOUBLE_EQ(a.t_s, 11.0);
+  EXPECT_EQ(a.burn, 1);
+  EXPECT_EQ(a.stage, 1);
+  EXPECT_NE(c.failures().find("angle_of_attack_deg: re-flown 5.1 at t = 11.00 s (burn 1, stage 1)"), std::string::npos)
+      << c.failures();
+  // Without the fade, stage 2's 20 deg is the largest excess; a looser tolerance passes stage 1.
+  lim.aoa_fade_q_pa = 0.0;
+  EXPECT_NEAR(verify_path_limits(lim, r).checks[1].excess, 15.0, 1e-9);
+  lim.aoa_fade_q_pa = AscentPathLimits::kDefaultAoaFadeQ_pa;
+  ReflightTolerances tol;
+  tol.set("aoa_deg", 0.2);
+  EXPECT_TRUE(verify_path_limits(lim, r, tol).passed());
+  lim.max_dynamic_pressure_pa = 44e3;  // 1.05 kPa above
+  const PathLimitCheck q = verify_path_limits(lim, r, tol);
+  EXPECT_FALSE(q.checks[0].passed);
+  EXPECT_NEAR(q.checks[0].excess, 1.05, 1e-9);
+  // No limits: nothing to judge.
+  EXPECT_TRUE(verify_path_limits(AscentPathLimits{}, r).checks.empty());
+}
+
+// The Kourou liquid launcher at 5 deg and 45 kPa, to 400 km at maximum payload.
+OptimizeRequest kourou_request(const CaseFile& c) {
+  OptimizeRequest rq;
+  rq.orbit.circular_altitude_m = 400e3;
+  rq.objective = AscentObjective::kMaximumPayload;
+  rq.limits.max_angle_of_attack_deg = 5.0;
+  rq.limits.max_dynamic_pressure_pa = 45e3;
+  rq.sim = c.sim;
+  rq.fits_dir = std::string(ASCENDO_SOURCE_DIR) + "/data/fits";
+  return rq;
+}
+
+CaseFile kourou() { return load_case_file(std::string(ASCENDO_SOURCE_DIR) + "/data/cases/liquid_kourou.toml"); }
+
+// Without back-off the Kourou re-flight exceeds the angle-of-attack bound between
+// collocation points (the quadratic control at the end of the bounded arc of burn 3,
+// 45-65 s): status path_limit_exceeded, with the excess recomputed here from the
+// re-flown states and thrust directions.
+TEST(Verify, ReflightBeyondAPathLimitIsNotSolved) {
+  const CaseFile c = kourou();
+  OptimizeRequest rq = kourou_request(c);
+  rq.max_backoff_solves = 0;
+  const OptimizeReport rep = optimize(c.mission, rq);
+  ASSERT_TRUE(rep.resimulated.has_value()) << rep.status;
+  ASSERT_TRUE(rep.verification && rep.verification->passed()) << rep.verification->failures();
+  ASSERT_TRUE(rep.path_check.has_value());
+  EXPECT_EQ(rep.status, "path_limit_exceeded");
+  EXPECT_FALSE(rep.verified());
+  EXPECT_EQ(rep.backoff.stopped_by, "the back-off limit (0 re-solves)");
+  const PathLimitCheckItem& a = rep.path_check->checks.at(1);
+  EXPECT_EQ(a.name, "angle_of_attack_deg");
+  EXPECT_FALSE(a.passed);
+  // The largest α where q > 1 kPa, from the samples: v − ω × r − wind against the thrust.
+  const Mission& m = rep.mission;
+  double worst = 0.0, at = 0.0;
+  for (const FlightPoint& p : rep.resimulated->simulation.bodies.front().samples)
+    for (const ReflownAttitude& s : rep.resimulated->attitude) {
+      if (s.t_s != p.t_s || s.dynamic_pressure_pa < 1e3) continue;
+      const Vec3<double> r = p.x_eci.head<3>();
+      Vec3<double> up, east, north;
+      local_axes_eci(m.earth, r, up, east, north);
+      double we, wn;
+      m.wind->east_north(p.altitude_m, we, wn);
+      const Vec3<double> air = p.x_eci.segment<3>(3) - Vec3<double>(0.0, 0.0, m.earth.omega_radps).cross(r) -
+                               we * east - wn * north;
+      const double alpha = rad_to_deg(std::atan2(s.thrust_dir_eci.cross(air).norm(), s.thrust_dir_eci.dot(air)));
+      if (alpha > worst) worst = alpha, at = s.t_s;
+    }
+  std::printf("re-flown alpha %.4f deg at %.2f s, check %.4f deg at %.2f s (burn %d)\n", worst, at, a.reflown, a.t_s,
+              a.burn);
+  EXPECT_NEAR(a.reflown, worst, 1e-6);
+  EXPECT_DOUBLE_EQ(a.t_s, at);
+  EXPECT_NEAR(a.excess, worst - 5.0, 1e-6);
+  EXPECT_GT(a.excess, 0.05);
+  EXPECT_EQ(a.stage, 1);
+}
+
+// With the back-off the bound is tightened by the excess and the problem re-solved:
+// the re-flight holds 5 deg within the tolerance, at a tighter imposed bound.
+TEST(Verify, BackOffHoldsTheLimitOnTheReflight) {
+  const CaseFile c = kourou();
+  const OptimizeRequest rq = kourou_request(c);
+  const OptimizeReport held = optimize(c.mission, rq);
+  EXPECT_EQ(held.status, "solved") << (held.path_check ? held.path_check->failures() : held.status);
+  ASSERT_TRUE(held.path_check.has_value());
+  EXPECT_GE(held.backoff.solves, 1);
+  ASSERT_EQ(held.backoff.imposed.size(), static_cast<std::size_t>(held.backoff.solves) + 1);
+  EXPECT_DOUBLE_EQ(held.backoff.imposed.front().max_angle_of_attack_deg, 5.0);
+  EXPECT_LT(held.backoff.imposed.back().max_angle_of_attack_deg, 5.0 - 0.05);
+  EXPECT_DOUBLE_EQ(held.backoff.imposed.back().max_dynamic_pressure_pa, 45e3);  // q was within its limit
+  EXPECT_TRUE(held.backoff.stopped_by.empty());
+  EXPECT_LE(held.path_check->checks.at(1).reflown, 5.0 + rq.tolerances.angle_of_attack_deg);
 }
 
 }  // namespace

@@ -21,8 +21,15 @@
 ///    until every error is below the tolerance or the pass limit stops it (status
 ///    "mesh_tolerance_unmet");
 /// 7. the solution is re-flown open loop with the CVODE simulator and the mission's
-///    own models, and the re-flight is judged against the target (opt/verify.hpp).
-/// The report says "solved" only when the re-flight meets the target.
+///    own models, and the re-flight is judged against the target (opt/verify.hpp);
+/// 8. with path limits, the re-flight is judged against them too (verify_path_limits).
+///    The limits are imposed at the collocation points only, and the quadratic control
+///    between them can carry the vehicle past a bound (at the end of an arc where the
+///    bound is active, docs/liquid-launcher.md). When a re-flown maximum exceeds its limit
+///    beyond the tolerance, that bound is tightened by the excess plus the tolerance and
+///    1–7 are repeated warm from the previous solution, at most `max_backoff_solves`
+///    times (PathLimitBackoff); a re-flight still beyond a limit is "path_limit_exceeded".
+/// The report says "solved" only when the re-flight meets the target and the limits.
 
 #include <functional>
 #include <optional>
@@ -100,6 +107,8 @@ struct OptimizeRequest {
   std::optional<OptimiserModels> models;
   std::string fits_dir;
   int max_solves = 4;                  ///< payload iterations of a kick start
+  /// Back-off re-solves at most when the re-flight exceeds a path limit (0: none).
+  int max_backoff_solves = 3;
   double payload_tolerance_kg = 0.01;
   double guess_sample_step_s = 1.0;    ///< sampling of the simulated guess
   /// Called on every program after the request's own pieces, before the solve: adds
@@ -112,12 +121,23 @@ struct OptimizeRequest {
   void validate(const Mission& mission) const;
 };
 
+/// The path-limit back-off of a run (step 8 of the file comment).
+struct PathLimitBackoff {
+  int solves = 0;  ///< back-off re-solves made
+  /// The limits imposed in each solve of the pipeline, the requested ones first; the
+  /// report's solution was solved with the last.
+  std::vector<AscentPathLimits> imposed;
+  std::string stopped_by;  ///< why it stopped with a limit still exceeded ("" otherwise)
+};
+
 /// Everything a run of the pipeline found.
 struct OptimizeReport {
   /// "solved" only when Ipopt converged and the re-flight met the target;
   /// "reflight_mismatch" when it converged and the re-flight did not;
   /// "mesh_tolerance_unmet" when it converged but refinement stopped with a segment
-  /// error above the mesh tolerance (the re-flight is still made); otherwise
+  /// error above the mesh tolerance (the re-flight is still made);
+  /// "path_limit_exceeded" when the re-flight met the target but exceeded a requested
+  /// path limit beyond its tolerance after the back-off (`path_check`); otherwise
   /// the solver's status (to_string(SolveStatus)).
   std::string status;
   SolveResult result;           ///< the last solve
@@ -132,6 +152,8 @@ struct OptimizeReport {
   std::optional<FlightPoint> collocation_injection;
   std::optional<Resimulation> resimulated;
   std::optional<ReflightCheck> verification;
+  std::optional<PathLimitCheck> path_check;  ///< with path limits and a re-flight
+  PathLimitBackoff backoff;
   std::string reflight_error;   ///< why there is no re-flight (the vehicle hit the ground, ...)
   /// The usual values the flight exceeds (path_warnings of the re-flight's extremes,
   /// of the collocation's without a re-flight), with or without limits.
@@ -145,7 +167,8 @@ struct OptimizeReport {
   std::string atmosphere_model, cd_model;  ///< OptimiserModels' descriptions
 
   bool converged() const { return result.solved(); }
-  bool verified() const { return verification && verification->passed(); }
+  /// The re-flight met the target and the requested path limits.
+  bool verified() const { return verification && verification->passed() && (!path_check || path_check->passed()); }
 };
 
 /// Runs the pipeline (see the file comment). Throws InputError for invalid input

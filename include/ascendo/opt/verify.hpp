@@ -26,7 +26,9 @@
 
 #include "ascendo/core/orbit.hpp"
 #include "ascendo/opt/ascent_dynamics.hpp"
+#include "ascendo/opt/from_simulation.hpp"
 #include "ascendo/opt/orbit_target.hpp"
+#include "ascendo/opt/path_limits.hpp"
 #include "ascendo/sim/simulator.hpp"
 
 namespace ascendo::opt {
@@ -40,20 +42,24 @@ struct ReflightTolerances {
   double eccentricity = 1e-3;
   double angle_deg = 0.02;           ///< inclination and right ascension of the node
   double arg_perigee_deg = 0.5;      ///< argument of perigee
+  /// Requested path limits (verify_path_limits): how far the re-flown angle of attack
+  /// may exceed its bound, and q and q·α their limits, relative to the limit.
+  double angle_of_attack_deg = 0.01;
+  double path_relative = 0.002;
 
   /// Throws InputError (file "reflight tolerances") for a tolerance that is not
   /// finite and positive.
   void validate() const;
 
   /// Sets the tolerance named by `key` (the keys of `--reflight-tol`: r_km, v_mps,
-  /// gamma_deg, alt_km, e, angle_deg, argp_deg) from `value` in that key's unit.
+  /// gamma_deg, alt_km, e, angle_deg, argp_deg, aoa_deg, q_rel) from `value` in that key's unit.
   /// Throws InputError (file "reflight tolerances", key `key`) for an unknown key or
   /// a value that is not finite and positive.
   void set(const std::string& key, double value);
 };
 
 /// The `set` keys, comma-separated, for help texts and messages.
-inline constexpr const char* kReflightToleranceKeys = "r_km, v_mps, gamma_deg, alt_km, e, angle_deg, argp_deg";
+inline constexpr const char* kReflightToleranceKeys = "r_km, v_mps, gamma_deg, alt_km, e, angle_deg, argp_deg, aoa_deg, q_rel";
 
 /// One compared quantity.
 struct ReflightCheckItem {
@@ -79,6 +85,39 @@ struct ReflightCheck {
 /// The status word a verified solve reports: "reflight_mismatch" when the solve
 /// converged but the check failed, otherwise to_string(result.status).
 const char* verified_status(const SolveResult& result, const ReflightCheck& check);
+
+/// One requested path limit against the re-flight: the largest excess over the
+/// limit among the re-flown samples, and where it occurs.
+struct PathLimitCheckItem {
+  std::string name;       ///< "q_kpa", "q_alpha_kpa_deg" or "angle_of_attack_deg"; values in that unit
+  double limit = 0.0;     ///< the requested limit where the excess is largest (α: the faded bound there)
+  double reflown = 0.0;   ///< the re-flown value there
+  double excess = 0.0;    ///< reflown − limit (negative: within it)
+  double tolerance = 0.0;
+  double t_s = 0.0;
+  int burn = 0;           ///< 1-based burn phase (for a coast, the burn after it)
+  int stage = 0;
+  bool coast = false;
+  bool passed = false;    ///< excess <= tolerance
+};
+
+/// Every requested path limit against the re-flight (empty without limits).
+struct PathLimitCheck {
+  std::vector<PathLimitCheckItem> checks;
+  bool passed() const;  ///< true when every check passed (also without checks)
+  /// The failed checks in one line: "angle_of_attack_deg: re-flown 5.127 at t = 56.00 s
+  /// (burn 3, stage 1), limit 5, excess 0.127 exceeds 0.01". Empty when all passed.
+  std::string failures() const;
+};
+
+/// The re-flight against the requested limits, with the tolerances
+/// ReflightTolerances::angle_of_attack_deg and path_relative: q over every recorded
+/// sample of the burns and coasts, q·α and α over the steered samples
+/// (Resimulation::attitude); α in the burns of the stages the bound applies to, against
+/// the bound as the program imposes it, faded with q (AscentPathLimits). The turn-rate
+/// limit is not judged here.
+PathLimitCheck verify_path_limits(const AscentPathLimits& limits, const Resimulation& reflight,
+                                  const ReflightTolerances& tolerances = {});
 
 /// The re-flown injection point against the paper's injection state.
 ReflightCheck verify_reflight(const InjectionTarget& target, const FlightPoint& reflown,
