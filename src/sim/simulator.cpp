@@ -326,7 +326,8 @@ class FlightSystem final : public OdeSystem {
                                               : surface_height_m(m_.earth, Vec3<double>(x.head<3>()));
         g[kNumRoots + i] = h - j.value;
       } else {
-        g[kNumRoots + i] = aero_state(m_.earth, m_.atmosphere_model(), x).dynamic_pressure_pa - j.value;
+        // The q of the force model: the flown (dispersed) density, the air-relative velocity in the wind.
+        g[kNumRoots + i] = aero_state(m_.earth, m_.flown_atmosphere(), x, m_.wind_model()).dynamic_pressure_pa - j.value;
       }
     }
     const Vec3<double> r = x.head<3>(), v = x.segment<3>(3);

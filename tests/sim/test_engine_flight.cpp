@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "ascendo/dynamics/ascent.hpp"
 #include "ascendo/environment/exponential_atmosphere.hpp"
 #include "ascendo/io/case_file.hpp"
 #include "ascendo/sim/simulator.hpp"
@@ -168,6 +169,37 @@ TEST(EngineFlight, AltitudeAndPressureTriggersFireOnTheirValues) {
   ASSERT_TRUE(r.injection.has_value());
   const SimulationResult plain = simulate(load_default_case().mission, quiet());
   EXPECT_NEAR(r.injection->mass_kg, plain.injection->mass_kg, 1e-6);
+}
+
+// The falling-q trigger watches the q of the force model: the dispersed density
+// (density_scale) and the velocity relative to the air in a wind. Recomputed here
+// from the atmosphere table at the event's altitude, the scale, and v − ω × r − wind.
+TEST(EngineFlight, PressureTriggerUsesTheDispersedAirAndTheWind) {
+  Mission m = load_default_case().mission;
+  m.density_scale = 1.25;
+  WindProfile w;
+  w.altitude_m = {0.0};
+  w.east_mps = {40.0};  // a constant wind towards the east
+  w.north_mps = {0.0};
+  m.wind = w;
+  Jettison q;
+  q.name = "cover";
+  q.mass_kg = 2.0;
+  q.trigger = Jettison::Trigger::kDynamicPressureBelow;
+  q.value = 5000.0;
+  m.vehicle.jettisons = {q};
+  const SimulationResult r = simulate(m, quiet());
+  const FlightEvent* e = find_event(r, EventKind::kJettison);
+  ASSERT_NE(e, nullptr);
+  const Vec3<double> pos = e->at.x_eci.head<3>(), v = e->at.x_eci.segment<3>(3);
+  const double h = pos.norm() - m.earth.radius_m;  // the paper's sphere
+  const double rho = atmosphere_at(m.atmosphere_model(), h).density_kgpm3;
+  const Vec3<double> east = Vec3<double>(0.0, 0.0, 1.0).cross(pos).normalized();
+  const Vec3<double> v_ground = v - Vec3<double>(0.0, 0.0, m.earth.omega_radps).cross(pos);
+  const double q_flown = 0.5 * 1.25 * rho * (v_ground - 40.0 * east).squaredNorm();
+  EXPECT_NEAR(q_flown, 5000.0, 0.05);
+  // The undispersed still air gives another q there: the trigger would fire elsewhere.
+  EXPECT_GT(std::fabs(0.5 * rho * v_ground.squaredNorm() - 5000.0), 500.0);
 }
 
 TEST(EngineFlight, JettisonInputIsCheckedByFileAndKey) {
