@@ -10,6 +10,8 @@
 #include <random>
 #include <string>
 
+#include <GeographicLib/Geocentric.hpp>
+
 #include "ascendo/core/angles.hpp"
 #include "ascendo/environment/exponential_atmosphere.hpp"
 #include "ascendo/environment/gravity.hpp"
@@ -126,6 +128,61 @@ TEST(OptimizeWgs84, PaperProblemOnTheEllipsoidSolvesAndReflies) {
   // The shape is flown: a different optimum (La Guajira lies at 12.06° N, 0.94 km under
   // the paper's sphere, the vertical is the ellipsoid's normal, gravity has J3 and J4).
   EXPECT_GT(std::fabs(w.result.objective - s.result.objective), 1e-3);
+}
+
+}  // namespace
+
+namespace {
+
+// The no-yaw plane of a lift-off start on the ellipsoid: on the pad the relative
+// velocity is zero and the plane is that of r and v_ref ĥ_A, ĥ_A the horizontal at
+// the launch azimuth. Its north is the geodetic north of GeographicLib at the pad
+// (GeographicLib::Geocentric::Reverse of the ECI position: the longitude does not
+// matter, the axes turn with it), not the geocentric north.
+TEST(OptimizeWgs84, NoYawPlaneFromLiftoffUsesTheGeodeticAxes) {
+  const CaseFile c = load_case_file(std::string(ASCENDO_SOURCE_DIR) + "/data/cases/liquid_kourou.toml");
+  Mission m = c.mission;
+  m.azimuth_deg = 30.0;  // not due east: the north axis enters the plane
+  OptimizeRequest rq;
+  rq.orbit.circular_altitude_m = 400e3;
+  rq.sim = c.sim;
+  rq.program.steer_from = SteerFrom::kLiftoff;
+  rq.fits_dir = std::string(ASCENDO_SOURCE_DIR) + "/data/fits";
+  const OptimizeSetup s = prepare(m, rq);
+  const Vec7<double> x0 = s.start.start.state;
+  const Vec3<double> r = x0.head<3>();
+  double lat, lon, h;
+  std::vector<double> M(9);
+  GeographicLib::Geocentric::WGS84().Reverse(r(0), r(1), r(2), lat, lon, h, M);
+  const Vec3<double> east(M[0], M[3], M[6]), north(M[1], M[4], M[7]);
+  const double az = deg_to_rad(m.azimuth_deg);
+  const Vec3<double> hA = std::sin(az) * east + std::cos(az) * north;
+  const Vec3<double> u = (north + 0.2 * east).normalized();  // a thrust with a part across the plane
+  const Vec3<double> n = r.cross(hA);
+  const double expected = u.dot(n) / n.norm();
+  // The geocentric axes give another plane: their north is 0.035 deg off at 5.2 deg
+  // latitude, tilted about east towards the vertical, which moves the normal r × ĥ_A
+  // only to second order (7.5e-8 in u · n̂ here), far above the rounding of both.
+  const Vec3<double> gc_east = Vec3<double>(0.0, 0.0, 1.0).cross(r).normalized(), gc_north = r.normalized().cross(gc_east);
+  const Vec3<double> n_gc = r.cross(Vec3<double>(std::sin(az) * gc_east + std::cos(az) * gc_north));
+  ASSERT_GT(std::fabs(u.dot(n_gc) / n_gc.norm() - expected), 5e-8);
+  std::visit(
+      [&](const auto& atm) {
+        using Atm = std::decay_t<decltype(atm)>;
+        AscentProgram<Atm, SmoothCd> p(m, atm, s.models.cd, rq.program, s.start.start, s.start.guess);
+        const PhaseLayout& L = p.problem().phase(p.burns().front());
+        std::vector<double> z = p.problem().guess();
+        for (int i = 0; i < 7; ++i) z[static_cast<std::size_t>(L.state(0)[i])] = x0(i);
+        for (int i = 0; i < 3; ++i) z[static_cast<std::size_t>(L.control(0)[i])] = u(i);
+        const ConstraintSet* no_yaw = nullptr;
+        for (const auto& cs : p.problem().constraints())
+          if (cs->name() == "no yaw steering (burn 1)") no_yaw = cs.get();
+        ASSERT_NE(no_yaw, nullptr);
+        std::vector<double> g(static_cast<std::size_t>(no_yaw->size()));
+        ASSERT_TRUE(no_yaw->evaluate(z.data(), g.data()));
+        EXPECT_NEAR(g[0], expected, 1e-11);
+      },
+      s.models.atmosphere);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ ascendo_test(test_opt_ascent_dynamics SOURCES opt/test_ascent_dynamics.cpp LIBS 
 ascendo_test(test_opt_architecture_example SOURCES opt/test_architecture_example.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_optimize SOURCES opt/test_optimize.cpp LIBS ascendo::opt ascendo::io)
 # The optimiser on the WGS 84 ellipsoid (geodetic altitude in the collocation): include/ascendo/opt/optimize.hpp
-ascendo_test(test_opt_optimize_wgs84 SOURCES opt/test_optimize_wgs84.cpp LIBS ascendo::opt ascendo::io)
+ascendo_test(test_opt_optimize_wgs84 SOURCES opt/test_optimize_wgs84.cpp LIBS ascendo::opt ascendo::io PkgConfig::GEOGRAPHICLIB)
 # The optimiser's pitch_program.csv re-flown as a steering table (paper, boosters).
 ascendo_test(test_opt_pitch_table_reflight SOURCES opt/test_pitch_table_reflight.cpp LIBS ascendo::opt ascendo::io)
 # The wind in both consumers: collocation dynamics against flight_rate, and an optimised

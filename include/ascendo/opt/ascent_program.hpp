@@ -356,7 +356,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
             Vec3<T> w = relative_velocity(earth, r, v);
             if (v_ref != 0.0) {
               Vec3<T> up, east, north;
-              local_axes_eci(r, up, east, north);
+              local_axes_eci(earth, r, up, east, north);  // geodetic on the ellipsoid, as the steering table's
               w += v_ref * (sa * east + ca * north);
             }
             const Vec3<T> n = r.cross(w);
