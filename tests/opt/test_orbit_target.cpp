@@ -309,7 +309,8 @@ TEST(OrbitTarget, CoastBeforeTheLastStageRaisesThePayloadAndReflies) {
 }
 
 // A q·α limit (150 kPa·deg, about a sixth of the unconstrained peak) holds at every
-// collocation point, costs payload, and the re-flown orbit stays on the target.
+// collocation point and on the re-flight, costs payload, and the re-flown orbit stays
+// on the target.
 TEST(OrbitTarget, QAlphaLimitHoldsAndCostsPayload) {
   const EarthModel earth = EarthModel::paper();
   const CaseFile c = load_default_case();
@@ -321,8 +322,14 @@ TEST(OrbitTarget, QAlphaLimitHoldsAndCostsPayload) {
   ASSERT_TRUE(free_run.result.solved());
   ASSERT_TRUE(run.result.solved()) << run.result.ipopt_status;
   EXPECT_GT(free_run.solution.path.max_q_alpha_pa_rad, 3.0 * limit);  // the limit binds
-  EXPECT_LT(run.solution.path.max_q_alpha_pa_rad, limit * (1.0 + 1e-6));
-  EXPECT_GT(run.solution.path.max_q_alpha_pa_rad, limit * (1.0 - 1e-3));  // and is active
+  // The collocation holds the bound it was given, the requested one or, after a
+  // back-off, a tighter one; the re-flight holds the requested one within 0.2 %.
+  const double imposed = run.backoff.imposed.back().max_q_alpha_pa_rad;
+  EXPECT_LE(imposed, limit);
+  EXPECT_LT(run.solution.path.max_q_alpha_pa_rad, imposed * (1.0 + 1e-6));
+  EXPECT_GT(run.solution.path.max_q_alpha_pa_rad, imposed * (1.0 - 1e-3));  // and is active
+  EXPECT_LT(run.resimulated->path.max_q_alpha_pa_rad, limit * (1.0 + rq.tolerances.path_relative));
+  EXPECT_EQ(run.status, "solved");
   EXPECT_LT(run.solution.payload_kg, free_run.solution.payload_kg);
   EXPECT_GT(run.solution.payload_kg, 0.9 * free_run.solution.payload_kg);
   ASSERT_TRUE(run.resimulated.has_value());
