@@ -304,6 +304,7 @@ def optimize(mission: MissionLike = None, *, target: Mapping[str, float] | None 
              hessian: str = "exact", max_iterations: int = 500, allow_yaw: bool = False,
              coast_max_s: float = 0.0, cutoff: Mapping[int, float] | None = None,
              max_q_kpa: float = 0.0, max_q_alpha_kpa_deg: float = 0.0, max_aoa_deg: float = 0.0,
+             aoa_stages: int = 0, max_pitch_rate_dps: float = 0.0, limit_backoff: int = 3,
              reflight_tol: Mapping[str, float] | None = None, fits_dir: str = "",
              check: bool = True) -> OptimizeReport:
     """Optimal ascent by direct collocation (Ipopt), re-flown by CVODE and judged.
@@ -313,11 +314,15 @@ def optimize(mission: MissionLike = None, *, target: Mapping[str, float] | None 
     arg_perigee_deg; None: the case's [target] injection state), maximize ("payload",
     "final-mass", None: minimum steering), steer_from ("kick", "liftoff"), segments per
     burn, hessian ("exact", "lbfgs"), coast_max_s (a free coast before the last stage),
-    cutoff ({stage: min burn s}: early cut-off), path limits, reflight_tol ({key: value}
-    by the --reflight-tol keys), fits_dir (searched first for the smooth fits).
+    cutoff ({stage: min burn s}: early cut-off), path limits (max_q_kpa,
+    max_q_alpha_kpa_deg, max_aoa_deg, aoa_stages: the angle-of-attack bound in stages
+    1..N only, 0: every stage; max_pitch_rate_dps; limit_backoff: re-solves with a
+    tightened bound when the re-flight exceeds a limit), reflight_tol ({key: value} by
+    the --reflight-tol keys), fits_dir (searched first for the smooth fits).
 
     check=True raises SolveError when Ipopt did not converge and VerificationError when
-    the re-flight misses the target (the report is the exception's `report`);
+    the re-flight misses the target or exceeds a path limit (the report is the
+    exception's `report`);
     check=False returns the report whatever its status.
     """
     m, sim, case_target = _resolve(mission)
@@ -357,6 +362,13 @@ def optimize(mission: MissionLike = None, *, target: Mapping[str, float] | None 
     rq.max_dynamic_pressure_pa = max_q_kpa * 1e3
     rq.max_q_alpha_pa_rad = max_q_alpha_kpa_deg * 1e3 * (_math.pi / 180.0)
     rq.max_angle_of_attack_deg = max_aoa_deg
+    if aoa_stages and not max_aoa_deg > 0.0:
+        raise _input_error("optimize()", "aoa_stages", "restricts the max_aoa_deg bound, which is not given")
+    rq.aoa_stages = int(aoa_stages)
+    rq.max_pitch_rate_dps = float(max_pitch_rate_dps)
+    if not (isinstance(limit_backoff, int) and 0 <= limit_backoff <= 10):
+        raise _input_error("optimize()", "limit_backoff", f"must be an integer in [0, 10], got {limit_backoff!r}")
+    rq.max_backoff_solves = limit_backoff
     for key, value in (reflight_tol or {}).items():
         rq.set_reflight_tolerance(key, float(value))
     rq.sim = sim
@@ -364,6 +376,11 @@ def optimize(mission: MissionLike = None, *, target: Mapping[str, float] | None 
     report = OptimizeReport(_core.optimize(m, rq, _os.fspath(fits_dir)))
     if check and not report.converged:
         err = SolveError(f"the collocation problem was not solved: {report.status} ({report.ipopt_status})")
+        err.report = report
+        raise err
+    if check and report.status == "path_limit_exceeded":
+        err = VerificationError(f"the CVODE re-flight exceeds a path limit (status {report.status}): "
+                                f"{report.path_limit_failures}")
         err.report = report
         raise err
     if check and not report.verified:

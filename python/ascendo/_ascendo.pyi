@@ -226,6 +226,9 @@ class OptimizeRequest:
     max_dynamic_pressure_pa: float
     max_q_alpha_pa_rad: float
     max_angle_of_attack_deg: float
+    aoa_stages: int
+    max_pitch_rate_dps: float
+    max_backoff_solves: int
     sim: SimOptions
     def __init__(self) -> None: ...
     def set_orbit_element(self, key: str, value: float) -> None: ...
@@ -266,6 +269,9 @@ class Optimization:
     resimulated: Optional[Flight]
     verification: list[ReflightCheck]
     failures: str
+    path_limits_passed: bool
+    path_limit_failures: str
+    backoff_solves: int
     reflight_error: str
     def steering(self) -> list[dict[str, Any]]: ...
     def summary(self) -> str: ...

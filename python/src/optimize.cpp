@@ -101,6 +101,16 @@ void bind_optimize(py::module_& m) {
       .def_property(
           "max_angle_of_attack_deg", [](const opt::OptimizeRequest& rq) { return rq.limits.max_angle_of_attack_deg; },
           [](opt::OptimizeRequest& rq, double v) { rq.limits.max_angle_of_attack_deg = v; })
+      .def_property(
+          "aoa_stages", [](const opt::OptimizeRequest& rq) { return rq.limits.aoa_stages; },
+          [](opt::OptimizeRequest& rq, int n) { rq.limits.aoa_stages = n; },
+          "0: the angle-of-attack bound in every burn; N > 0: in the burns of stages 1..N only")
+      .def_property(
+          "max_pitch_rate_dps", [](const opt::OptimizeRequest& rq) { return rq.limits.max_pitch_rate_dps; },
+          [](opt::OptimizeRequest& rq, double v) { rq.limits.max_pitch_rate_dps = v; },
+          "Turn-rate limit of the thrust direction [deg/s] (0: none)")
+      .def_readwrite("max_backoff_solves", &opt::OptimizeRequest::max_backoff_solves,
+                     "Re-solves at most with a tightened bound when the re-flight exceeds a path limit")
       .def("set_reflight_tolerance", [](opt::OptimizeRequest& rq, const std::string& key, double value) {
         rq.tolerances.set(key, value);
       }, py::arg("key"), py::arg("value"), "A re-flight tolerance by its `--reflight-tol` key")
@@ -153,6 +163,12 @@ void bind_optimize(py::module_& m) {
       .def_property_readonly("failures", [](const Optimization& o) {
         return o.report.verification ? o.report.verification->failures() : o.report.reflight_error;
       })
+      .def_property_readonly("path_limits_passed",
+                             [](const Optimization& o) { return !o.report.path_check || o.report.path_check->passed(); })
+      .def_property_readonly("path_limit_failures", [](const Optimization& o) {
+        return o.report.path_check ? o.report.path_check->failures() : std::string();
+      })
+      .def_property_readonly("backoff_solves", [](const Optimization& o) { return o.report.backoff.solves; })
       .def_property_readonly("reflight_error", [](const Optimization& o) { return o.report.reflight_error; })
       .def("steering", [](const Optimization& o) {
         // The collocation points of every phase: times (n), states (n x 7: r, v [SI],

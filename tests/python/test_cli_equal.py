@@ -158,6 +158,27 @@ def test_optimize_orbit_target_equals_cli(cli):
     check_orbit(rep.orbit, doc["orbit"], "orbit", close)
 
 
+def test_optimize_path_limit_options_equal_cli(cli):
+    # The stage-1-only angle-of-attack bound and the turn-rate limit reach the request:
+    # the same answer as the command line's options, and not the unlimited one.
+    doc = cli_json(cli, "optimize", "--target", "circular_km=400", "--maximize", "payload", "--max-aoa-deg", "3",
+                   "--aoa-stages", "1", "--json")
+    rep = ascendo.optimize(target={"circular_km": 400}, maximize="payload", max_aoa_deg=3, aoa_stages=1, check=False)
+    assert rep.status == doc["status"] and doc["limits"]["aoa_stages"] == 1
+    assert rep.iterations == doc["iterations"]
+    close(rep.payload_kg, doc["payload_kg"], "payload_kg (aoa_stages=1)")
+    every = cli_json(cli, "optimize", "--target", "circular_km=400", "--maximize", "payload", "--max-aoa-deg", "3",
+                     "--json")
+    assert rep.payload_kg != every["payload_kg"]  # the bound of every stage is another problem
+    doc = cli_json(cli, "optimize", "--max-pitch-rate-dps", "0.6", "--json")
+    rep = ascendo.optimize(max_pitch_rate_dps=0.6, check=False)
+    assert rep.status == doc["status"] == "solved"
+    assert doc["max_turn_rate_dps"] <= 0.6 + 1e-6
+    close(rep.objective, doc["objective"], "objective (max_pitch_rate_dps=0.6)")
+    with pytest.raises(ascendo.InputError):
+        ascendo.optimize(aoa_stages=1)  # without a bound to restrict
+
+
 def test_size_equals_cli(cli):
     doc = cli_json(cli, "size", "--dv", "9000", "--payload", "150", "--sigma", "0.08,0.1,0.12",
                    "--isp", "270,280,290", "--tw", "1.4,1,1", "--json")
