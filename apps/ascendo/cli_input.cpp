@@ -159,6 +159,29 @@ std::vector<double> azimuth_list(const std::string& s) {
   return out;
 }
 
+void set_throttle_bounds(const std::vector<std::string>& items, Vehicle& vehicle) {
+  std::vector<bool> seen(vehicle.stages.size(), false);
+  for (const std::string& item : items) {
+    const auto eq = item.find('='), colon = item.find(':');
+    const std::string ks = item.substr(0, eq);
+    double lo = 0.0, hi = 0.0;
+    if (eq == std::string::npos || colon == std::string::npos || colon < eq || ks.empty() ||
+        ks.find_first_not_of("0123456789") != std::string::npos || !parse_decimal(item.substr(eq + 1, colon - eq - 1), lo) ||
+        !parse_decimal(item.substr(colon + 1), hi))
+      throw InputError("command line", "--throttle", "expected STAGE=MIN:MAX (numbers), got '" + item + "'");
+    const unsigned long stage = ks.size() > 3 ? 0 : std::stoul(ks);
+    if (stage < 1 || stage > vehicle.stages.size())
+      throw InputError("command line", "--throttle",
+                       "no stage " + ks + " (the vehicle has " + std::to_string(vehicle.stages.size()) + ")");
+    if (seen[stage - 1]) throw InputError("command line", "--throttle " + ks, "given twice");
+    seen[stage - 1] = true;
+    Stage& st = vehicle.stages[stage - 1];
+    st.throttle_min = lo;
+    st.throttle_max = hi;
+    vehicle.validate_throttle_bounds("command line", stage - 1, "--throttle " + ks);
+  }
+}
+
 std::vector<double> stage_cutoffs(const std::vector<std::string>& items, double last_stage_min_s, std::size_t stages) {
   std::vector<double> mins;
   for (const std::string& item : items) {

@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "ascendo/vehicle/vehicle.hpp"
+
 namespace ascendo::cli {
 
 /// A CLI11 check for a decimal number (use on every option bound to a double).
@@ -37,6 +39,10 @@ void check_azimuth(double azimuth_deg, const char* option);
 /// (stages 1-based) and `--cutoff-min` for the last stage (`last_stage_min_s`, 0: not
 /// given); empty when neither is. A stage given twice, a stage the vehicle does not
 /// have or a malformed item is an InputError naming the option.
+/// Sets the throttle bounds of the stages named by `--throttle STAGE=MIN:MAX` items
+/// (stages 1-based); InputError (command line, --throttle) for a malformed item, a
+/// stage the vehicle does not have, one given twice, or bounds Vehicle refuses.
+void set_throttle_bounds(const std::vector<std::string>& items, Vehicle& vehicle);
 std::vector<double> stage_cutoffs(const std::vector<std::string>& items, double last_stage_min_s, std::size_t stages);
 
 /// True when `s` is well-formed UTF-8 (no overlong forms, surrogates or code

@@ -30,7 +30,7 @@ struct OptimizeArgs {
   double mesh_tol = 0.0;
   bool json = false, allow_yaw = false;
   ProgressChoice progress;
-  std::vector<std::string> targets, cutoffs, reflight_tols;  // KEY=VALUE items
+  std::vector<std::string> targets, cutoffs, reflight_tols, throttles;  // KEY=VALUE items
   std::string epoch;  // --epoch: the UTC instant of lift-off
   double coast_max_s = 0.0, max_q_kpa = 0.0, max_q_alpha_kpa_deg = 0.0, max_aoa_deg = 0.0, cutoff_min_s = 0.0,
          max_pitch_rate_dps = 0.0;
@@ -117,6 +117,7 @@ void run(const OptimizeArgs& a) {
   CaseFile c = load_case_or_default(a.case_path);
   if (!a.epoch.empty())
     set_launch_epoch(c, parse_utc_epoch(a.epoch, "command line", "--epoch"), "command line", "--epoch");
+  set_throttle_bounds(a.throttles, c.mission.vehicle);
   opt::OptimizeRequest rq = make_request(a, c);
   // The fits: --fits DIR first, then the data search path, the built-in fits and the
   // user cache; a missing fit is made and cached (io/optimiser_fits.hpp).
@@ -206,6 +207,9 @@ void add_optimize_command(CLI::App& app) {
                   "between consecutive collocation points and from the kick's attitude [deg/s]")->check(decimal_number());
   cmd->add_option("--cutoff-min", a->cutoff_min_s, "Let the last stage cut off early (liquid), after at least this many "
                   "seconds of burn")->check(decimal_number());
+  cmd->add_option("--throttle", a->throttles, "STAGE=MIN:MAX, repeatable: let the optimiser choose that liquid stage's "
+                  "throttle within [MIN, MAX] (fractions of full thrust; as the case keys throttle_min/throttle_max); its "
+                  "schedule is then the start and its burn lasts until the propellant is exhausted");
   cmd->add_option("--cutoff", a->cutoffs, "STAGE=MIN_S, repeatable: let that stage (1-based) cut off early (liquid) after at "
                   "least MIN_S seconds of burn; its unburnt propellant separates with it");
   const opt::ReflightTolerances d;

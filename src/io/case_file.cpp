@@ -656,6 +656,17 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
         st.throttle = ThrottleSchedule(std::move(points), source, s.key("throttle"));
         st.burn_time_s = st.throttle.time_for_integral(st.burn_time_s);
       }
+      st.liquid = s.has("thrust_vac_n");
+      if (s.has("throttle_min") || s.has("throttle_max")) {
+        // Bounds of a throttle the optimiser chooses (Stage::throttle_min).
+        const char* missing = s.has("throttle_min") ? "throttle_max" : "throttle_min";
+        if (!s.has(missing)) throw InputError(source, s.key(missing), "throttle_min and throttle_max go together");
+        st.throttle_min = s.number("throttle_min");
+        st.throttle_max = s.number("throttle_max");
+        Vehicle one;
+        one.stages.push_back(st);
+        one.validate_throttle_bounds(source, 0, s.key(st.throttle_min > st.throttle_max || !(st.throttle_max <= 1.0) ? "throttle_max" : "throttle_min"));
+      }
       m.vehicle.stages.push_back(st);
     }
     if (v.has("boosters")) {

@@ -275,6 +275,13 @@ std::vector<CaseKey> make_rows() {
                   "times of the throttle points after the stage's ignition: the first 0, strictly increasing; "
                   "one per throttle entry")
                   .unit("s").example("[0.0, 30.0, 40.0, 60.0, 70.0]"));
+  r.push_back(Row("vehicle.stages", "throttle_min", T::kNumber,
+                  "lower bound of a throttle the optimiser chooses (a liquid stage, given by thrust_vac_n); with "
+                  "throttle_max. The schedule (throttle) is then its start, and the burn lasts until the propellant is exhausted")
+                  .note("0 < throttle_min <= throttle_max <= 1").example("0.6"));
+  r.push_back(Row("vehicle.stages", "throttle_max", T::kNumber,
+                  "upper bound of a throttle the optimiser chooses; with throttle_min")
+                  .note("0 < throttle_min <= throttle_max <= 1").example("1.0"));
 
   r.push_back(Row("vehicle.boosters", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ...").example("\"ground-lit\""));
   r.push_back(Row("vehicle.boosters", "count", T::kInteger, "identical boosters in the group").def(1).range(1, 1000).example("2"));

@@ -269,27 +269,54 @@ std::vector<CsvFile> optimize_csv_files(const opt::OptimizeReport& rep) {
   std::ostringstream pitch, states;
   char buf[512];
   std::snprintf(buf, sizeof buf, "# payload_kg = %.6f\n", m.vehicle.payload_kg);
+  const std::vector<const opt::PhaseTrajectory*> burns = burns_of(rep.result);
+  // The stages whose throttle the optimiser chose: a throttle column, flown by them.
+  std::vector<int> throttled;
+  for (std::size_t k = 0; k < burns.size(); ++k)
+    if (burns[k]->control.front().size() >= 4 &&
+        std::find(throttled.begin(), throttled.end(), rep.burn_stage.at(k)) == throttled.end())
+      throttled.push_back(rep.burn_stage.at(k));
   pitch << "# optimised thrust direction at the collocation points (nodes and midpoints)\n"
            "# the payload it was optimised for, flown by `ascendo simulate --pitch-table`:\n"
-        << buf
-        << "# pitch_deg: from the local vertical; yaw_deg: heading of the thrust's horizontal part"
+        << buf;
+  for (int sn : throttled) pitch << "# throttled_stage = " << sn << "\n";
+  pitch << "# pitch_deg: from the local vertical; yaw_deg: heading of the thrust's horizontal part"
            " from north, clockwise; angle_of_attack_deg: between the thrust and the Earth-relative"
-           " velocity\n"
-           "t_s,burn,pitch_deg,yaw_deg,angle_of_attack_deg\n";
+           " velocity"
+        << (throttled.empty() ? "" : "; throttle: fraction of full thrust and mass flow (the throttled stages' is"
+                                     " the optimiser's, the others' their schedule)")
+        << "\nt_s,burn,pitch_deg,yaw_deg,angle_of_attack_deg" << (throttled.empty() ? "" : ",throttle") << "\n";
   states << "# collocation state at the nodes and midpoints (ECI; speeds and angles as in"
             " `ascendo simulate`)\n"
             "t_s,burn,r_km,altitude_km,speed_mps,inertial_speed_mps,flight_angle_deg,"
             "inertial_flight_angle_deg,azimuth_deg,latitude_deg,longitude_deg,mass_kg,"
             "x_m,y_m,z_m,vx_mps,vy_mps,vz_mps\n";
-  const std::vector<const opt::PhaseTrajectory*> burns = burns_of(rep.result);
   for (std::size_t k = 0; k < burns.size(); ++k) {
     const opt::PhaseTrajectory& ph = *burns[k];
     for (std::size_t j = 0; j < ph.time_s.size(); ++j) {
       const Vec7<double> x = ph.state[j].head<7>();
       const opt::SteeringAngles a = opt::steering_angles(m.earth, x, Vec3<double>(ph.control[j].head<3>()));
-      std::snprintf(buf, sizeof buf, "%.6f,%zu,%.9f,%.9f,%.9f\n", ph.time_s[j], k + 1, a.pitch_deg, a.yaw_deg,
+      std::snprintf(buf, sizeof buf, "%.6f,%zu,%.9f,%.9f,%.9f", ph.time_s[j], k + 1, a.pitch_deg, a.yaw_deg,
                     a.angle_of_attack_deg);
       pitch << buf;
+      if (!throttled.empty()) {
+        const Stage& st = m.vehicle.stages.at(static_cast<std::size_t>(rep.burn_stage.at(k) - 1));
+        // A scheduled stage's τ: its schedule at the time since its ignition (the row's
+        // burn started it, or lift-off for stage 1); what the simulator flies there.
+        double tau = ph.control[j].size() >= 4 ? ph.control[j](3) : 1.0;
+        if (ph.control[j].size() < 4 && !st.throttle.empty()) {
+          double ignition_s = 0.0;
+          for (std::size_t b = 0; b <= k; ++b)
+            if (rep.burn_stage.at(b) == rep.burn_stage.at(k)) {
+              ignition_s = rep.burn_stage.at(k) == 1 ? 0.0 : burns[b]->time_s.front();
+              break;
+            }
+          tau = st.throttle.at(ph.time_s[j] - ignition_s);
+        }
+        std::snprintf(buf, sizeof buf, ",%.9f", tau);
+        pitch << buf;
+      }
+      pitch << "\n";
       const FlightPoint p = describe_state(m, ph.time_s[j], x);
       std::snprintf(buf, sizeof buf,
                     "%.6f,%zu,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f\n",

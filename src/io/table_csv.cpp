@@ -93,7 +93,7 @@ CsvColumns parse_csv_columns(const std::string& text, const std::string& source,
 }
 
 SteeringTable parse_steering_table(const std::string& text, const std::string& source) {
-  const CsvColumns c = parse_csv_columns(text, source, {"t_s", "pitch_deg", "yaw_deg"}, {"burn"});
+  const CsvColumns c = parse_csv_columns(text, source, {"t_s", "pitch_deg", "yaw_deg"}, {"burn", "throttle"});
   SteeringTable t;
   t.source = source;
   t.t_s = c.values.at("t_s");
@@ -108,8 +108,9 @@ SteeringTable parse_steering_table(const std::string& text, const std::string& s
       t.burn.push_back(static_cast<int>(b));
     }
   }
-  t.validate();
-  // A header comment `# payload_kg = X` states the payload the table was made for.
+  if (auto it = c.values.find("throttle"); it != c.values.end()) t.throttle = it->second;
+  // A header comment `# payload_kg = X` states the payload the table was made for;
+  // `# throttled_stage = K` names a stage that flies the throttle column.
   {
     std::istringstream in(text);
     std::string line;
@@ -121,6 +122,19 @@ SteeringTable parse_steering_table(const std::string& text, const std::string& s
       if (s.empty()) continue;
       if (s[0] != '#') break;  // the header comments end at the column names
       const std::string body = trim(s.substr(1));
+      const std::string stage_key = "throttled_stage";
+      if (body.compare(0, stage_key.size(), stage_key) == 0) {
+        const std::string rest = trim(body.substr(stage_key.size()));
+        if (rest.empty() || rest[0] != '=') continue;
+        const std::string value = trim(rest.substr(1));
+        char* end = nullptr;
+        const long k = std::strtol(value.c_str(), &end, 10);
+        if (value.empty() || end != value.c_str() + value.size() || k < 1 || k > 1000)
+          throw InputError(source, "line " + std::to_string(line_no) + ", " + stage_key,
+                           "must be a stage number 1, 2, ..., got '" + value + "'");
+        t.throttled_stages.push_back(static_cast<int>(k));
+        continue;
+      }
       if (body.compare(0, key.size(), key) != 0) continue;
       const std::string rest = trim(body.substr(key.size()));
       if (rest.empty() || rest[0] != '=') continue;
@@ -134,6 +148,7 @@ SteeringTable parse_steering_table(const std::string& text, const std::string& s
       t.payload_kg = kg;
     }
   }
+  t.validate();
   // A thrust within 1e-3 deg of the vertical has no heading to speak of (the
   // optimiser's file prints whatever atan2 gave, e.g. 230 deg at the end of a small
   // kick): it takes the yaw of the nearest steeper row of its burn, so that the

@@ -96,6 +96,21 @@ std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOpti
                        "the optimiser flies a throttle schedule only on a stage whose ignition and burn time it does not "
                        "choose: no free coast before it or an earlier stage, no early cut-off of it or an earlier stage");
     ignition_free = ignition_free || options.cutoff_min_of(k) > 0.0;
+    if (veh.stages[k].throttleable()) {
+      // A throttle the optimiser chooses: one phase of free duration (nothing else may
+      // cut the stage's burn), and every later ignition is free.
+      const std::string key = "vehicle.stages[" + std::to_string(k) + "].throttle_min";
+      const char* why = nullptr;
+      for (const BoosterGroup& g : veh.boosters)
+        if (g.stage == static_cast<int>(k) + 1) why = "strap-on boosters burn beside it";
+      for (const Jettison& e : veh.jettisons)
+        if (e.trigger == Jettison::Trigger::kTime && e.stage == static_cast<int>(k) + 1)
+          why = "a timed jettison falls within its burn";
+      if (options.cutoff_min_of(k) > 0.0) why = "it may also cut off early (its burn already ends when the propellant is exhausted)";
+      if (why)
+        throw InputError(mission.source, key, std::string("the optimiser chooses the throttle of a stage burning in one phase: ") + why);
+      ignition_free = true;
+    }
   }
   std::vector<ProgramBurn> out;
   for (std::size_t j = 0; j < phases.size(); ++j) {
@@ -124,6 +139,13 @@ std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOpti
     if (!(b.nominal_duration_s > 0.0))
       throw InputError(mission.source, "start", "the optimisation must start within the first burn phase (before " +
                                                     std::to_string(bp.duration_s()) + " s)");
+    const Stage& st = veh.stages[si];
+    if (st.throttleable()) {
+      b.throttle_min = st.throttle_min;
+      b.throttle_max = st.throttle_max;
+      // What the schedule burnt before the start (stage 1 from the kick) is spent.
+      b.propellant_kg = st.propellant_kg - (j == 0 ? st.propellant_burnt_kg(start_time_s) : 0.0);
+    }
     out.push_back(b);
   }
   // Phases of a stage separated only by a throttle corner (nothing ignites, burns out

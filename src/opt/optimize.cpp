@@ -160,6 +160,21 @@ void refine(const Mission& mission, const Atmosphere& atm, const OptimiserModels
   }
 }
 
+void fly_solution_throttle(Mission& m, const OptimizeReport& rep) {
+  std::size_t burn = 0;
+  for (const PhaseTrajectory& ph : rep.result.phases) {
+    if (ph.is_coast()) continue;
+    const int sn = rep.burn_stage.at(burn++);
+    Stage& st = m.vehicle.stages.at(static_cast<std::size_t>(sn - 1));
+    if (!st.throttleable() || ph.time_s.empty() || ph.control.front().size() < 4) continue;
+    const double ignition_s = sn == 1 ? 0.0 : ph.time_s.front();
+    std::vector<std::pair<double, double>> samples;
+    for (std::size_t j = 0; j < ph.time_s.size(); ++j) samples.emplace_back(ph.time_s[j] - ignition_s, ph.control[j](3));
+    st.fly_throttle(st.throttle.followed_by(samples.front().first, samples, "optimiser solution",
+                                            "vehicle.stages[" + std::to_string(sn - 1) + "].throttle"));
+  }
+}
+
 template <class Atmosphere>
 void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& models, const OptimizeRequest& rq,
          OptimizeReport& rep) {
@@ -205,6 +220,10 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
     st.structure_kg += unburnt;
     st.burn_time_s = burn;
   }
+  // A stage whose throttle the program chose is re-flown with that throttle (linear
+  // between the collocation points, the case's schedule before the start), burning
+  // until its propellant is exhausted.
+  fly_solution_throttle(m, rep);
   rep.mission = steered_mission(m, from);
   rep.collocation_injection = collocation_injection(rep.mission, rep.result);
   try {

@@ -41,6 +41,21 @@ struct SmoothAero {
   }
 };
 
+/// dx/dt of the state x with the thrust along u[0..2]/|u[0..2]|, vacuum thrust and mass
+/// flow given: the one force model (ascent_derivative) on the collocation's arrays.
+template <class T, class Atmosphere, class Aero>
+void powered_rate(const EarthModel& earth, const Atmosphere& atmosphere, const Aero& aero,
+                  const std::optional<WindProfile>& wind, double exit_area_m2, const T* x, const T* u, const T& thrust,
+                  const T& mdot, T* dx) {
+  using std::sqrt;
+  const Vec3<T> dir(u[0], u[1], u[2]);
+  Vec7<T> xx;
+  xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
+  const Vec7<T> d = ascent_derivative(earth, atmosphere, aero, xx, Vec3<T>(dir / sqrt(dir.squaredNorm())), thrust,
+                                      mdot, wind ? &*wind : nullptr, exit_area_m2);
+  for (int i = 0; i < 7; ++i) dx[i] = d(i);
+}
+
 /// Equations of motion of one burn phase: vacuum thrust and mass flow `thrust_N`
 /// and `mass_flow_kgps`, the thrust along u/|u|. With the phase's engines in
 /// `engine` (Vehicle::burn_phases) the thrust loses p_a·A_e and follows the stage's
@@ -59,15 +74,32 @@ struct BurnDynamics {
 
   template <class T>
   void operator()(const T& t, const T* x, const T* u, const T*, T* dx) const {
-    using std::sqrt;
-    const Vec3<T> dir(u[0], u[1], u[2]);
-    Vec7<T> xx;
-    xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
     T thrust = T(thrust_N), mdot = T(mass_flow_kgps);
     if (!engine.throttle.empty()) engine.vacuum_thrust_at(T(t - ignition_time_s), thrust, mdot);
-    const Vec7<T> d = ascent_derivative(earth, atmosphere, aero, xx, Vec3<T>(dir / sqrt(dir.squaredNorm())),
-                                        thrust, mdot, wind ? &*wind : nullptr, engine.exit_area_m2);
-    for (int i = 0; i < 7; ++i) dx[i] = d(i);
+    powered_rate(earth, atmosphere, aero, wind, engine.exit_area_m2, x, u, thrust, mdot, dx);
+  }
+};
+
+/// Equations of motion of a burn whose core-stage throttle the optimiser chooses:
+/// control u = (d, τ), the thrust along d/|d| (|d|² = 1 is the program's path
+/// constraint) and the throttle τ in the stage's bounds as the control's fourth
+/// component. Vacuum thrust and mass flow are BurnPhase::vacuum_thrust_at_throttle(τ)
+/// of the phase's engines, the formula the simulator's schedule goes through, and the
+/// thrust loses p_a·A_e in the one force model.
+template <class Atmosphere, class DragCoefficient>
+struct ThrottledBurnDynamics {
+  static constexpr int kStates = 7, kControls = 4, kParams = 0;
+  EarthModel earth;
+  Atmosphere atmosphere;
+  SmoothAero<DragCoefficient> aero;
+  std::optional<WindProfile> wind;  ///< the mission's wind (none: still air)
+  BurnPhase engine{};               ///< full-throttle thrust and mass flow, exit area
+
+  template <class T>
+  void operator()(const T&, const T* x, const T* u, const T*, T* dx) const {
+    T thrust, mdot;
+    engine.vacuum_thrust_at_throttle(u[3], thrust, mdot);
+    powered_rate(earth, atmosphere, aero, wind, engine.exit_area_m2, x, u, thrust, mdot, dx);
   }
 };
 

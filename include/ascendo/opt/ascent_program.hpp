@@ -132,6 +132,12 @@ struct ProgramBurn {
   double min_duration_s = 0.0;  ///< > 0: may cut off after this long (from the phase start)
   BurnPhase engine;           ///< the vehicle's phase: exit area, throttle schedule
   double ignition_time_s = 0.0;  ///< its stage's ignition (fixed when the stage is throttled)
+  /// The throttle bounds of a stage whose throttle the program chooses (0, 0: the
+  /// schedule is fixed). Such a burn is its stage's only phase, has a fourth control
+  /// (the throttle) and a free duration: it ends when `propellant_kg` is burnt.
+  double throttle_min = 0.0, throttle_max = 0.0;
+  double propellant_kg = 0.0;  ///< a throttled burn's propellant, from the phase's start
+  bool throttled() const { return throttle_max > 0.0; }
   /// Hermite–Simpson segments: ProgramOptions::segments_per_burn, shared by duration
   /// (at least kMinSegmentsPerBurn each) among the phases that only a throttle corner
   /// separates, so that the corners become mesh nodes without enlarging the mesh.
@@ -154,6 +160,7 @@ class AscentProgram {
  public:
   using Burn = BurnDynamics<Atmosphere, DragCoefficient>;
   using Coast = CoastDynamics<Atmosphere, DragCoefficient>;
+  using ThrottledBurn = ThrottledBurnDynamics<Atmosphere, DragCoefficient>;
 
   /// Builds the phases of `mission` from `start` with `guess` (one sampled phase per
   /// burn phase; coasts optional). Throws InputError for invalid options, start or
@@ -167,6 +174,9 @@ class AscentProgram {
   const ProgramOptions& options() const { return options_; }
   const ProgramStart& start() const { return start_; }
   const std::vector<ProgramBurn>& burn_data() const { return burns_data_; }
+  /// One handle per burn phase, addressing its state and thrust direction u[0..2]. A
+  /// throttled burn (ProgramBurn::throttled) has a fourth control after these, its
+  /// throttle: pieces added through these handles see the direction only.
   const std::vector<PhaseHandle<7, 3, 0>>& burns() const { return burns_; }
   const std::vector<PhaseHandle<7, 0, 0>>& coasts() const { return coasts_; }  ///< in firing order
   VarBlock payload() const { return payload_; }
@@ -322,6 +332,14 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
       ps.duration_lower_s = b.min_duration_s;
       cutoff_total += D - b.min_duration_s;
     }
+    if (b.throttled()) {
+      // Its propellant at the full mass flow times τ_max, at τ_min.
+      const double full = b.engine.stage_mdot_kgps;
+      ps.duration_lower_s = b.propellant_kg / (full * b.throttle_max);
+      ps.duration_upper_s = b.propellant_kg / (full * b.throttle_min);
+      cutoff_total += std::max(0.0, D - ps.duration_lower_s);
+      coast_total += std::max(0.0, ps.duration_upper_s - D);
+    }
     ps.time_scale_s = Tu;
     ps.state_lower = xlo;
     ps.state_upper = xhi;
@@ -330,12 +348,37 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
     ps.control_upper = {1.5, 1.5, 1.5};
     ps.control_scale = {1.0, 1.0, 1.0};
     set_mesh(ps);
-    Burn burn{earth, atmosphere_, aero, b.thrust_N, b.mass_flow_kgps, mission_.wind_copy()};
-    burn.engine = b.engine;
-    burn.ignition_time_s = b.ignition_time_s;
-    const auto h = p.add_phase(ps, burn);
+    PhaseHandle<7, 3, 0> h;
+    if (b.throttled()) {
+      ps.control_lower.push_back(b.throttle_min);
+      ps.control_upper.push_back(b.throttle_max);
+      ps.control_scale.push_back(1.0);
+      const auto ht = p.add_phase(ps, ThrottledBurn{earth, atmosphere_, aero, mission_.wind_copy(), b.engine});
+      h.index = ht.index;  // the direction's view of the phase (burns())
+      // The guess's throttle: the stage's schedule, as the simulated guess flew it.
+      PhaseGuess g = guess.phases[k];
+      for (std::size_t i = 0; i < g.control.size(); ++i)
+        if (g.control[i].size() == 3) {
+          Eigen::VectorXd u(4);
+          u << g.control[i], std::clamp(b.engine.throttle.at(g.time_s[i] - b.ignition_time_s), b.throttle_min,
+                                         b.throttle_max);
+          g.control[i] = u;
+        }
+      p.set_phase_guess(ht, g);
+      // The burn ends when its propellant is exhausted.
+      const PhaseLayout& L = p.phase(ht);
+      p.add_function_constraint<2, 1>(
+          "propellant exhausted (" + ps.name + ")",
+          gather_inputs<2>({scalar_block(L.initial_state()[6]), scalar_block(L.final_state()[6])}),
+          [](const auto* in, auto* g) { g[0] = in[0] - in[1]; }, {b.propellant_kg}, {b.propellant_kg}, {M});
+    } else {
+      Burn burn{earth, atmosphere_, aero, b.thrust_N, b.mass_flow_kgps, mission_.wind_copy()};
+      burn.engine = b.engine;
+      burn.ignition_time_s = b.ignition_time_s;
+      h = p.add_phase(ps, burn);
+      p.set_phase_guess(h, guess.phases[k]);
+    }
     burns_.push_back(h);
-    p.set_phase_guess(h, guess.phases[k]);
     p.add_path_constraint<7, 3, 0, 1>(
         h, "unit thrust direction (" + ps.name + ")",
         [](const auto&, const auto*, const auto* u, const auto*, auto* g) {
@@ -567,8 +610,8 @@ void AscentProgram<A, C>::add_turn_rate_limit(double R) {
   };
   using Turn = detail::PlainFunction<7, 1, decltype(turn)>;
   const auto site = [](const VarBlock& ua, const VarBlock& ub, int duration) {
-    Site<7> s;
-    s.input = gather_inputs<7>({ua, ub, scalar_block(duration)});
+    Site<7> s;  // the thrust directions (a throttled burn's throttle follows them)
+    s.input = gather_inputs<7>({{ua.offset, 3}, {ub.offset, 3}, scalar_block(duration)});
     return s;
   };
   for (std::size_t k = 0; k < burns_.size(); ++k) {
@@ -605,7 +648,7 @@ void AscentProgram<A, C>::add_turn_rate_limit(double R) {
   const double chord = 2.0 * std::sin(0.5 * R * burns_data_.front().nominal_duration_s / n2);
   problem_.add_function_constraint<4, 1>(
       "thrust turn rate limit (from the attitude at the start)",
-      gather_inputs<4>({first.control(0), scalar_block(first.duration)}),
+      gather_inputs<4>({{first.control(0).offset, 3}, scalar_block(first.duration)}),
       [R, n2, d0](const auto* in, auto* g) {
         using T = std::decay_t<decltype(in[0])>;
         using std::sin;

@@ -95,8 +95,33 @@ struct Mission {
   std::optional<SteeringTable> steering_table;
   /// Flies `table` instead of the gravity turn; a table that states the payload it
   /// was made for (SteeringTable::payload_kg) sets the vehicle's payload to it.
+  /// A table with a throttle column (SteeringTable::throttle) replaces the schedule of
+  /// each stage it names by its rows' throttle, from the table's first row of that
+  /// stage (the schedule before it), its burn then lasting until the propellant is
+  /// exhausted (Stage::fly_throttle); its rows' burn numbers are those of the vehicle
+  /// so flown. Throws InputError (the table's file) when a named stage has no rows.
   void set_steering_table(SteeringTable table) {
     if (table.payload_kg) vehicle.payload_kg = *table.payload_kg;
+    for (int sn : table.throttled_stages) {
+      if (sn < 1 || sn > static_cast<int>(vehicle.stages.size()))
+        throw InputError(table.source, "throttled_stage", "names stage " + std::to_string(sn) + ", which the vehicle does not have");
+      Stage& st = vehicle.stages[static_cast<std::size_t>(sn - 1)];
+      // The burn phases of the stage once it flies a dense schedule (no corner cuts).
+      Vehicle v = vehicle;
+      v.stages[static_cast<std::size_t>(sn - 1)].throttle = ThrottleSchedule::dense(st.throttle.points(), table.source, "throttle");
+      const std::vector<BurnPhase> phases = v.burn_phases();
+      std::vector<std::pair<double, double>> rows;
+      double ignition_s = 0.0;
+      for (std::size_t i = 0; i < table.t_s.size(); ++i) {
+        const std::size_t b = static_cast<std::size_t>(table.burn[i] - 1);
+        if (b >= phases.size() || phases[b].stage != sn) continue;
+        if (rows.empty() && sn > 1) ignition_s = table.t_s[i];  // the stage's first row: its ignition
+        rows.emplace_back(table.t_s[i] - ignition_s, table.throttle[i]);
+      }
+      if (rows.empty())
+        throw InputError(table.source, "throttled_stage", "stage " + std::to_string(sn) + " has no rows in the table");
+      st.fly_throttle(st.throttle.followed_by(rows.front().first, rows, table.source, "throttle"));
+    }
     steering_table = std::move(table);
   }
   /// The wind for the force model: null without one, and for a calm profile (scale 0

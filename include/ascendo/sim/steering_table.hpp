@@ -66,6 +66,12 @@ struct SteeringTable {
   std::vector<double> yaw_deg;    ///< heading, unwrapped (consecutive rows differ by at most 180°)
   std::vector<int> burn;          ///< 1-based burn phase of each row, or empty (every phase)
   std::optional<double> payload_kg;  ///< the payload the table was made for (none: not stated)
+  /// Optional `throttle` column: the throttle τ of each row, flown by the stages named
+  /// in `throttled_stages` (header comments `# throttled_stage = K`, 1-based), whose
+  /// rows it replaces their schedule with (Mission::set_steering_table); the other
+  /// stages keep theirs.
+  std::vector<double> throttle;
+  std::vector<int> throttled_stages;
   TableEnd after_end = TableEnd::kHold;
 
   /// Throws InputError(source, ...) for an empty table, columns of different
@@ -75,8 +81,16 @@ struct SteeringTable {
   void validate() const {
     const std::size_t n = t_s.size();
     if (n == 0) throw InputError(source, "rows", "a steering table needs at least one row");
-    if (pitch_deg.size() != n || yaw_deg.size() != n || (!burn.empty() && burn.size() != n))
+    if (pitch_deg.size() != n || yaw_deg.size() != n || (!burn.empty() && burn.size() != n) ||
+        (!throttle.empty() && throttle.size() != n))
       throw InputError(source, "rows", "the columns have different lengths");
+    if (throttle.empty() != throttled_stages.empty() || (!throttle.empty() && burn.empty()))
+      throw InputError(source, "column throttle",
+                       "a throttle column needs the burn column and `# throttled_stage = K` header lines, and they it");
+    for (std::size_t i = 0; i < throttle.size(); ++i)
+      if (!(throttle[i] > 0.0 && throttle[i] <= 1.0))
+        throw InputError(source, "row " + std::to_string(i + 1) + ", column throttle",
+                         "must lie in (0, 1], got " + number_text(throttle[i]));
     for (std::size_t i = 0; i < n; ++i) {
       const std::string row = "row " + std::to_string(i + 1);
       if (!std::isfinite(t_s[i])) throw InputError(source, row + ", column t_s", "is not a finite number");

@@ -57,6 +57,36 @@ class ThrottleSchedule {
   bool empty() const { return points_.empty(); }
   const std::vector<std::pair<double, double>>& points() const { return points_; }
 
+  /// A dense schedule: a throttle program sampled at many points (the optimiser's,
+  /// linear between its collocation points), whose corners are not burn-phase
+  /// boundaries (Vehicle::burn_phases); the integrator steps over its small kinks.
+  static ThrottleSchedule dense(std::vector<std::pair<double, double>> points, const std::string& file,
+                                const std::string& key) {
+    ThrottleSchedule s(std::move(points), file, key);
+    s.dense_ = true;
+    return s;
+  }
+  bool is_dense() const { return dense_; }
+
+  /// This schedule until `switch_s` after the ignition, then `samples` (time after the
+  /// ignition, τ; times increasing from switch_s on), as a dense schedule: the throttle
+  /// a flight from the optimiser's start (the end of the pitch kick) flies.
+  ThrottleSchedule followed_by(double switch_s, const std::vector<std::pair<double, double>>& samples,
+                               const std::string& file, const std::string& key) const {
+    std::vector<std::pair<double, double>> p;
+    const double hold_s = switch_s - 1e-3;  // the schedule's last value, 1 ms before the switch
+    if (hold_s > 0.0) {
+      for (const auto& q : points_)
+        if (q.first < hold_s) p.push_back(q);
+      if (p.empty()) p.emplace_back(0.0, at(0.0));
+      p.emplace_back(hold_s, at(hold_s));
+    }
+    for (const auto& q : samples)
+      if (p.empty() || q.first > p.back().first) p.push_back(q);
+    if (!p.empty()) p.front().first = 0.0;
+    return dense(std::move(p), file, key);
+  }
+
   void validate(const std::string& file, const std::string& key) const {
     for (std::size_t i = 0; i < points_.size(); ++i) {
       const double t = points_[i].first, f = points_[i].second;
@@ -142,6 +172,7 @@ class ThrottleSchedule {
 
  private:
   std::vector<std::pair<double, double>> points_;
+  bool dense_ = false;
 };
 
 }  // namespace ascendo

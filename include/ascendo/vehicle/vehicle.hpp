@@ -49,6 +49,21 @@ struct Stage {
   double exit_area_m2 = 0.0;          ///< all its engines together
   int engines = 1;                    ///< engine count (reports; thrust and area are the stage's)
   ThrottleSchedule throttle{};        ///< empty: full throttle
+  bool liquid = false;                ///< described by its engines (thrust_vac_n): may throttle
+  /// Throttle bounds the optimiser may choose the throttle within, τ ∈ [throttle_min,
+  /// throttle_max] (0, 0: not throttleable, the schedule is fixed). The schedule is then
+  /// the optimiser's start, its corners are not burn-phase boundaries, and the burn
+  /// lasts until the propellant is exhausted at the full-throttle mass flow mdot_kgps().
+  double throttle_min = 0.0, throttle_max = 0.0;
+  bool throttleable() const { return throttle_max > 0.0; }
+
+  /// Flies `schedule` (a dense one from a solution, or any) with the engines' mass flow
+  /// kept: the burn time becomes the time at which that schedule exhausts the propellant.
+  void fly_throttle(ThrottleSchedule schedule) {
+    const double full = mdot_kgps();
+    throttle = std::move(schedule);
+    burn_time_s = throttle.time_for_integral(propellant_kg / full);
+  }
 
   double mdot_kgps() const {
     return throttle.empty() ? propellant_kg / burn_time_s : propellant_kg / throttle.integral(burn_time_s);
@@ -137,7 +152,12 @@ struct BurnPhase {
       mass_flow_kgps = T(mdot_kgps);
       return;
     }
-    const T tau = throttle.at(t_since_ignition_s);
+    vacuum_thrust_at_throttle(throttle.at(t_since_ignition_s), vacuum_thrust_N, mass_flow_kgps);
+  }
+  /// Vacuum thrust and mass flow with the core stage at throttle `tau`: the boosters'
+  /// plus τ times the stage's (the schedule's τ above, or the optimiser's control).
+  template <class T>
+  void vacuum_thrust_at_throttle(const T& tau, T& vacuum_thrust_N, T& mass_flow_kgps) const {
     vacuum_thrust_N = tau * stage_thrust_N + (thrust_N - stage_thrust_N);
     mass_flow_kgps = tau * stage_mdot_kgps + (mdot_kgps - stage_mdot_kgps);
   }
@@ -197,8 +217,11 @@ struct Vehicle {
       // The corners of the throttle schedule: within a phase the thrust and the mass
       // flow are then smooth (linear in time), which the collocation's polynomials
       // and the integrator's steps resolve without a kink inside them.
-      for (const auto& tp : stages[k].throttle.points())
-        if (tp.first > 0.0 && tp.first < end) cuts.push_back(tp.first);
+      // Not those of a throttleable stage (the optimiser chooses its throttle within one
+      // phase) or of a dense schedule (many small kinks the integrator steps over).
+      if (!stages[k].throttleable() && !stages[k].throttle.is_dense())
+        for (const auto& tp : stages[k].throttle.points())
+          if (tp.first > 0.0 && tp.first < end) cuts.push_back(tp.first);
       std::sort(cuts.begin(), cuts.end());
       std::vector<double> u;
       for (double c : cuts)
@@ -290,6 +313,7 @@ struct Vehicle {
       sea_level_thrust(file, stages[k].throttle.minimum() * stages[k].thrust_N(), stages[k].exit_area_m2, p);
       if (stages[k].engines < 1)
         throw InputError(file, p + "engines", "must be at least 1, got " + std::to_string(stages[k].engines));
+      validate_throttle_bounds(file, k, p + "throttle_min");
     }
     for (std::size_t g = 0; g < boosters.size(); ++g) {
       const BoosterGroup& b = boosters[g];
@@ -356,6 +380,24 @@ struct Vehicle {
                            " (thrust " + number_text(thrust) + " N, lift-off mass " +
                            number_text(liftoff_mass_kg()) + " kg): the rocket never leaves the pad");
     }
+  }
+
+  /// Throws InputError (file, `key`) for throttle bounds of stage k that are not
+  /// 0 < min <= max <= 1 and finite, or given for a stage that is not liquid.
+  void validate_throttle_bounds(const std::string& file, std::size_t k, const std::string& key) const {
+    const Stage& s = stages.at(k);
+    if (s.throttle_min == 0.0 && s.throttle_max == 0.0) return;
+    const std::string got = ", got [" + number_text(s.throttle_min) + ", " + number_text(s.throttle_max) + "]";
+    if (!(std::isfinite(s.throttle_min) && std::isfinite(s.throttle_max)))
+      throw InputError(file, key, "the throttle bounds must be finite numbers" + got);
+    if (!(s.throttle_min > 0.0)) throw InputError(file, key, "the lower throttle bound must be positive" + got);
+    if (!(s.throttle_max <= 1.0)) throw InputError(file, key, "the upper throttle bound must be at most 1 (full thrust)" + got);
+    if (!(s.throttle_min <= s.throttle_max))
+      throw InputError(file, key, "the lower throttle bound must not exceed the upper" + got);
+    if (!s.liquid)
+      throw InputError(file, key, "stage " + std::to_string(k + 1) +
+                                      " is not liquid (given by burn_time_s, not by its engines' thrust_vac_n): it cannot throttle");
+    sea_level_thrust(file, s.throttle_min * s.thrust_N(), s.exit_area_m2, "vehicle.stages[" + std::to_string(k) + "].");
   }
 
   /// Largest thrust of a stage or booster group accepted, N (a hundred times the
