@@ -168,8 +168,17 @@ void fly_solution_throttle(Mission& m, const OptimizeReport& rep) {
     Stage& st = m.vehicle.stages.at(static_cast<std::size_t>(sn - 1));
     if (!st.throttleable() || ph.time_s.empty() || ph.control.front().size() < 4) continue;
     const double ignition_s = sn == 1 ? 0.0 : ph.time_s.front();
+    // The collocation's control interpolant (quadratic through each segment's nodes and
+    // midpoint, PhaseTrajectory::control_at) sampled kThrottleSamples times per segment,
+    // within the bounds the points hold.
+    constexpr int kThrottleSamples = 16;
     std::vector<std::pair<double, double>> samples;
-    for (std::size_t j = 0; j < ph.time_s.size(); ++j) samples.emplace_back(ph.time_s[j] - ignition_s, ph.control[j](3));
+    for (std::size_t j = 0; j + 2 < ph.time_s.size(); j += 2)
+      for (int i = 0; i < kThrottleSamples; ++i) {
+        const double t = ph.time_s[j] + (ph.time_s[j + 2] - ph.time_s[j]) * i / kThrottleSamples;
+        samples.emplace_back(t - ignition_s, std::clamp(ph.control_at(t)(3), st.throttle_min, st.throttle_max));
+      }
+    samples.emplace_back(ph.time_s.back() - ignition_s, ph.control.back()(3));
     st.fly_throttle(st.throttle.followed_by(samples.front().first, samples, "optimiser solution",
                                             "vehicle.stages[" + std::to_string(sn - 1) + "].throttle"));
   }

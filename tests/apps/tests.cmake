@@ -261,3 +261,16 @@ if(TARGET ascendo_cli)
       ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou.toml ${PROJECT_BINARY_DIR}/cli-test-out/liquid-kourou)
   set_tests_properties(cli_liquid_kourou_optimize PROPERTIES LABELS slow)
 endif()
+
+# The throttle as an optimisation control on the Kourou example: with stage 1 throttleable
+# in [0.6, 1] under a 35 kPa limit the payload is at least the fixed bucket's under 45 kPa, the re-flown
+# q and throttle (from the mass flow of resimulated_vehicle.csv) stay within their limits,
+# `simulate --pitch-table` flies the written throttle, and bad bounds exit 2
+# (tests/apps/throttle_bucket_check.py).
+if(TARGET ascendo_cli)
+  add_test(NAME cli_throttle_bucket_optimize
+    COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/throttle_bucket_check.py $<TARGET_FILE:ascendo_cli>
+      ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou.toml ${PROJECT_SOURCE_DIR}/data/cases/paper_guajira.toml
+      ${PROJECT_BINARY_DIR}/cli-test-out/throttle-bucket)
+  set_tests_properties(cli_throttle_bucket_optimize PROPERTIES LABELS slow)
+endif()

@@ -24,3 +24,8 @@ ascendo_test(test_opt_wind_dynamics SOURCES opt/test_wind_dynamics.cpp LIBS asce
 ascendo_test(test_opt_path_limits SOURCES opt/test_path_limits.cpp LIBS ascendo::opt ascendo::io)
 # Non-uniform meshes, the segment error estimate, --mesh-tol refinement and guesses read back from --csv.
 ascendo_test(test_opt_mesh SOURCES opt/test_mesh.cpp LIBS ascendo::opt ascendo::io)
+# The throttle as a control: the throttled dynamics' Jacobian against finite differences and
+# its thrust against the simulator's force model; bounds pinned at a constant schedule
+# reproduce the fixed-schedule solution.
+ascendo_test(test_opt_throttled_dynamics SOURCES opt/test_throttled_dynamics.cpp LIBS ascendo::opt ascendo::io)
+ascendo_test(test_opt_throttle_optimize SOURCES opt/test_throttle_optimize.cpp LIBS ascendo::opt ascendo::io)

@@ -110,13 +110,18 @@ struct Mission {
       Vehicle v = vehicle;
       v.stages[static_cast<std::size_t>(sn - 1)].throttle = ThrottleSchedule::dense(st.throttle.points(), table.source, "throttle");
       const std::vector<BurnPhase> phases = v.burn_phases();
+      // The stage's rows, burn by burn, interpolated as the angles are (PCHIP).
       std::vector<std::pair<double, double>> rows;
       double ignition_s = 0.0;
-      for (std::size_t i = 0; i < table.t_s.size(); ++i) {
-        const std::size_t b = static_cast<std::size_t>(table.burn[i] - 1);
-        if (b >= phases.size() || phases[b].stage != sn) continue;
-        if (rows.empty() && sn > 1) ignition_s = table.t_s[i];  // the stage's first row: its ignition
-        rows.emplace_back(table.t_s[i] - ignition_s, table.throttle[i]);
+      for (std::size_t lo = 0; lo < table.t_s.size();) {
+        std::size_t hi = lo + 1;
+        while (hi < table.t_s.size() && table.burn[hi] == table.burn[lo]) ++hi;
+        const std::size_t b = static_cast<std::size_t>(table.burn[lo] - 1);
+        if (b < phases.size() && phases[b].stage == sn) {
+          if (rows.empty() && sn > 1) ignition_s = table.t_s[lo];  // the stage's first row: its ignition
+          for (const auto& q : table.throttle_samples(lo, hi, 8)) rows.emplace_back(q.first - ignition_s, q.second);
+        }
+        lo = hi;
       }
       if (rows.empty())
         throw InputError(table.source, "throttled_stage", "stage " + std::to_string(sn) + " has no rows in the table");

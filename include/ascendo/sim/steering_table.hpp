@@ -165,6 +165,20 @@ struct SteeringTable {
     return std::cos(th) * up + std::sin(th) * (std::sin(ps) * east + std::cos(ps) * north);
   }
 
+  /// The throttle column of rows [lo, hi) (one burn's, times increasing) interpolated
+  /// like the angles (PCHIP, no overshoot), sampled `per_interval` times between rows:
+  /// (t, τ) pairs from t_s[lo] to t_s[hi − 1], for a dense ThrottleSchedule.
+  std::vector<std::pair<double, double>> throttle_samples(std::size_t lo, std::size_t hi, int per_interval) const {
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t k = lo; k + 1 < hi; ++k)
+      for (int i = 0; i < per_interval; ++i) {
+        const double t = t_s[k] + (t_s[k + 1] - t_s[k]) * i / per_interval;
+        out.emplace_back(t, std::clamp(hermite(throttle, lo, hi, k, t), 1e-6, 1.0));
+      }
+    out.emplace_back(t_s[hi - 1], throttle[hi - 1]);
+    return out;
+  }
+
  private:
   // PCHIP slope of y at row k of the block [lo, hi).
   double slope(const std::vector<double>& y, std::size_t lo, std::size_t hi, std::size_t k) const {

@@ -397,7 +397,11 @@ struct Vehicle {
     if (!s.liquid)
       throw InputError(file, key, "stage " + std::to_string(k + 1) +
                                       " is not liquid (given by burn_time_s, not by its engines' thrust_vac_n): it cannot throttle");
-    sea_level_thrust(file, s.throttle_min * s.thrust_N(), s.exit_area_m2, "vehicle.stages[" + std::to_string(k) + "].");
+    const double t_sl = thrust_at_pressure(s.throttle_min * s.thrust_N(), s.exit_area_m2, kIspSeaLevelPressure_Pa);
+    if (!(t_sl > 0.0))
+      throw InputError(file, key, "the lower throttle bound leaves a thrust of " + number_text(t_sl) +
+                                      " N at sea-level pressure (p A_e " + number_text(kIspSeaLevelPressure_Pa * s.exit_area_m2) +
+                                      " N): the engine would not run at sea level" + got);
   }
 
   /// Largest thrust of a stage or booster group accepted, N (a hundred times the
