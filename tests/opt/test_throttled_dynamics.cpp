@@ -23,12 +23,12 @@ namespace {
 using namespace ascendo;
 using Throttled = opt::ThrottledBurnDynamics<ExponentialAtmosphere, SmoothCd>;
 
-struct Setup {
+struct KourouCase {
   Mission mission = load_case_file(std::string(ASCENDO_SOURCE_DIR) + "/data/cases/liquid_kourou.toml").mission;
   ExponentialAtmosphere atm{1.225, 7200.0, 288.0};
   SmoothCd cd = SmoothCd::from_json(std::string(ASCENDO_SOURCE_DIR) + "/data/fits/cd_paper.json");
   BurnPhase phase;
-  Setup() {
+  KourouCase() {
     mission.atmosphere = atm;  // both consumers fly the same smooth models
     mission.vehicle.aero.cd_model = cd;
     mission.vehicle.stages[0].throttle_min = 0.6;
@@ -46,7 +46,7 @@ struct Setup {
 };
 
 TEST(ThrottledDynamics, OnePhaseForTheThrottleableStage) {
-  const Setup s;
+  const KourouCase s;
   // The schedule's corners are not phase boundaries of a throttleable stage: stage 1 is
   // one phase to burnout, at the engines' full-throttle thrust and mass flow.
   EXPECT_EQ(s.phase.stage, 1);
@@ -55,7 +55,7 @@ TEST(ThrottledDynamics, OnePhaseForTheThrottleableStage) {
 }
 
 TEST(ThrottledDynamics, JacobianMatchesFiniteDifferences) {
-  const Setup s;
+  const KourouCase s;
   const Throttled f = s.dynamics();
   const Vec7<double> x = s.state(11e3, 330.0, 40.0, 9000.0);
   const double u[4] = {0.5, 0.3, 0.8, 0.73};
@@ -86,7 +86,7 @@ TEST(ThrottledDynamics, JacobianMatchesFiniteDifferences) {
 }
 
 TEST(ThrottledDynamics, ThrustEqualsTheSimulatorsForceModelAtTheSameThrottle) {
-  const Setup s;
+  const KourouCase s;
   const Throttled f = s.dynamics();
   for (double tau : {0.6, 0.75, 0.9, 1.0})
     for (double h : {0.0, 8e3, 30e3}) {
@@ -113,7 +113,7 @@ TEST(ThrottledDynamics, ThrustEqualsTheSimulatorsForceModelAtTheSameThrottle) {
 
 TEST(ThrottledDynamics, BoundsRefused) {
   const auto refused = [](double lo, double hi, bool liquid, const std::string& what) {
-    Setup s;
+    KourouCase s;
     Stage& st = s.mission.vehicle.stages[0];
     st.throttle_min = lo;
     st.throttle_max = hi;
@@ -135,7 +135,7 @@ TEST(ThrottledDynamics, BoundsRefused) {
   refused(0.6, 1.0, false, "not liquid");
   // 1 % of the stage's thrust leaves a negative thrust at sea level.
   refused(0.01, 1.0, true, "sea level");
-  Setup ok;
+  KourouCase ok;
   EXPECT_NO_THROW(ok.mission.vehicle.validate("case.toml"));
 }
 
