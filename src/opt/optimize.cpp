@@ -160,6 +160,30 @@ void refine(const Mission& mission, const Atmosphere& atm, const OptimiserModels
   }
 }
 
+void fly_solution_throttle(Mission& m, const OptimizeReport& rep) {
+  std::size_t burn = 0;
+  for (const PhaseTrajectory& ph : rep.result.phases) {
+    if (ph.is_coast()) continue;
+    const int sn = rep.burn_stage.at(burn++);
+    Stage& st = m.vehicle.stages.at(static_cast<std::size_t>(sn - 1));
+    if (!st.throttleable() || ph.time_s.empty() || ph.control.front().size() < 4) continue;
+    const double ignition_s = sn == 1 ? 0.0 : ph.time_s.front();
+    // The collocation's control interpolant (quadratic through each segment's nodes and
+    // midpoint, PhaseTrajectory::control_at) sampled kThrottleSamples times per segment,
+    // within the bounds the points hold.
+    constexpr int kThrottleSamples = 16;
+    std::vector<std::pair<double, double>> samples;
+    for (std::size_t j = 0; j + 2 < ph.time_s.size(); j += 2)
+      for (int i = 0; i < kThrottleSamples; ++i) {
+        const double t = ph.time_s[j] + (ph.time_s[j + 2] - ph.time_s[j]) * i / kThrottleSamples;
+        samples.emplace_back(t - ignition_s, std::clamp(ph.control_at(t)(3), st.throttle_min, st.throttle_max));
+      }
+    samples.emplace_back(ph.time_s.back() - ignition_s, ph.control.back()(3));
+    st.fly_throttle(st.throttle.followed_by(samples.front().first, samples, "optimiser solution",
+                                            "vehicle.stages[" + std::to_string(sn - 1) + "].throttle"));
+  }
+}
+
 // Steps 3–6 of the pipeline for `rq` (its limits as imposed): the payload's fixed
 // point from `warm` (else the request's or the simulated guess) and the mesh
 // refinement. Returns the mission with the solved payload and coasts; the report holds
@@ -202,6 +226,10 @@ bool fly_back(Mission m, const OptimizeRequest& rq, OptimizeReport& rep) {
     st.structure_kg += unburnt;
     st.burn_time_s = burn;
   }
+  // A stage whose throttle the program chose is re-flown with that throttle (the
+  // collocation's interpolant, the case's schedule before the start), burning until its
+  // propellant is exhausted.
+  fly_solution_throttle(m, rep);
   rep.mission = steered_mission(m, rq.program.steer_from);
   rep.collocation_injection = collocation_injection(rep.mission, rep.result);
   rep.resimulated.reset();
