@@ -1,6 +1,7 @@
 // Ipopt adapter: a TNLP that forwards to ascendo::opt::Nlp. Callbacks never throw;
 // a failed evaluation returns false, which Ipopt handles by backtracking or
 // stopping with an error status.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -26,12 +27,29 @@ using Ipopt::Number;
 
 class AscendoTnlp final : public Ipopt::TNLP {
  public:
-  AscendoTnlp(Nlp& nlp, bool exact_hessian, const SolverOptions& options, double objective_scale)
+  AscendoTnlp(Nlp& nlp, bool exact_hessian, const SolverOptions& options, double objective_scale,
+              const WarmStart* warm)
       : nlp_(nlp), exact_(exact_hessian), progress_(options.progress), objective_scale_(objective_scale) {
-    last_zbar_.resize(nlp.num_variables());
+    const int n = nlp.num_variables(), m = nlp.num_constraints();
+    last_zbar_.resize(n);
     nlp.starting_point(last_zbar_.data());
-    last_g_.assign(nlp.num_constraints(), 0.0);
-    last_lambda_.assign(nlp.num_constraints(), 0.0);
+    last_g_.assign(m, 0.0);
+    last_lambda_.assign(m, 0.0);
+    if (warm != nullptr) {
+      // The solver's scaled values: z̄ = z / s, λ̄ = λ s_g, z̄_L = z_L s (the inverse of solve()'s reading).
+      warm_ = true;
+      const std::vector<double>& s = nlp.problem().scale();
+      nlp.to_scaled(warm->z.data(), last_zbar_.data());
+      warm_zl_.resize(n);
+      warm_zu_.resize(n);
+      for (int i = 0; i < n; ++i) {
+        warm_zl_[i] = warm->bound_multipliers_lower[i] * s[i];
+        warm_zu_[i] = warm->bound_multipliers_upper[i] * s[i];
+      }
+      for (int r = 0; r < m; ++r) last_lambda_[r] = warm->constraint_multipliers[r] * nlp.constraint_scale()[r];
+    }
+    last_zl_.assign(n, 0.0);
+    last_zu_.assign(n, 0.0);
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
@@ -48,8 +66,17 @@ class AscendoTnlp final : public Ipopt::TNLP {
     nlp_.constraint_bounds(gl, gu);
     return true;
   }
-  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index m,
+                          bool init_lambda, Number* lambda) override {
+    if (warm_) {
+      if (init_x) std::copy(last_zbar_.begin(), last_zbar_.begin() + n, x);
+      if (init_z) {
+        std::copy(warm_zl_.begin(), warm_zl_.begin() + n, z_L);
+        std::copy(warm_zu_.begin(), warm_zu_.begin() + n, z_U);
+      }
+      if (init_lambda) std::copy(last_lambda_.begin(), last_lambda_.begin() + m, lambda);
+      return true;
+    }
     if (init_z || init_lambda) return false;
     if (init_x) nlp_.starting_point(x);
     return true;
@@ -104,8 +131,8 @@ class AscendoTnlp final : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
-                         const Number*, Index m, const Number* g, const Number* lambda,
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number* g, const Number* lambda,
                          Number obj, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     finalized_ = true;
@@ -113,6 +140,8 @@ class AscendoTnlp final : public Ipopt::TNLP {
     if (x != nullptr) last_zbar_.assign(x, x + n);
     if (g != nullptr) last_g_.assign(g, g + m);
     if (lambda != nullptr) last_lambda_.assign(lambda, lambda + m);
+    if (z_L != nullptr) last_zl_.assign(z_L, z_L + n);
+    if (z_U != nullptr) last_zu_.assign(z_U, z_U + n);
     objective_scaled_ = obj;
   }
 
@@ -120,7 +149,8 @@ class AscendoTnlp final : public Ipopt::TNLP {
   Ipopt::SolverReturn solver_return_ = Ipopt::UNASSIGNED;
   int iterations_ = 0;
   double objective_scaled_ = 0.0;
-  std::vector<double> last_zbar_, last_g_, last_lambda_;
+  std::vector<double> last_zbar_, last_g_, last_lambda_, last_zl_, last_zu_;
+  bool warm_ = false;
 
  private:
   template <class F>
@@ -135,6 +165,7 @@ class AscendoTnlp final : public Ipopt::TNLP {
   bool exact_;
   const std::function<void(const IterationProgress&)>& progress_;
   double objective_scale_;
+  std::vector<double> warm_zl_, warm_zu_;
 };
 
 SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
@@ -196,6 +227,21 @@ void SolverOptions::validate() const {
   if (print_level < 0 || print_level > 12) throw InputError(f, "print_level", "must be 0..12");
   if (lbfgs_memory < 1) throw InputError(f, "lbfgs_memory", "must be positive");
   if (linear_solver.empty()) throw InputError(f, "linear_solver", "must not be empty");
+  if (!(warm_start_bound_push > 0.0)) throw InputError(f, "warm_start_bound_push", "must be positive");
+  if (!(warm_start_mult_bound_push > 0.0)) throw InputError(f, "warm_start_mult_bound_push", "must be positive");
+  if (!(warm_start_mu_init > 0.0)) throw InputError(f, "warm_start_mu_init", "must be positive");
+}
+
+WarmStart WarmStart::from(const SolveResult& r) {
+  return {r.z, r.bound_multipliers_lower, r.bound_multipliers_upper, r.constraint_multipliers};
+}
+
+bool WarmStart::fits(const Problem& problem) const {
+  const std::size_t n = static_cast<std::size_t>(problem.num_variables());
+  std::size_t m = 0;
+  for (const auto& c : problem.constraints()) m += static_cast<std::size_t>(c->size());
+  return z.size() == n && bound_multipliers_lower.size() == n && bound_multipliers_upper.size() == n &&
+         constraint_multipliers.size() == m;
 }
 
 const char* to_string(SolveStatus s) {
@@ -224,12 +270,17 @@ std::string SolveResult::brief_report() const {
   return os.str();
 }
 
-SolveResult solve(const Problem& problem, const SolverOptions& options) {
+SolveResult solve(const Problem& problem, const SolverOptions& options) { return solve(problem, options, WarmStart{}); }
+
+SolveResult solve(const Problem& problem, const SolverOptions& options, const WarmStart& warm_start) {
   options.validate();
   const auto start = std::chrono::steady_clock::now();
   SolveResult res;
   Nlp nlp(problem);
-  Ipopt::SmartPtr<AscendoTnlp> tnlp = new AscendoTnlp(nlp, options.hessian == HessianMode::kExact, options, problem.objective_scale());
+  const bool warm = warm_start.fits(problem);
+  Ipopt::SmartPtr<AscendoTnlp> tnlp = new AscendoTnlp(nlp, options.hessian == HessianMode::kExact, options,
+                                                      problem.objective_scale(), warm ? &warm_start : nullptr);
+  res.warm_started = warm;
   Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
   try {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -246,6 +297,15 @@ SolveResult solve(const Problem& problem, const SolverOptions& options) {
     if (options.hessian == HessianMode::kLimitedMemory) {
       o->SetStringValue("hessian_approximation", "limited-memory");
       o->SetIntegerValue("limited_memory_max_history", options.lbfgs_memory);
+    }
+    if (warm) {
+      o->SetStringValue("warm_start_init_point", "yes");
+      o->SetNumericValue("warm_start_bound_push", options.warm_start_bound_push);
+      o->SetNumericValue("warm_start_bound_frac", options.warm_start_bound_push);
+      o->SetNumericValue("warm_start_slack_bound_push", options.warm_start_bound_push);
+      o->SetNumericValue("warm_start_slack_bound_frac", options.warm_start_bound_push);
+      o->SetNumericValue("warm_start_mult_bound_push", options.warm_start_mult_bound_push);
+      o->SetNumericValue("mu_init", options.warm_start_mu_init);
     }
     st = app->Initialize();
     if (st == Ipopt::Solve_Succeeded) {
@@ -291,6 +351,15 @@ SolveResult solve(const Problem& problem, const SolverOptions& options) {
   res.constraint_multipliers.resize(nlp.num_constraints());
   for (int r = 0; r < nlp.num_constraints(); ++r)
     res.constraint_multipliers[r] = tnlp->last_lambda_[r] / nlp.constraint_scale()[r];
+  if (tnlp->finalized_) {
+    const std::vector<double>& s = problem.scale();
+    res.bound_multipliers_lower.resize(nlp.num_variables());
+    res.bound_multipliers_upper.resize(nlp.num_variables());
+    for (int i = 0; i < nlp.num_variables(); ++i) {
+      res.bound_multipliers_lower[i] = tnlp->last_zl_[i] / s[i];
+      res.bound_multipliers_upper[i] = tnlp->last_zu_[i] / s[i];
+    }
+  }
   res.phases = phase_trajectories(problem, res.z);
   res.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -73,7 +73,7 @@ AscentGuess resampled_guess(const SolveResult& r, const std::vector<std::vector<
 template <class Atmosphere>
 void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserModels& models,
                 const OptimizeRequest& rq, const ProgramStart& start, const AscentGuess& guess, OptimizeReport& rep,
-                const std::vector<std::vector<double>>& phase_mesh = {}) {
+                const std::vector<std::vector<double>>& phase_mesh = {}, const WarmStart* warm = nullptr) {
   const std::clock_t cpu0 = std::clock();
   const auto wall0 = Clock::now();
   ProgramOptions options = program_options(rq);
@@ -90,7 +90,7 @@ void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
     ProgramPieces pieces{program.problem(), program.burns(), program.coasts(), program.payload(), program.mission()};
     rq.extend(pieces);
   }
-  rep.result = solve(program.problem(), rq.solver);
+  rep.result = warm ? solve(program.problem(), rq.solver, *warm) : solve(program.problem(), rq.solver);
   rep.build_and_solve_cpu_s += static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   rep.build_and_solve_wall_s += seconds_since(wall0);
   rep.solution = program.read(rep.result);
@@ -98,6 +98,7 @@ void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
   for (const ProgramBurn& b : program.burn_data()) rep.burn_stage.push_back(b.stage);
   rep.start = start;
   ++rep.solves;
+  rep.total_iterations += rep.result.iterations;
   rep.solve_wall_s += rep.result.wall_time_s;
   if (rq.mesh.tolerance > 0.0) {
     MeshReport m = mesh_of(program.problem(), rep.result, rq.mesh);
@@ -174,14 +175,17 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
       m.staging.coast_before_s[k] = std::min(0.25 * rq.program.coast_max_s[k], 60.0);
   }
   std::optional<AscentGuess> warm;
+  std::optional<WarmStart> dual = rq.warm_start;  // primal and multipliers of the solve before
   for (int k = 0; k < rq.max_solves; ++k) {
     const SimulatedStart s = start_from_simulation(m, rq.sim, from, rq.guess_sample_step_s);
     rep.guess_injection = s.guess_injection;
-    solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep);
+    solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep, {},
+               dual ? &*dual : nullptr);
+    if (k == 0) rep.first_solve_warm_started = rep.result.warm_started;
     // The previous payload's solution usually starts the next solve close to its answer;
     // where Ipopt does not converge from it, the simulated gravity turn of this payload
     // is the independent second start.
-    if (!rep.result.solved() && warm) solve_once(m, atm, models, rq, s.start, s.guess, rep);
+    if (!rep.result.solved() && (warm || dual)) solve_once(m, atm, models, rq, s.start, s.guess, rep);
     if (!rep.result.solved()) {
       rep.mission = m;
       return;
@@ -192,6 +196,8 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
     // A lift-off start does not depend on the payload: one solve is exact.
     if (from == SteerFrom::kLiftoff || std::fabs(change) < rq.payload_tolerance_kg) break;
     warm = warm_guess(rep.result, rep.burn_stage.size());
+    if (rq.dual_warm_start) dual = WarmStart::from(rep.result);
+    else dual.reset();
   }
   if (rq.mesh.tolerance > 0.0) refine(m, atm, models, rq, rep);
   // A stage that cut off is re-flown with the burn it made; its unburnt propellant

@@ -102,6 +102,14 @@ struct OptimizeRequest {
   int max_solves = 4;                  ///< payload iterations of a kick start
   double payload_tolerance_kg = 0.01;
   double guess_sample_step_s = 1.0;    ///< sampling of the simulated guess
+  /// The primal-dual point of an earlier solve of a program with the same layout (the
+  /// previous target of a sweep: OptimizeReport::result via WarmStart::from): the first
+  /// solve starts from it (the guess still builds the program); a start that does not fit
+  /// the program, or from which Ipopt does not converge, falls back to the guess.
+  std::optional<WarmStart> warm_start;
+  /// Payload iterations start from the previous solve's multipliers as well as its primal
+  /// point (false: the primal point alone, the multipliers Ipopt's defaults).
+  bool dual_warm_start = true;
   /// Called on every program after the request's own pieces, before the solve: adds
   /// the user's constraints or costs. The re-flight checks only the target.
   std::function<void(ProgramPieces&)> extend;
@@ -138,6 +146,8 @@ struct OptimizeReport {
   std::vector<std::string> warnings;
   std::optional<MeshReport> mesh;  ///< with a mesh tolerance: the mesh and its errors
   int solves = 0;
+  int total_iterations = 0;             ///< Ipopt's iterations, summed over the solves
+  bool first_solve_warm_started = false;  ///< the first solve started from the request's warm_start
   double solve_wall_s = 0.0;            ///< Ipopt's time, summed over the solves
   double build_and_solve_wall_s = 0.0;  ///< building the NLP and solving it, summed
   double build_and_solve_cpu_s = 0.0;

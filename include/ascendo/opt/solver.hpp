@@ -45,11 +45,21 @@ struct SolverOptions {
   /// Called after every iteration when set (a progress display); it must not throw
   /// (an exception is caught and ignored) and cannot stop the solve.
   std::function<void(const IterationProgress&)> progress;
+  /// A solve given a WarmStart with multipliers starts from that primal-dual point
+  /// (Ipopt `warm_start_init_point`): the primal is pushed at least this far inside its
+  /// bounds (`warm_start_bound_push`, `warm_start_slack_bound_push`), the bound
+  /// multipliers at least this far from zero (`warm_start_mult_bound_push`), and the
+  /// barrier starts at `warm_start_mu_init` (`mu_init`) instead of Ipopt's 0.1, which would
+  /// throw the start away (docs/optimizer.md, "Warm starts").
+  double warm_start_bound_push = 1e-9;
+  double warm_start_mult_bound_push = 1e-9;
+  double warm_start_mu_init = 1e-6;
 
   bool is_valid() const {
     return tolerance > 0.0 && constraint_tolerance > 0.0 && max_iterations >= 0 &&
            max_cpu_time_s > 0.0 && print_level >= 0 && print_level <= 12 &&
-           lbfgs_memory > 0 && !linear_solver.empty();
+           lbfgs_memory > 0 && !linear_solver.empty() && warm_start_bound_push > 0.0 &&
+           warm_start_mult_bound_push > 0.0 && warm_start_mu_init > 0.0;
   }
   /// Throws InputError naming the first invalid field.
   void validate() const;
@@ -101,6 +111,11 @@ struct SolveResult {
   double wall_time_s = 0.0;
   std::vector<double> z;           ///< last iterate, SI (the guess if Ipopt never ran)
   std::vector<double> constraint_multipliers;  ///< SI
+  /// Multipliers of the variable bounds z >= lower and z <= upper (both >= 0), per
+  /// variable in the units of constraint_multipliers (Ipopt's z_L, z_U over the variable
+  /// scale); empty when Ipopt never reached finalize_solution.
+  std::vector<double> bound_multipliers_lower, bound_multipliers_upper;
+  bool warm_started = false;       ///< the solve started from a WarmStart's primal-dual point
   std::vector<PhaseTrajectory> phases;
 
   bool solved() const {
@@ -110,10 +125,29 @@ struct SolveResult {
   std::string brief_report() const;
 };
 
+/// The primal and dual point of an earlier solve of a problem with the same layout
+/// (the same variables and constraint rows, in the same order; bounds, targets and fixed
+/// values may differ): the start of a related solve (the next payload iteration, the
+/// next target of a sweep).
+struct WarmStart {
+  std::vector<double> z;                       ///< SI, the problem's variables
+  std::vector<double> bound_multipliers_lower;  ///< as SolveResult's
+  std::vector<double> bound_multipliers_upper;
+  std::vector<double> constraint_multipliers;   ///< as SolveResult's
+
+  /// The last iterate and multipliers of `r`.
+  static WarmStart from(const SolveResult& r);
+  /// Primal and multipliers sized for `problem` (else the solve starts cold).
+  bool fits(const Problem& problem) const;
+};
+
 /// Solves the problem with Ipopt. Never throws for a failed solve: the status says
 /// how it ended and `z`/`phases` hold the last iterate. Throws InputError only
 /// for invalid options.
 SolveResult solve(const Problem& problem, const SolverOptions& options = {});
+/// As above, from `warm` when it fits the problem (WarmStart::fits; the result's
+/// `warm_started` says so), else from the problem's guess.
+SolveResult solve(const Problem& problem, const SolverOptions& options, const WarmStart& warm);
 
 /// The Ipopt release this library was compiled against, e.g. "3.11.9" (IpoptConfig.h).
 std::string ipopt_version();
