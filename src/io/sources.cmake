@@ -26,6 +26,7 @@ ascendo_library(ascendo_io io
     ${PROJECT_SOURCE_DIR}/src/io/dispersion_json.cpp
     ${PROJECT_SOURCE_DIR}/src/io/dispersion_study.cpp
     ${PROJECT_SOURCE_DIR}/src/io/optimize_report.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/payload_map_report.cpp
     ${PROJECT_SOURCE_DIR}/src/io/trajectory_csv.cpp
     ${PROJECT_SOURCE_DIR}/src/io/toml_limits.cpp
     ${PROJECT_SOURCE_DIR}/src/io/simulation_json.cpp

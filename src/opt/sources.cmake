@@ -11,6 +11,7 @@ ascendo_library(ascendo_opt opt
     ${PROJECT_SOURCE_DIR}/src/opt/from_simulation.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/optimiser_models.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/optimize.cpp
+    ${PROJECT_SOURCE_DIR}/src/opt/payload_map.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/orbit_target.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/path_limits.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/verify.cpp
