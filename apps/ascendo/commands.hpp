@@ -15,6 +15,7 @@ void add_calibrate_command(CLI::App& app);
 void add_size_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
+void add_payload_map_command(CLI::App& app);
 void add_schema_command(CLI::App& app);
 
 /// The `ascendo` program: registers every command, parses argv, runs the chosen one and

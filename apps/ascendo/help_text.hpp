@@ -30,6 +30,18 @@ inline constexpr const char* kOptimizeHelp =
     "Every answer is re-flown by CVODE with the case's own models and judged against the target\n"
     "  (--reflight-tol). The smooth models come from --fits DIR (`ascendo fit`). See docs/optimizer.md.";
 
+/// `ascendo payload-map --help`: what a point is, the warm starts and the outputs.
+inline constexpr const char* kPayloadMapHelp =
+    "Each point is `ascendo optimize --target circular_km=H [--target inclination_deg=I --allow-yaw] --maximize\n"
+    "  payload` on the same case and options, re-flown by CVODE and judged as optimize judges it: a point that\n"
+    "  does not verify keeps its status and has no payload (exit 3 after the output). Points are solved\n"
+    "  inclination by inclination, altitudes increasing, each from its neighbour's primal-dual solution and\n"
+    "  extrapolated payload; --cold solves each from the simulated guess instead (docs/performance.md compares).\n"
+    "Output: a table (default) or --json {\"points\": [{\"altitude_km\", \"inclination_deg\", \"payload_kg\",\n"
+    "  \"status\", \"iterations\", \"solve_s\", ...}]}; --csv DIR writes payload_map.csv (atomically).\n"
+    "  `tools/plot/ascendo_plot.py payload-map DIR` draws payload against altitude, one curve per inclination.\n"
+    "See docs/optimizer.md, \"Payload maps\".";
+
 /// `ascendo sweep --help`: what one row is and where the files go.
 inline constexpr const char* kSweepHelp =
     "One flight per azimuth, the case otherwise unchanged: a table row each, whatever its outcome, or with "

@@ -125,6 +125,7 @@ int ascendo::cli::run(int argc, char** argv) {
   ascendo::cli::add_size_command(app);
   ascendo::cli::add_fit_command(app);
   ascendo::cli::add_optimize_command(app);
+  ascendo::cli::add_payload_map_command(app);
   ascendo::cli::add_schema_command(app);
   ascendo::cli::refuse_empty_values(app);
   for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {

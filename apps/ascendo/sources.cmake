@@ -12,5 +12,6 @@ set(ASCENDO_CLI_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/cmd_size.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_optimize.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_payload_map.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_schema.cpp
 )
