@@ -27,3 +27,8 @@ add_test(NAME plot_dispersion
   COMMAND ${ASCENDO_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_LIST_DIR}/test_dispersion_plot.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_dispersion PROPERTIES ENVIRONMENT "MPLBACKEND=Agg" LABELS plot TIMEOUT 300)
+# The payload-map figure (ascendo_plot.py --payload-map DIR) on a payload_map.csv written by the test.
+add_test(NAME plot_payload_map
+  COMMAND ${ASCENDO_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_LIST_DIR}/test_payload_map_plot.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(plot_payload_map PROPERTIES ENVIRONMENT "MPLBACKEND=Agg" LABELS plot TIMEOUT 300)
