@@ -51,9 +51,9 @@ struct SolverOptions {
   /// multipliers at least this far from zero (`warm_start_mult_bound_push`), and the
   /// barrier starts at `warm_start_mu_init` (`mu_init`) instead of Ipopt's 0.1, which would
   /// throw the start away (docs/optimizer.md, "Warm starts").
-  double warm_start_bound_push = 1e-9;
-  double warm_start_mult_bound_push = 1e-9;
-  double warm_start_mu_init = 1e-6;
+  double warm_start_bound_push = 1e-6;
+  double warm_start_mult_bound_push = 1e-6;
+  double warm_start_mu_init = 1e-4;
 
   bool is_valid() const {
     return tolerance > 0.0 && constraint_tolerance > 0.0 && max_iterations >= 0 &&
