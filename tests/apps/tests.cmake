@@ -205,6 +205,7 @@ include(${CMAKE_CURRENT_LIST_DIR}/orbit_json.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/exponential_atmosphere.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_experience.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/mahia_case.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/payload_map.cmake)
 
 # `ascendo disperse`: byte-identical outputs for --threads 1 and 2, the documented
 # columns, --json, bad input with status 2 and no output (tests/apps/disperse_check.py).

@@ -24,3 +24,5 @@ ascendo_test(test_opt_wind_dynamics SOURCES opt/test_wind_dynamics.cpp LIBS asce
 ascendo_test(test_opt_path_limits SOURCES opt/test_path_limits.cpp LIBS ascendo::opt ascendo::io)
 # Non-uniform meshes, the segment error estimate, --mesh-tol refinement and guesses read back from --csv.
 ascendo_test(test_opt_mesh SOURCES opt/test_mesh.cpp LIBS ascendo::opt ascendo::io)
+# Primal-dual warm starts (opt/solver.hpp) and payload maps over circular orbits (opt/payload_map.hpp).
+ascendo_test(test_opt_payload_map SOURCES opt/test_payload_map.cpp LIBS ascendo::opt ascendo::io)
