@@ -97,6 +97,7 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
       Mission m = mission;
       if (rq.warm_start) {
         p.warm_start = neighbour;
+        p.dual_warm_start = true;
         m.vehicle.payload_kg = predicted_payload(curve, h, mission.vehicle.payload_kg);
       }
       const OptimizeReport rep = optimize(m, p);

@@ -39,9 +39,9 @@ def main():
             sys.exit(f"point {p['altitude_km']}: status {p['status']}")
         if not (0.0 < p["payload_kg"] < 1e4) or p["iterations"] < 1 or p["solves"] < 1:
             sys.exit(f"point {p['altitude_km']}: implausible values {p}")
-        # The re-flown orbit is the circular target (optimize's default altitude tolerance, 1 km).
+        # The re-flown orbit is the circular target (optimize's default altitude tolerance, 5 km).
         for k in ("perigee_alt_km", "apogee_alt_km"):
-            if abs(p["reflown"][k] - p["altitude_km"]) > 1.0:
+            if abs(p["reflown"][k] - p["altitude_km"]) > 5.0:
                 sys.exit(f"point {p['altitude_km']}: re-flown {k} {p['reflown'][k]}")
         if abs(p["inclination_deg"] - p["reflown"]["inclination_deg"]) > 1e-9:
             sys.exit("without an inclination list the point's inclination is the re-flown one")

@@ -108,8 +108,11 @@ struct OptimizeRequest {
   /// the program, or from which Ipopt does not converge, falls back to the guess.
   std::optional<WarmStart> warm_start;
   /// Payload iterations start from the previous solve's multipliers as well as its primal
-  /// point (false: the primal point alone, the multipliers Ipopt's defaults).
-  bool dual_warm_start = true;
+  /// point (false, the default: the primal point alone, the multipliers Ipopt's own). Off
+  /// by default because the problem is not convex: on the paper case at 400 km the dual
+  /// start ends at another local optimum (195.62 kg against 195.46 kg) than the documented
+  /// runs; payload_map turns it on for its warm mode.
+  bool dual_warm_start = false;
   /// Called on every program after the request's own pieces, before the solve: adds
   /// the user's constraints or costs. The re-flight checks only the target.
   std::function<void(ProgramPieces&)> extend;
