@@ -73,7 +73,7 @@ AscentGuess resampled_guess(const SolveResult& r, const std::vector<std::vector<
 template <class Atmosphere>
 void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserModels& models,
                 const OptimizeRequest& rq, const ProgramStart& start, const AscentGuess& guess, OptimizeReport& rep,
-                const std::vector<std::vector<double>>& phase_mesh = {}) {
+                const std::vector<std::vector<double>>& phase_mesh = {}, const WarmStart* warm = nullptr) {
   const std::clock_t cpu0 = std::clock();
   const auto wall0 = Clock::now();
   ProgramOptions options = program_options(rq);
@@ -90,7 +90,7 @@ void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
     ProgramPieces pieces{program.problem(), program.burns(), program.coasts(), program.payload(), program.mission()};
     rq.extend(pieces);
   }
-  rep.result = solve(program.problem(), rq.solver);
+  rep.result = warm ? solve(program.problem(), rq.solver, *warm) : solve(program.problem(), rq.solver);
   rep.build_and_solve_cpu_s += static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   rep.build_and_solve_wall_s += seconds_since(wall0);
   rep.solution = program.read(rep.result);
@@ -98,6 +98,7 @@ void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
   for (const ProgramBurn& b : program.burn_data()) rep.burn_stage.push_back(b.stage);
   rep.start = start;
   ++rep.solves;
+  rep.total_iterations += rep.result.iterations;
   rep.solve_wall_s += rep.result.wall_time_s;
   if (rq.mesh.tolerance > 0.0) {
     MeshReport m = mesh_of(program.problem(), rep.result, rq.mesh);
@@ -190,16 +191,19 @@ void fly_solution_throttle(Mission& m, const OptimizeReport& rep) {
 // the last solve (not converged: the run stops there).
 template <class Atmosphere>
 Mission solve_program(Mission m, const Atmosphere& atm, const OptimiserModels& models, const OptimizeRequest& rq,
-                      std::optional<AscentGuess> warm, OptimizeReport& rep) {
+                      std::optional<AscentGuess> warm, std::optional<WarmStart> dual, OptimizeReport& rep) {
   const SteerFrom from = rq.program.steer_from;
   for (int k = 0; k < rq.max_solves; ++k) {
     const SimulatedStart s = start_from_simulation(m, rq.sim, from, rq.guess_sample_step_s);
     rep.guess_injection = s.guess_injection;
-    solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep);
+    const bool dual_given = dual.has_value();
+    solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep, {},
+               dual ? &*dual : nullptr);
+    if (k == 0 && dual_given) rep.first_solve_warm_started = rep.result.warm_started;
     // The previous payload's solution usually starts the next solve close to its answer;
     // where Ipopt does not converge from it, the simulated gravity turn of this payload
     // is the independent second start.
-    if (!rep.result.solved() && warm) solve_once(m, atm, models, rq, s.start, s.guess, rep);
+    if (!rep.result.solved() && (warm || dual)) solve_once(m, atm, models, rq, s.start, s.guess, rep);
     if (!rep.result.solved()) return m;
     const double change = rep.solution.payload_kg - m.vehicle.payload_kg;
     m.vehicle.payload_kg = rep.solution.payload_kg;
@@ -207,6 +211,8 @@ Mission solve_program(Mission m, const Atmosphere& atm, const OptimiserModels& m
     // A lift-off start does not depend on the payload: one solve is exact.
     if (from == SteerFrom::kLiftoff || std::fabs(change) < rq.payload_tolerance_kg) break;
     warm = warm_guess(rep.result, rep.burn_stage.size());
+    if (rq.dual_warm_start) dual = WarmStart::from(rep.result);
+    else dual.reset();
   }
   if (rq.mesh.tolerance > 0.0) refine(m, atm, models, rq, rep);
   return m;
@@ -279,7 +285,10 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
   std::optional<OptimizeReport> before;  // the answer before a back-off solve
   rep.backoff.imposed = {rq.limits};
   for (;;) {
-    const Mission solved = solve_program(m, atm, models, imposed, warm, rep);
+    // The request's warm start (primal and multipliers) seeds the first solve only; a
+    // back-off solve starts from the previous answer's primal point.
+    const Mission solved = solve_program(m, atm, models, imposed, warm,
+                                         rep.backoff.solves == 0 ? rq.warm_start : std::nullopt, rep);
     const bool flown = rep.result.solved() && fly_back(solved, imposed, rep);
     if (!flown && before) {  // a failed back-off solve leaves the previous answer reported
       const std::string why = "the back-off solve " + std::to_string(rep.backoff.solves) + " (" +

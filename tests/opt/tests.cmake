@@ -29,3 +29,5 @@ ascendo_test(test_opt_mesh SOURCES opt/test_mesh.cpp LIBS ascendo::opt ascendo::
 # reproduce the fixed-schedule solution.
 ascendo_test(test_opt_throttled_dynamics SOURCES opt/test_throttled_dynamics.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_throttle_optimize SOURCES opt/test_throttle_optimize.cpp LIBS ascendo::opt ascendo::io)
+# Primal-dual warm starts (opt/solver.hpp) and payload maps over circular orbits (opt/payload_map.hpp).
+ascendo_test(test_opt_payload_map SOURCES opt/test_payload_map.cpp LIBS ascendo::opt ascendo::io)
