@@ -117,6 +117,30 @@ TEST(OptAutodiff, TapedWeightedHessianMatchesHyperAndFiniteDifferences) {
   EXPECT_NEAR(grad[0], phi.g(0), 1e-13 * (1.0 + std::fabs(phi.g(0))));
 }
 
+// Structural sparsity by hand: x0·x1 couples x0 with x1 only, sin(x2) x2 with
+// itself, x0/x3 x0 with x3 and x3 with itself, a sum with constants nothing, and
+// fmax keeps both operands whichever value it takes (a branch chosen by value must
+// not drop a dependency).
+TEST(OptAutodiff, StructuralSparsityOfElementaryOperations) {
+  const double x[4] = {0.3, -1.2, 0.7, 2.0};
+  LocalSparsity<4, 4> s;
+  add_structural_sparsity<4, 4>(x, [](const Structural<4>* in, Structural<4>* out) {
+    using std::sin;
+    out[0] = in[0] * in[1];
+    out[1] = 2.0 * sin(in[2]) + 1.0;
+    out[2] = in[0] / in[3];
+    out[3] = fmax(in[0], in[1]) + 3.0 * in[2] - in[2] * 0.0;
+  }, s);
+  EXPECT_EQ(s.jacobian[0].to_ulong(), 0b0011u);
+  EXPECT_EQ(s.jacobian[1].to_ulong(), 0b0100u);
+  EXPECT_EQ(s.jacobian[2].to_ulong(), 0b1001u);
+  EXPECT_EQ(s.jacobian[3].to_ulong(), 0b0111u);
+  EXPECT_EQ(s.hessian[0].to_ulong(), 0b1010u);  // (x0, x1), (x0, x3)
+  EXPECT_EQ(s.hessian[1].to_ulong(), 0b0001u);
+  EXPECT_EQ(s.hessian[2].to_ulong(), 0b0100u);
+  EXPECT_EQ(s.hessian[3].to_ulong(), 0b1001u);
+}
+
 TEST(OptNlp, JacobianAndHessianMatchFiniteDifferences) {
   Problem p = lt::make_problem(4);
   // A Lagrange term too, so that the cost Hessian and the phase time are exercised.
@@ -128,7 +152,7 @@ TEST(OptNlp, JacobianAndHessianMatchFiniteDifferences) {
   // Free the duration so that time derivatives are exercised.
   const PhaseLayout& L = p.phase(ph);
   p.set_bounds({L.duration, 1}, {50.0}, {150.0});
-  Nlp nlp(p);
+  Nlp nlp(p, true);  // the structural pattern: every entry it leaves out must be zero
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   std::vector<double> z(n);
   nlp.starting_point(z.data());

@@ -17,12 +17,17 @@
 ///                backward instead of Hyper's O(N²), which makes it the faster choice
 ///                for the optimiser's Lagrangian Hessian (N about ten, few weighted
 ///                outputs).
+///  - `Structural<N>`: value and the structural sparsity of the gradient and the
+///                Hessian (dependency sets); evaluated once at the problem's guess,
+///                it tells the transcription which derivatives are exactly zero.
 ///
 /// Both expose the value as the member `a` (like ceres::Jet), so
 /// `ascendo::value_of` unwraps them and every templated ascendo model accepts them.
 /// Elementary functions are found by argument-dependent lookup: write
 /// `using std::sin; sin(x)` in templated code. Comparisons look at values only.
 
+#include <array>
+#include <bitset>
 #include <cmath>
 #include <vector>
 
@@ -310,7 +315,87 @@ Taped<N> chain2(const Taped<N>& x, const Taped<N>& y, double f, double fx, doubl
   return r;
 }
 
-// ---- arithmetic (both types) ---------------------------------------------------
+// ---- structural sparsity ---------------------------------------------------------
+
+/// A scalar that carries, besides its value `a`, which of the N inputs it depends on
+/// (`d`) and which pairs of inputs its second derivatives may involve (`h`, a
+/// symmetric pattern, row i = the columns j). The propagation is the classic one of
+/// index domains and nonlinear interaction domains: sums and products by constants
+/// are linear, a product x·y couples every input of x with every input of y, a
+/// quotient x/y also couples y with itself, and any other elementary function f(x)
+/// couples all inputs of x. Structural zeros are exact; a value that happens to be
+/// zero (x·0.0) still counts, so the pattern holds on every iterate that takes the
+/// same branches.
+template <int N>
+struct Structural {
+  using Set = std::bitset<N>;
+  double a = 0.0;
+  Set d;
+  std::array<Set, N> h{};
+
+  Structural() = default;
+  Structural(double x) : a(x) {}  // NOLINT: implicit, see Dual
+  static Structural variable(double x, int k) {
+    Structural s(x);
+    s.d.set(static_cast<std::size_t>(k));
+    return s;
+  }
+  /// Value v with the union of both operands' patterns (a choice between them).
+  static Structural either(double v, const Structural& x, const Structural& y) {
+    Structural r(v);
+    r.d = x.d | y.d;
+    for (int i = 0; i < N; ++i) r.h[i] = x.h[i] | y.h[i];
+    return r;
+  }
+  /// h gains p × q and q × p.
+  void couple(const Set& p, const Set& q) {
+    for (int i = 0; i < N; ++i) {
+      if (p.test(static_cast<std::size_t>(i))) h[i] |= q;
+      if (q.test(static_cast<std::size_t>(i))) h[i] |= p;
+    }
+  }
+  void merge(const Structural& b) {
+    d |= b.d;
+    for (int i = 0; i < N; ++i) h[i] |= b.h[i];
+  }
+
+  Structural& operator+=(const Structural& b) { a += b.a; merge(b); return *this; }
+  Structural& operator-=(const Structural& b) { a -= b.a; merge(b); return *this; }
+  Structural& operator*=(const Structural& b) {
+    couple(d, b.d);
+    merge(b);
+    a *= b.a;
+    return *this;
+  }
+  Structural& operator/=(const Structural& b) {
+    couple(d, b.d);
+    couple(b.d, b.d);
+    merge(b);
+    a /= b.a;
+    return *this;
+  }
+  Structural& operator+=(double b) { a += b; return *this; }
+  Structural& operator-=(double b) { a -= b; return *this; }
+  Structural& operator*=(double b) { a *= b; return *this; }
+  Structural& operator/=(double b) { a /= b; return *this; }
+};
+
+template <int N>
+Structural<N> chain(const Structural<N>& x, double f, double, double) {
+  Structural<N> r = x;
+  r.a = f;
+  r.couple(x.d, x.d);
+  return r;
+}
+template <int N>
+Structural<N> chain2(const Structural<N>& x, const Structural<N>& y, double f, double, double,
+                     double, double, double) {
+  Structural<N> r = Structural<N>::either(f, x, y);
+  r.couple(r.d, r.d);
+  return r;
+}
+
+// ---- arithmetic (all types) ----------------------------------------------------
 
 #define ASCENDO_OPT_AD_ARITHMETIC(AD)                                                   \
   template <int N> AD<N> operator+(const AD<N>& x) { return x; }                        \
@@ -418,14 +503,66 @@ Taped<N> chain2(const Taped<N>& x, const Taped<N>& y, double f, double fx, doubl
                   2.0 * x.a * y.a / r4);                                                \
   }                                                                                     \
   template <int N> AD<N> hypot(const AD<N>& x, const AD<N>& y) { return sqrt(x * x + y * y); } \
-  template <int N> AD<N> fmax(const AD<N>& x, const AD<N>& y) { return x.a >= y.a ? x : y; } \
-  template <int N> AD<N> fmin(const AD<N>& x, const AD<N>& y) { return x.a <= y.a ? x : y; } \
   template <int N> bool isfinite(const AD<N>& x) { return std::isfinite(x.a); }
+
+// fmax and fmin pick an operand by value; the structural type keeps both (below).
+#define ASCENDO_OPT_AD_MINMAX(AD)                                                      \
+  template <int N> AD<N> fmax(const AD<N>& x, const AD<N>& y) { return x.a >= y.a ? x : y; } \
+  template <int N> AD<N> fmin(const AD<N>& x, const AD<N>& y) { return x.a <= y.a ? x : y; }
 
 ASCENDO_OPT_AD_ARITHMETIC(Dual)
 ASCENDO_OPT_AD_ARITHMETIC(Hyper)
 ASCENDO_OPT_AD_ARITHMETIC(Taped)
+ASCENDO_OPT_AD_ARITHMETIC(Structural)
+ASCENDO_OPT_AD_MINMAX(Dual)
+ASCENDO_OPT_AD_MINMAX(Hyper)
+ASCENDO_OPT_AD_MINMAX(Taped)
+#undef ASCENDO_OPT_AD_MINMAX
 #undef ASCENDO_OPT_AD_ARITHMETIC
+
+template <int N>
+Structural<N> fmax(const Structural<N>& x, const Structural<N>& y) {
+  return Structural<N>::either(x.a >= y.a ? x.a : y.a, x, y);
+}
+template <int N>
+Structural<N> fmin(const Structural<N>& x, const Structural<N>& y) {
+  return Structural<N>::either(x.a <= y.a ? x.a : y.a, x, y);
+}
+
+/// Structural sparsity of a function f: R^N -> R^NOUT: which inputs each output
+/// depends on, and which pairs of inputs may have a non-zero second derivative in
+/// some output (the pattern of ∇²(Σ λ_o f_o) for any multipliers λ).
+template <int N, int NOUT>
+struct LocalSparsity {
+  std::array<std::bitset<N>, NOUT> jacobian{};  ///< row o: the inputs of output o
+  std::array<std::bitset<N>, N> hessian{};      ///< symmetric: row i, column j
+  void merge(const LocalSparsity& o) {
+    for (int k = 0; k < NOUT; ++k) jacobian[k] |= o.jacobian[k];
+    for (int i = 0; i < N; ++i) hessian[i] |= o.hessian[i];
+  }
+  /// Every entry (the pattern of a dense block).
+  static LocalSparsity dense() {
+    LocalSparsity s;
+    for (auto& r : s.jacobian) r.set();
+    for (auto& r : s.hessian) r.set();
+    return s;
+  }
+};
+
+/// Adds to `s` the structural sparsity of `f(const Structural<N>* y,
+/// Structural<N>* out)` evaluated at y: branches follow the values at y, every
+/// operation on the path taken counts as structurally non-zero (a product by the
+/// constant 0.0 included). Call it at several points and merge to cover branches.
+template <int N, int NOUT, class F>
+void add_structural_sparsity(const double* y, const F& f, LocalSparsity<N, NOUT>& s) {
+  Structural<N> in[N], out[NOUT];
+  for (int k = 0; k < N; ++k) in[k] = Structural<N>::variable(y[k], k);
+  f(static_cast<const Structural<N>*>(in), static_cast<Structural<N>*>(out));
+  for (int o = 0; o < NOUT; ++o) {
+    s.jacobian[o] |= out[o].d;
+    for (int i = 0; i < N; ++i) s.hessian[i] |= out[o].h[i];
+  }
+}
 
 /// Gradient and Hessian of φ(y) = Σ_i w_i f_i(y) by forward-over-reverse, where
 /// `f(const Taped<N>* y, Taped<N>* out)` writes NOUT outputs. `grad` gets N values,
@@ -476,6 +613,9 @@ struct NumTraits<ascendo::opt::Dual<N>>
 template <int N>
 struct NumTraits<ascendo::opt::Taped<N>>
     : internal_ascendo::AdNumTraits<ascendo::opt::Taped<N>, 2 + N, 2 + 2 * N> {};
+template <int N>
+struct NumTraits<ascendo::opt::Structural<N>>
+    : internal_ascendo::AdNumTraits<ascendo::opt::Structural<N>, 1 + N, 1 + N * N> {};
 template <int N>
 struct NumTraits<ascendo::opt::Hyper<N>>
     : internal_ascendo::AdNumTraits<ascendo::opt::Hyper<N>, 1 + N + N * (N + 1) / 2,

@@ -61,6 +61,11 @@ class ConstraintSet {
   virtual void scales(double* s) const {
     for (int k = 0; k < size(); ++k) s[k] = 1.0;
   }
+  /// Derives the structural sparsity of the piece's derivatives with the branches its
+  /// functions take at z (SI; the Nlp passes the starting point), so that the
+  /// structure lists only entries that can be non-zero; nullptr: dense blocks again.
+  /// Pieces without an override keep the structure they declare.
+  virtual void set_structure_point(const double* /*z*/) {}
   virtual void jacobian_structure(std::vector<Entry>& entries) const = 0;
   virtual void hessian_structure(std::vector<Entry>& entries) const = 0;
   virtual bool evaluate(const double* z, double* g) const = 0;
@@ -73,6 +78,8 @@ class CostTerm {
  public:
   virtual ~CostTerm() = default;
   virtual std::string name() const = 0;
+  /// As ConstraintSet::set_structure_point.
+  virtual void set_structure_point(const double* /*z*/) {}
   virtual void gradient_structure(std::vector<int>& variables) const = 0;
   virtual void hessian_structure(std::vector<Entry>& entries) const = 0;
   virtual bool evaluate(const double* z, double& value) const = 0;
@@ -102,6 +109,56 @@ void lower_triangle(const std::array<int, NIN>& in, std::vector<Entry>& e) {
   for (int i = 0; i < NIN; ++i)
     for (int j = 0; j <= i; ++j) e.emplace_back(in[i], in[j]);
 }
+/// The entries of a block f: R^N -> R^NOUT that a piece lists: per output the inputs
+/// it depends on, and the Hessian's lower-triangle pairs (a >= b) in packed order
+/// (a(a+1)/2 + b, the order of `weighted_hessian`). Dense until `assign`.
+template <int N, int NOUT>
+class BlockSparsity {
+ public:
+  BlockSparsity() { assign(LocalSparsity<N, NOUT>::dense()); }
+  void assign(const LocalSparsity<N, NOUT>& s) {
+    pattern_ = s;
+    for (int o = 0; o < NOUT; ++o) {
+      cols_[o].clear();
+      for (int a = 0; a < N; ++a)
+        if (s.jacobian[o].test(static_cast<std::size_t>(a))) cols_[o].push_back(a);
+    }
+    pairs_.clear();
+    packed_.clear();
+    for (int a = 0; a < N; ++a)
+      for (int b = 0; b <= a; ++b)
+        if (s.hessian[a].test(static_cast<std::size_t>(b)) || s.hessian[b].test(static_cast<std::size_t>(a))) {
+          pairs_.emplace_back(a, b);
+          packed_.push_back(a * (a + 1) / 2 + b);
+        }
+  }
+  /// Inputs of output o, ascending.
+  const std::vector<int>& cols(int o) const { return cols_[o]; }
+  const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
+  const std::vector<int>& packed() const { return packed_; }
+  const LocalSparsity<N, NOUT>& pattern() const { return pattern_; }
+  /// False when a derivative outside the pattern is non-zero: the iterate took a
+  /// branch the structure point did not (jac: NOUT × N row-major; hess: packed).
+  bool covers(const double* jac, const double* hess) const {
+    for (int o = 0; o < NOUT && jac; ++o)
+      for (int a = 0; a < N; ++a)
+        if (jac[o * N + a] != 0.0 && !pattern_.jacobian[o].test(static_cast<std::size_t>(a))) return false;
+    if (hess) {
+      int k = 0;
+      for (int a = 0; a < N; ++a)
+        for (int b = 0; b <= a; ++b, ++k)
+          if (hess[k] != 0.0 && !pattern_.hessian[a].test(static_cast<std::size_t>(b))) return false;
+    }
+    return true;
+  }
+
+ private:
+  LocalSparsity<N, NOUT> pattern_;
+  std::array<std::vector<int>, NOUT> cols_;
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<int> packed_;
+};
+
 template <int NIN>
 void check_distinct(const std::array<int, NIN>& in) {
   for (int i = 0; i < NIN; ++i) {
@@ -135,13 +192,28 @@ class SiteConstraint final : public ConstraintSet {
     for (std::size_t s = 0; s < sites_.size(); ++s)
       for (int o = 0; o < NOUT; ++o) sc[s * NOUT + o] = scale_[o];
   }
+  void set_structure_point(const double* z) override {
+    LocalSparsity<NIN, NOUT> p;
+    if (z == nullptr || sites_.empty()) {
+      p = LocalSparsity<NIN, NOUT>::dense();
+    } else {
+      for (const auto& site : sites_) {
+        double in[NIN];
+        for (int i = 0; i < NIN; ++i) in[i] = z[site.input[i]];
+        add_structural_sparsity<NIN, NOUT>(
+            in, [&](const Structural<NIN>* x, Structural<NIN>* out) { f_(x, site, out); }, p);
+      }
+    }
+    sparsity_.assign(p);
+  }
   void jacobian_structure(std::vector<Entry>& e) const override {
     for (std::size_t s = 0; s < sites_.size(); ++s)
       for (int o = 0; o < NOUT; ++o)
-        for (int i = 0; i < NIN; ++i) e.emplace_back(static_cast<int>(s) * NOUT + o, sites_[s].input[i]);
+        for (int i : sparsity_.cols(o)) e.emplace_back(static_cast<int>(s) * NOUT + o, sites_[s].input[i]);
   }
   void hessian_structure(std::vector<Entry>& e) const override {
-    for (const auto& s : sites_) detail::lower_triangle<NIN>(s.input, e);
+    for (const auto& s : sites_)
+      for (const auto& [a, b] : sparsity_.pairs()) e.emplace_back(s.input[a], s.input[b]);
   }
   bool evaluate(const double* z, double* g) const override {
     for (std::size_t s = 0; s < sites_.size(); ++s) {
@@ -158,29 +230,35 @@ class SiteConstraint final : public ConstraintSet {
       D in[NIN], out[NOUT];
       for (int i = 0; i < NIN; ++i) in[i] = D::variable(z[site.input[i]], i);
       f_(in, site, out);
+      double jac[NOUT * NIN];
       for (int o = 0; o < NOUT; ++o)
-        for (int i = 0; i < NIN; ++i) *v++ = out[o].v(i);
+        for (int i = 0; i < NIN; ++i) jac[o * NIN + i] = out[o].v(i);
+      if (!sparsity_.covers(jac, nullptr)) return false;
+      for (int o = 0; o < NOUT; ++o)
+        for (int i : sparsity_.cols(o)) *v++ = jac[o * NIN + i];
     }
     return detail::all_finite(values, static_cast<int>(v - values));
   }
   bool hessian(const double* z, const double* lambda, double* values) const override {
     using Tp = Taped<NIN>;
     constexpr int kPacked = NIN * (NIN + 1) / 2;
+    const std::vector<int>& packed = sparsity_.packed();
     double* v = values;
     for (std::size_t s = 0; s < sites_.size(); ++s) {
       const double* lam = lambda + s * NOUT;
       bool any = false;
       for (int o = 0; o < NOUT; ++o) any = any || lam[o] != 0.0;
-      if (!any) {
-        for (int k = 0; k < kPacked; ++k) *v++ = 0.0;
+      if (!any || packed.empty()) {
+        for (std::size_t k = 0; k < packed.size(); ++k) *v++ = 0.0;
         continue;
       }
-      double in[NIN], grad[NIN];
+      double in[NIN], grad[NIN], hess[kPacked];
       for (int i = 0; i < NIN; ++i) in[i] = z[sites_[s].input[i]];
       const Site<NIN>& site = sites_[s];
       weighted_hessian<NIN, NOUT>(
-          in, lam, [&](const Tp* x, Tp* out) { f_(x, site, out); }, grad, v);
-      v += kPacked;
+          in, lam, [&](const Tp* x, Tp* out) { f_(x, site, out); }, grad, hess);
+      if (!sparsity_.covers(nullptr, hess)) return false;
+      for (int k : packed) *v++ = hess[k];
     }
     return detail::all_finite(values, static_cast<int>(v - values));
   }
@@ -191,6 +269,7 @@ class SiteConstraint final : public ConstraintSet {
   F f_;
   std::vector<Site<NIN>> sites_;
   std::array<double, NOUT> lower_, upper_, scale_;
+  detail::BlockSparsity<NIN, NOUT> sparsity_;
 };
 
 /// Σ over sites of a scalar functor `template<class T> T operator()(const T* in,
@@ -203,12 +282,27 @@ class SiteCost final : public CostTerm {
     for (const auto& s : sites_) detail::check_distinct<NIN>(s.input);
   }
   std::string name() const override { return name_; }
+  void set_structure_point(const double* z) override {
+    LocalSparsity<NIN, 1> p;
+    if (z == nullptr || sites_.empty()) {
+      p = LocalSparsity<NIN, 1>::dense();
+    } else {
+      for (const auto& site : sites_) {
+        double in[NIN];
+        for (int i = 0; i < NIN; ++i) in[i] = z[site.input[i]];
+        add_structural_sparsity<NIN, 1>(
+            in, [&](const Structural<NIN>* x, Structural<NIN>* out) { out[0] = f_(x, site); }, p);
+      }
+    }
+    sparsity_.assign(p);
+  }
   void gradient_structure(std::vector<int>& vars) const override {
     for (const auto& s : sites_)
-      for (int i = 0; i < NIN; ++i) vars.push_back(s.input[i]);
+      for (int i : sparsity_.cols(0)) vars.push_back(s.input[i]);
   }
   void hessian_structure(std::vector<Entry>& e) const override {
-    for (const auto& s : sites_) detail::lower_triangle<NIN>(s.input, e);
+    for (const auto& s : sites_)
+      for (const auto& [a, b] : sparsity_.pairs()) e.emplace_back(s.input[a], s.input[b]);
   }
   bool evaluate(const double* z, double& value) const override {
     value = 0.0;
@@ -226,20 +320,24 @@ class SiteCost final : public CostTerm {
       D in[NIN];
       for (int i = 0; i < NIN; ++i) in[i] = D::variable(z[site.input[i]], i);
       const D out = f_(in, site);
-      for (int i = 0; i < NIN; ++i) *v++ = out.v(i);
+      if (!sparsity_.covers(out.v.data(), nullptr)) return false;
+      for (int i : sparsity_.cols(0)) *v++ = out.v(i);
     }
     return detail::all_finite(values, static_cast<int>(v - values));
   }
   bool hessian(const double* z, double weight, double* values) const override {
     using Tp = Taped<NIN>;
     constexpr int kPacked = NIN * (NIN + 1) / 2;
+    const std::vector<int>& packed = sparsity_.packed();
     double* v = values;
     for (const auto& site : sites_) {
-      double in[NIN], grad[NIN];
+      if (packed.empty()) break;
+      double in[NIN], grad[NIN], hess[kPacked];
       for (int i = 0; i < NIN; ++i) in[i] = z[site.input[i]];
       weighted_hessian<NIN, 1>(
-          in, &weight, [&](const Tp* x, Tp* out) { out[0] = f_(x, site); }, grad, v);
-      v += kPacked;
+          in, &weight, [&](const Tp* x, Tp* out) { out[0] = f_(x, site); }, grad, hess);
+      if (!sparsity_.covers(nullptr, hess)) return false;
+      for (int k : packed) *v++ = hess[k];
     }
     return detail::all_finite(values, static_cast<int>(v - values));
   }
@@ -248,6 +346,7 @@ class SiteCost final : public CostTerm {
   std::string name_;
   F f_;
   std::vector<Site<NIN>> sites_;
+  detail::BlockSparsity<NIN, 1> sparsity_;
 };
 
 }  // namespace ascendo::opt
