@@ -228,7 +228,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options) {
   options.validate();
   const auto start = std::chrono::steady_clock::now();
   SolveResult res;
-  Nlp nlp(problem);
+  Nlp nlp(problem, options.structural_sparsity);
   Ipopt::SmartPtr<AscendoTnlp> tnlp = new AscendoTnlp(nlp, options.hessian == HessianMode::kExact, options, problem.objective_scale());
   Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
   try {

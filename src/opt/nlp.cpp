@@ -39,9 +39,12 @@ struct Pattern {
 Entry lower(const Entry& e) { return e.first >= e.second ? e : Entry(e.second, e.first); }
 }  // namespace
 
-Nlp::Nlp(const Problem& p) : problem_(p), n_(p.num_variables()) {
+Nlp::Nlp(const Problem& p, bool structural_sparsity) : problem_(p), n_(p.num_variables()) {
   const auto& cs = p.constraints();
   const auto& s = p.scale();
+  const double* at = structural_sparsity ? p.guess().data() : nullptr;
+  for (const auto& c : cs) c->set_structure_point(at);
+  for (const auto& f : p.costs()) f->set_structure_point(at);
   // Rows, bounds and row scales.
   for (const auto& c : cs) {
     row0_.push_back(m_);
@@ -75,10 +78,10 @@ Nlp::Nlp(const Problem& p) : problem_(p), n_(p.num_variables()) {
   }
   cjac_slot_.resize(cs.size());
   cjac_factor_.resize(cs.size());
-  std::size_t work = 0, at = 0;
+  std::size_t work = 0, next = 0;
   for (std::size_t c = 0; c < cs.size(); ++c) {
-    cjac_slot_[c].assign(jac.slot.begin() + at, jac.slot.begin() + at + cjac[c].size());
-    at += cjac[c].size();
+    cjac_slot_[c].assign(jac.slot.begin() + next, jac.slot.begin() + next + cjac[c].size());
+    next += cjac[c].size();
     for (const Entry& e : cjac[c]) cjac_factor_[c].push_back(s[e.second] / gscale_[e.first]);
     work = std::max(work, cjac[c].size());
   }
@@ -117,18 +120,18 @@ Nlp::Nlp(const Problem& p) : problem_(p), n_(p.num_variables()) {
   }
   chess_slot_.resize(cs.size());
   chess_factor_.resize(cs.size());
-  at = 0;
+  next = 0;
   for (std::size_t c = 0; c < cs.size(); ++c) {
-    chess_slot_[c].assign(hes.slot.begin() + at, hes.slot.begin() + at + chess[c].size());
-    at += chess[c].size();
+    chess_slot_[c].assign(hes.slot.begin() + next, hes.slot.begin() + next + chess[c].size());
+    next += chess[c].size();
     for (const Entry& e : chess[c]) chess_factor_[c].push_back(s[e.first] * s[e.second]);
     work = std::max(work, chess[c].size());
   }
   fhess_slot_.resize(fs.size());
   fhess_factor_.resize(fs.size());
   for (std::size_t f = 0; f < fs.size(); ++f) {
-    fhess_slot_[f].assign(hes.slot.begin() + at, hes.slot.begin() + at + fhess[f].size());
-    at += fhess[f].size();
+    fhess_slot_[f].assign(hes.slot.begin() + next, hes.slot.begin() + next + fhess[f].size());
+    next += fhess[f].size();
     for (const Entry& e : fhess[f]) fhess_factor_[f].push_back(s[e.first] * s[e.second]);
   }
   z_.resize(n_);

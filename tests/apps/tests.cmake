@@ -119,6 +119,9 @@ if(TARGET ascendo_cli)
   add_test(NAME cli_optimize_bad_hessian
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--hessian;bfgs;--fits;${_fits}" -DRC=2
       "-DREGEX=--hessian: expected exact or lbfgs" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_bad_sparsity
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--sparsity;sparse;--fits;${_fits}" -DRC=2
+      "-DREGEX=--sparsity: expected dense or structural" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   # Strap-on boosters to a five-element elliptic orbit from Andøya, maximum payload.
   # The argument of perigee is the rtol-1e-12 re-flight's, 119.999017 deg, within 2 x
   # the largest gap of the default rtol-1e-9 re-flight to it seen so far (2.1e-5 deg:

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
 #include <cstdio>
 #include <type_traits>
@@ -64,7 +65,7 @@ struct PerturbedProblem {
 // constraints at a perturbed guess.
 TEST(OptAscent, JacobianMatchesCentralDifferences) {
   const PerturbedProblem pp(20);
-  Nlp nlp(pp.ap.problem());
+  Nlp nlp(pp.ap.problem(), true);  // the structural pattern (the dense one: below)
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   std::vector<double> z = pp.point(nlp);
   std::vector<double> jv(nlp.jacobian_rows().size());
@@ -97,7 +98,7 @@ TEST(OptAscent, JacobianMatchesCentralDifferences) {
 // σ∇f + Jᵀλ, at a perturbed guess with multipliers of both signs.
 TEST(OptAscent, LagrangianHessianMatchesCentralDifferences) {
   const PerturbedProblem pp(6);
-  Nlp nlp(pp.ap.problem());
+  Nlp nlp(pp.ap.problem(), true);  // the structural pattern (the dense one: below)
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   std::vector<double> z = pp.point(nlp), lambda(m);
   for (int r = 0; r < m; ++r) lambda[r] = std::cos(0.7 * r + 0.2);
@@ -140,6 +141,114 @@ TEST(OptAscent, LagrangianHessianMatchesCentralDifferences) {
               "(largest entry %.2e)\n", worst, largest);
   EXPECT_GT(largest, 1.0);
   EXPECT_LT(worst, 1e-5);
+}
+
+// The structural sparsity of the burn dynamics (Structural scalars) against the
+// physics: position rates read only the velocity, the mass rate nothing (a constant
+// flow), the acceleration every state and control but not the time (still air, no
+// throttle schedule); and it covers every derivative that Dual and Hyper find
+// non-zero at a state in flight.
+TEST(OptAscent, BurnDynamicsSparsityIsThePhysicalOne) {
+  const PaperSetup c = ascent_fixture::paper_setup(6);
+  using Burn = BurnDynamics<ExponentialAtmosphere, BumpCd>;
+  Burn burn;
+  burn.earth = c.mission.earth;
+  burn.atmosphere = c.atmosphere;
+  burn.aero.reference_area_m2 = 1.2;
+  burn.thrust_N = 1.9e5;
+  burn.mass_flow_kgps = 70.0;
+  constexpr int NA = 1 + 7 + 3;  // (t, r, v, m, u)
+  const auto& x = c.guess.phases.front().state.at(3);
+  const auto& u = c.guess.phases.front().control.at(3);
+  double y[NA] = {c.start.time_s + 3.0};
+  for (int i = 0; i < 7; ++i) y[1 + i] = x(i);
+  for (int i = 0; i < 3; ++i) y[8 + i] = u(i);
+  LocalSparsity<NA, 7> s;
+  add_structural_sparsity<NA, 7>(
+      y, [&](const Structural<NA>* in, Structural<NA>* out) { burn(in[0], in + 1, in + 8, in, out); }, s);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.jacobian[i], std::bitset<NA>().set(4 + i)) << "position rate " << i;
+    EXPECT_FALSE(s.jacobian[i].test(7)) << "d(position rate)/d(mass) must be a structural zero";
+    EXPECT_TRUE(s.jacobian[3 + i].test(7) && s.jacobian[3 + i].test(8 + i) && s.jacobian[3 + i].test(1 + i));
+    EXPECT_FALSE(s.jacobian[3 + i].test(0)) << "acceleration " << i << " reads no time";
+  }
+  EXPECT_TRUE(s.jacobian[6].none()) << "constant mass flow";
+  EXPECT_TRUE(s.hessian[0].none()) << "no second derivative involves the time";
+  // Dual and Hyper at the same point: every non-zero lies inside the pattern.
+  Dual<NA> yd[NA], fd[7];
+  Hyper<NA> yh[NA], fh[7];
+  for (int a = 0; a < NA; ++a) {
+    yd[a] = Dual<NA>::variable(y[a], a);
+    yh[a] = Hyper<NA>::variable(y[a], a);
+  }
+  burn(yd[0], yd + 1, yd + 8, yd, fd);
+  burn(yh[0], yh + 1, yh + 8, yh, fh);
+  int jac_nonzeros = 0, hess_nonzeros = 0;
+  for (int i = 0; i < 7; ++i)
+    for (int a = 0; a < NA; ++a) {
+      if (fd[i].v(a) != 0.0) {
+        ++jac_nonzeros;
+        EXPECT_TRUE(s.jacobian[i].test(a)) << "row " << i << " input " << a;
+      }
+      for (int b = 0; b <= a; ++b)
+        if (fh[i].hessian(a, b) != 0.0) {
+          ++hess_nonzeros;
+          EXPECT_TRUE(s.hessian[a].test(b) && s.hessian[b].test(a)) << "row " << i << " (" << a << ", " << b << ")";
+        }
+    }
+  int listed = 0;
+  for (int i = 0; i < 7; ++i) listed += static_cast<int>(s.jacobian[i].count());
+  std::printf("burn dynamics: %d structural Jacobian entries of %d (Dual non-zeros %d), %d Hyper "
+              "second-derivative non-zeros\n", listed, 7 * NA, jac_nonzeros, hess_nonzeros);
+  EXPECT_EQ(listed, jac_nonzeros);  // smooth dynamics: no structural entry is zero by chance
+}
+
+// The structural sparsity of the whole paper problem against its dense blocks: the
+// Nlp lists fewer entries, every one inside the dense pattern, and the Jacobian and
+// the Hessian of the Lagrangian scattered into full matrices are the same numbers
+// at a perturbed guess (a dense entry left out is exactly zero).
+TEST(OptAscent, StructuralSparsityEqualsTheDenseBlocks) {
+  const PerturbedProblem pp(6);
+  const auto scatter = [](const Nlp& nlp, const std::vector<int>& rows, const std::vector<int>& cols,
+                          const std::vector<double>& v, int nrows, bool symmetric) {
+    const int n = nlp.num_variables();
+    std::vector<double> full(static_cast<std::size_t>(nrows) * n, 0.0);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      full[static_cast<std::size_t>(rows[k]) * n + cols[k]] += v[k];
+      if (symmetric && rows[k] != cols[k]) full[static_cast<std::size_t>(cols[k]) * n + rows[k]] += v[k];
+    }
+    return full;
+  };
+  struct Eval {
+    std::size_t jac_nnz, hess_nnz;
+    std::vector<double> J, H;
+  };
+  // One Nlp at a time: building one derives the pieces' structure anew.
+  const auto evaluate = [&](bool structural) {
+    Nlp nlp(pp.ap.problem(), structural);
+    const int n = nlp.num_variables(), m = nlp.num_constraints();
+    std::vector<double> z = pp.point(nlp), lambda(m);
+    for (int r = 0; r < m; ++r) lambda[r] = std::cos(0.7 * r + 0.2);
+    std::vector<double> jv(nlp.jacobian_rows().size()), hv(nlp.hessian_rows().size());
+    EXPECT_TRUE(nlp.jacobian(z.data(), jv.data()));
+    EXPECT_TRUE(nlp.hessian(z.data(), 0.9, lambda.data(), hv.data()));
+    return Eval{jv.size(), hv.size(), scatter(nlp, nlp.jacobian_rows(), nlp.jacobian_cols(), jv, m, false),
+                scatter(nlp, nlp.hessian_rows(), nlp.hessian_cols(), hv, n, true)};
+  };
+  const Eval dense = evaluate(false), sparse = evaluate(true);
+  std::printf("paper problem, 6 segments: Jacobian %zu -> %zu entries, Hessian %zu -> %zu\n",
+              dense.jac_nnz, sparse.jac_nnz, dense.hess_nnz, sparse.hess_nnz);
+  EXPECT_LT(sparse.jac_nnz, dense.jac_nnz * 3 / 4);
+  EXPECT_LT(sparse.hess_nnz, dense.hess_nnz * 3 / 4);
+  const auto worst = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double w = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) w = std::max(w, std::fabs(a[k] - b[k]) / (1.0 + std::fabs(a[k])));
+    return w;
+  };
+  ASSERT_EQ(dense.J.size(), sparse.J.size());
+  ASSERT_EQ(dense.H.size(), sparse.H.size());
+  EXPECT_LT(worst(dense.J, sparse.J), 1e-14);
+  EXPECT_LT(worst(dense.H, sparse.H), 1e-14);
 }
 
 TEST(OptAscent, SolvesAndResimulationMatches) {

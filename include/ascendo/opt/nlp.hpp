@@ -20,7 +20,10 @@ namespace ascendo::opt {
 class Nlp {
  public:
   /// Builds the sparsity of `problem`, which must outlive the Nlp and stay unchanged.
-  explicit Nlp(const Problem& problem);
+  /// With `structural_sparsity`, every piece first derives the structural zeros of its
+  /// blocks at the problem's guess (ConstraintSet::set_structure_point) and lists only
+  /// the other entries; without, the pieces' dense blocks (SolverOptions::structural_sparsity).
+  explicit Nlp(const Problem& problem, bool structural_sparsity = false);
 
   int num_variables() const { return n_; }
   int num_constraints() const { return m_; }

@@ -14,13 +14,17 @@
 ///   Simpson:  x_2k+2 − x_2k − h_k (F_2k + 4 F_m + F_2k+2) / 6   = 0
 /// (written with n_k = 1/h_k, which is N on a uniform mesh).
 /// Both are linear in the variables plus weighted sums of F at single points, so the
-/// Jacobian is built from one small dense block per point and the Hessian of the
+/// Jacobian is built from one small block per point and the Hessian of the
 /// Lagrangian from one (2 + nx + nu + np)² block per point, the second derivatives of
-/// the multiplier-weighted F_j by forward-over-reverse AD (`Taped`).
+/// the multiplier-weighted F_j by forward-over-reverse AD (`Taped`). The blocks are
+/// dense unless the Nlp asks for structural sparsity (set_structure_point): then they
+/// list only the structural non-zeros of f (e.g. d(position rate)/d(mass) = 0), found
+/// by evaluating f with `Structural` scalars at the starting point.
 ///
 /// A dynamics functor provides `static constexpr int kStates, kControls, kParams`
 /// and `template<class T> void operator()(const T& t, const T* x, const T* u,
-/// const T* p, T* dx) const`. It is differentiated with `Dual` (Jacobian) and `Taped` (Hessian).
+/// const T* p, T* dx) const`. It is differentiated with `Dual` (Jacobian) and `Taped` (Hessian),
+/// and its sparsity comes from `Structural`.
 ///
 /// After a builder has made a problem (for example AscentProgram,
 /// ascent_program.hpp), the user may add variables, constraints and costs: nothing
@@ -28,6 +32,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bitset>
 #include <memory>
 #include <string>
 #include <utility>
@@ -155,6 +160,49 @@ class HermiteSimpsonDefects final : public ConstraintSet {
       for (int i = 0; i < NX; ++i) s[2 * NX * k + i] = s[2 * NX * k + NX + i] = xs_[i];
   }
 
+  /// The pattern of ∂F_j/∂(t0, D, y) and of the Hessian of w·F_j, the same at every
+  /// point: the union of the structural sparsity of f (Structural scalars) over the
+  /// phase's points at z.
+  void set_structure_point(const double* z) override {
+    if (z == nullptr) {
+      local_.assign(LocalSparsity<NL, NX>::dense());
+      rate_ = LocalSparsity<NA, NX>::dense();
+      return;
+    }
+    LocalSparsity<NA, NX> f;  // of f over (t, y)
+    for (int j = 0; j < L_.points(); ++j) {
+      double ty[NA];
+      gather(z, j, ty[0], ty + 1);
+      add_structural_sparsity<NA, NX>(
+          ty, [this](const Structural<NA>* in, Structural<NA>* out) {
+            dyn_(in[0], in + 1, in + 1 + NX, in + 1 + NX + NU, out);
+          }, f);
+    }
+    rate_ = f;
+    // F = D f(t0 + tau D, y) over (t0, D, y): t0 where f reads t, D always (F = D f).
+    LocalSparsity<NL, NX> F;
+    std::bitset<NA> reads;  // inputs any row reads
+    for (int i = 0; i < NX; ++i) reads |= f.jacobian[i];
+    const auto to_local = [](int a) { return a == 0 ? 0 : a + 1; };  // t -> t0, y_a -> 2 + a
+    for (int i = 0; i < NX; ++i) {
+      F.jacobian[i].set(1);
+      for (int a = 0; a < NA; ++a)
+        if (f.jacobian[i].test(static_cast<std::size_t>(a))) F.jacobian[i].set(static_cast<std::size_t>(to_local(a)));
+    }
+    const auto pair = [&F](int a, int b) {
+      F.hessian[a].set(static_cast<std::size_t>(b));
+      F.hessian[b].set(static_cast<std::size_t>(a));
+    };
+    for (int a = 0; a < NA; ++a) {
+      for (int b = 0; b <= a; ++b)
+        if (f.hessian[a].test(static_cast<std::size_t>(b))) pair(to_local(a), to_local(b));
+      // (y_a or t0, D): from ∂f/∂(t, y_a) (F = D f) and τ D ∂²f/∂t∂y_a.
+      if (reads.test(static_cast<std::size_t>(a))) pair(to_local(a), 1);
+    }
+    if (reads.test(0)) pair(1, 1);  // 2τ ∂f/∂t + τ² D ∂²f/∂t²
+    local_.assign(F);
+  }
+
   void jacobian_structure(std::vector<Entry>& e) const override {
     for (int k = 0; k < L_.segments; ++k) {
       const int rh = 2 * NX * k, rs = rh + NX;
@@ -174,8 +222,7 @@ class HermiteSimpsonDefects final : public ConstraintSet {
   void hessian_structure(std::vector<Entry>& e) const override {
     for (int j = 0; j < L_.points(); ++j) {
       const auto in = local_inputs(j);
-      for (int a = 0; a < NL; ++a)
-        for (int b = 0; b <= a; ++b) e.emplace_back(in[a], in[b]);
+      for (const auto& [a, b] : local_.pairs()) e.emplace_back(in[a], in[b]);
     }
   }
 
@@ -215,6 +262,7 @@ class HermiteSimpsonDefects final : public ConstraintSet {
         f_[NX * j + i] = fa[i].a;
         for (int a = 0; a < NA; ++a) jf_[(NX * j + i) * NA + a] = fa[i].v(a);
       }
+      if (!rate_covers(&jf_[NX * j * NA])) return false;
     }
     const double D = z[L_.duration];
     double* v = values;
@@ -269,16 +317,19 @@ class HermiteSimpsonDefects final : public ConstraintSet {
           ty, w,
           [this](const Tp* in, Tp* out) { dyn_(in[0], in + 1, in + 1 + NX, in + 1 + NX + NU, out); },
           grad, hess);
+      if (!rate_hessian_covers(hess)) return false;
       const double tau = L_.tau(j);
       const auto H = [&](int a, int b) { return hess[a * (a + 1) / 2 + b]; };  // a >= b
-      *v++ = D * H(0, 0);                                      // (t0, t0)
-      *v++ = grad[0] + tau * D * H(0, 0);                      // (D, t0)
-      *v++ = 2.0 * tau * grad[0] + tau * tau * D * H(0, 0);    // (D, D)
+      double loc[NL * (NL + 1) / 2], *l = loc;                 // packed over (t0, D, y)
+      *l++ = D * H(0, 0);                                      // (t0, t0)
+      *l++ = grad[0] + tau * D * H(0, 0);                      // (D, t0)
+      *l++ = 2.0 * tau * grad[0] + tau * tau * D * H(0, 0);    // (D, D)
       for (int a = 0; a < NY; ++a) {
-        *v++ = D * H(1 + a, 0);                                // (y_a, t0)
-        *v++ = grad[1 + a] + tau * D * H(1 + a, 0);            // (y_a, D)
-        for (int b = 0; b <= a; ++b) *v++ = D * H(1 + a, 1 + b);
+        *l++ = D * H(1 + a, 0);                                // (y_a, t0)
+        *l++ = grad[1 + a] + tau * D * H(1 + a, 0);            // (y_a, D)
+        for (int b = 0; b <= a; ++b) *l++ = D * H(1 + a, 1 + b);
       }
+      for (int k : local_.packed()) *v++ = loc[k];
     }
     return detail::all_finite(values, static_cast<int>(v - values));
   }
@@ -296,17 +347,34 @@ class HermiteSimpsonDefects final : public ConstraintSet {
   void point_block(int row0, int j, std::vector<Entry>& e) const {
     const auto in = local_inputs(j);
     for (int i = 0; i < NX; ++i)
-      for (int a = 0; a < NL; ++a) e.emplace_back(row0 + i, in[a]);
+      for (int a : local_.cols(i)) e.emplace_back(row0 + i, in[a]);
   }
   /// c × ∂F_j/∂(t0, D, y) for each state row, in point_block order.
   void point_values(int j, double c, double D, double*& v) const {
     const double tau = L_.tau(j);
     for (int i = 0; i < NX; ++i) {
       const double* d = &jf_[(NX * j + i) * NA];
-      *v++ = c * D * d[0];
-      *v++ = c * (f_[NX * j + i] + tau * D * d[0]);
-      for (int a = 0; a < NY; ++a) *v++ = c * D * d[1 + a];
+      for (int a : local_.cols(i)) {
+        if (a == 0) *v++ = c * D * d[0];
+        else if (a == 1) *v++ = c * (f_[NX * j + i] + tau * D * d[0]);
+        else *v++ = c * D * d[a - 1];
+      }
     }
+  }
+  /// False when ∂f/∂(t, y) (NX × NA) or the packed Hessian of w·f has a non-zero
+  /// outside the structure: the iterate took a branch the structure point did not.
+  bool rate_covers(const double* jac) const {
+    for (int i = 0; i < NX; ++i)
+      for (int a = 0; a < NA; ++a)
+        if (jac[i * NA + a] != 0.0 && !rate_.jacobian[i].test(static_cast<std::size_t>(a))) return false;
+    return true;
+  }
+  bool rate_hessian_covers(const double* hess) const {
+    int k = 0;
+    for (int a = 0; a < NA; ++a)
+      for (int b = 0; b <= a; ++b, ++k)
+        if (hess[k] != 0.0 && !rate_.hessian[a].test(static_cast<std::size_t>(b))) return false;
+    return true;
   }
   void gather(const double* z, int j, double& t, double* y) const {
     t = z[L_.start_time] + L_.tau(j) * z[L_.duration];
@@ -320,6 +388,8 @@ class HermiteSimpsonDefects final : public ConstraintSet {
   std::vector<double> xs_;
   mutable std::vector<double> f_;   // f at each point (work buffer, sized once)
   mutable std::vector<double> jf_;  // ∂f/∂(t, y) at each point
+  LocalSparsity<NA, NX> rate_ = LocalSparsity<NA, NX>::dense();  // of f over (t, y)
+  BlockSparsity<NL, NX> local_;                                   // of F over (t0, D, y)
 };
 
 /// Adapts a point functor g(t, x, u, p) -> K outputs to a site function over

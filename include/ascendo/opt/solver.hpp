@@ -42,6 +42,10 @@ struct SolverOptions {
   int lbfgs_memory = 12;             ///< history of the L-BFGS approximation
   std::string linear_solver = "mumps";
   bool adaptive_barrier = true;      ///< mu_strategy adaptive (else monotone)
+  /// List only the structural non-zeros of the Jacobian and Hessian (Nlp); false:
+  /// the pieces' dense blocks, the same values in a larger KKT matrix that Debian's
+  /// MUMPS 5.5.1 factors faster (docs/performance.md, "Structural sparsity").
+  bool structural_sparsity = false;
   /// Called after every iteration when set (a progress display); it must not throw
   /// (an exception is caught and ignored) and cannot stop the solve.
   std::function<void(const IterationProgress&)> progress;
