@@ -97,6 +97,13 @@ if(TARGET ascendo_cli)
   # J 9.8e-8, re-flown r 4.2e-5 km, V 7.5e-6 m/s, angle 9.4e-7 deg; no less than
   # Ipopt's tol (1e-8 in canonical units: 6.4e-5 km, 7.9e-5 m/s) for the values the
   # injection constraints fix. The collocation orbit follows from those: a to 1 m.
+  # The structural pattern reaches the dense blocks' answer (tests/golden: objective
+  # 1.7555706534323496, at the same iterates) and the re-flight verifies it.
+  ascendo_cli_json(cli_optimize_structural_sparsity ARGS optimize --json --fits ${_fits} --sparsity structural EXPECT
+    "status==solved"
+    "objective=1.7555706534323496~2e-9"
+    "injection.r_km=6649.7~1e-4"
+    "injection.inertial_speed_mps=8041.57~1e-4")
   ascendo_cli_json(cli_optimize_default_json ARGS optimize --json --fits ${_fits} EXPECT
     "status==solved"
     "objective=1.75557065~2e-7"
