@@ -276,7 +276,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
   options.validate();
   const auto start = std::chrono::steady_clock::now();
   SolveResult res;
-  Nlp nlp(problem);
+  Nlp nlp(problem, options.structural_sparsity);
   const bool warm = warm_start.fits(problem);
   Ipopt::SmartPtr<AscendoTnlp> tnlp = new AscendoTnlp(nlp, options.hessian == HessianMode::kExact, options,
                                                       problem.objective_scale(), warm ? &warm_start : nullptr);
