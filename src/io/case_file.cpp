@@ -656,6 +656,19 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
         st.throttle = ThrottleSchedule(std::move(points), source, s.key("throttle"));
         st.burn_time_s = st.throttle.time_for_integral(st.burn_time_s);
       }
+      const std::string kind = s.string_or("propellant_type", "liquid");
+      if (kind != "liquid" && kind != "solid")
+        throw InputError(source, s.key("propellant_type"), "expected \"liquid\" or \"solid\", got \"" + kind + "\"");
+      st.solid = kind == "solid";
+      // Restarts: cut-offs and the coasts after them (Vehicle::validate_restarts checks them).
+      if (s.has("restart_cutoff_s") || s.has("restart_coast_s")) {
+        const char* missing = s.has("restart_cutoff_s") ? "restart_coast_s" : "restart_cutoff_s";
+        if (!s.has(missing))
+          throw InputError(source, s.key(missing), "restart_cutoff_s and restart_coast_s go together");
+        st.restart_cutoff_s = s.numbers("restart_cutoff_s");
+        st.restart_coast_s = s.numbers("restart_coast_s");
+        if (st.restart_cutoff_s.empty()) throw InputError(source, s.key("restart_cutoff_s"), "needs at least one cut-off");
+      }
       m.vehicle.stages.push_back(st);
     }
     if (v.has("boosters")) {

@@ -275,6 +275,19 @@ std::vector<CaseKey> make_rows() {
                   "times of the throttle points after the stage's ignition: the first 0, strictly increasing; "
                   "one per throttle entry")
                   .unit("s").example("[0.0, 30.0, 40.0, 60.0, 70.0]"));
+  r.push_back(Row("vehicle.stages", "propellant_type", T::kString,
+                  "\"liquid\" or \"solid\"; a solid stage cannot restart")
+                  .def_text("\"liquid\"").choices({"liquid", "solid"}).example("\"liquid\""));
+  r.push_back(Row("vehicle.stages", "restart_cutoff_s", T::kNumberArray,
+                  "engine restarts of a liquid stage: the engine shuts down after these seconds of burning since the "
+                  "ignition (strictly increasing, within the burn), coasts restart_coast_s and re-ignites; the "
+                  "propellant left is shared by the burns; no throttle schedule or boosters on the stage; "
+                  "timed jettisons of the stage count burning seconds; `ascendo optimize` chooses the split and the coasts")
+                  .unit("s").example("[180.0]"));
+  r.push_back(Row("vehicle.stages", "restart_coast_s", T::kNumberArray,
+                  "the unpowered coast after each cut-off of restart_cutoff_s, one per entry, each in [0.001, 1e6] s; "
+                  "`ascendo optimize` frees it in (0, 2 x this]")
+                  .unit("s").example("[1500.0]"));
 
   r.push_back(Row("vehicle.boosters", "name", T::kString, "name in reports").def_text("its number, \"1\", \"2\", ...").example("\"ground-lit\""));
   r.push_back(Row("vehicle.boosters", "count", T::kInteger, "identical boosters in the group").def(1).range(1, 1000).example("2"));

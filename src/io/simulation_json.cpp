@@ -117,6 +117,19 @@ json simulation_json(const Mission& m, const SimulationResult& r) {
     s["apogee"] = apogee_json(ap);
     // A stage that never separated falls (or stays up) with the vehicle.
     s["impact"] = impact_json(body >= 0 ? r.find(EventKind::kImpact, body) : r.find(EventKind::kImpact, 0, k));
+    // A stage with restarts: each cut-off and the re-ignition after its coast.
+    if (!m.vehicle.stages[static_cast<std::size_t>(k - 1)].restart_cutoff_s.empty()) {
+      json restarts = json::array();
+      const FlightEvent* cut = nullptr;
+      for (const FlightEvent& f : r.events) {
+        if (f.body != 0 || f.stage != k) continue;
+        if (f.kind == EventKind::kCutoff) cut = &f;
+        if (f.kind == EventKind::kRestart && cut)
+          restarts.push_back({{"cutoff", flight_point_json(cut->at)}, {"restart", flight_point_json(f.at)},
+                              {"coast_s", f.at.t_s - cut->at.t_s}});
+      }
+      s["restarts"] = restarts;
+    }
     stages.push_back(s);
   }
   j["stages"] = stages;

@@ -58,6 +58,8 @@ void ProgramOptions::validate(const Mission& mission) const {
     if (!(std::isfinite(coast_max_s[k]) && coast_max_s[k] >= 0.0 && (k > 0 || coast_max_s[k] == 0.0)))
       throw InputError(f, "coast_max_s[" + std::to_string(k) + "]",
                        k == 0 ? "must be 0 (no coast before stage 1)" : "must be finite and not negative");
+  if (!(std::isfinite(restart_coast_max_s) && restart_coast_max_s >= 0.0 && restart_coast_max_s <= 1e6))
+    throw InputError(f, "restart_coast_max_s", "must lie in [0, 1e6] s (0: twice each restart's coast)");
   if (!cutoff_min_s.empty() && cutoff_min_s.size() != n)
     throw InputError(f, "cutoff_min_s", "one value per stage (" + std::to_string(n) + ")");
   for (std::size_t k = 0; k < cutoff_min_s.size(); ++k) {
@@ -65,6 +67,9 @@ void ProgramOptions::validate(const Mission& mission) const {
     const std::string key = "cutoff_min_s[" + std::to_string(k) + "]";
     if (!(std::isfinite(b) && b >= 0.0)) throw InputError(f, key, "must be finite and not negative");
     if (b == 0.0) continue;
+    if (!veh.stages[k].restart_cutoff_s.empty())
+      throw InputError(mission.source, "vehicle.stages[" + std::to_string(k) + "].restart_cutoff_s",
+                       "an early cut-off needs a stage without restarts (its burns share the propellant to burnout)");
     for (const BoosterGroup& g : veh.boosters)
       if (g.stage == static_cast<int>(k) + 1)
         throw InputError(mission.source, "vehicle.boosters",
@@ -95,7 +100,7 @@ std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOpti
       throw InputError(mission.source, "vehicle.stages[" + std::to_string(k) + "].throttle",
                        "the optimiser flies a throttle schedule only on a stage whose ignition and burn time it does not "
                        "choose: no free coast before it or an earlier stage, no early cut-off of it or an earlier stage");
-    ignition_free = ignition_free || options.cutoff_min_of(k) > 0.0;
+    ignition_free = ignition_free || options.cutoff_min_of(k) > 0.0 || !veh.stages[k].restart_cutoff_s.empty();
   }
   std::vector<ProgramBurn> out;
   for (std::size_t j = 0; j < phases.size(); ++j) {
@@ -121,6 +126,18 @@ std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOpti
                          "the shortest burn must end after the optimisation starts (t = " +
                              std::to_string(start_time_s) + " s)");
     }
+    // A restart: a free coast before it; its boundaries at the stage's cut-offs are free.
+    const Stage& st = veh.stages[si];
+    b.begin_burn_s = j == 0 ? start_time_s : bp.begin_s;
+    b.end_burn_s = bp.end_s;
+    for (std::size_t r = 0; r < st.restart_cutoff_s.size(); ++r) {
+      if (std::fabs(st.restart_cutoff_s[r] - bp.begin_s) <= Vehicle::kMergeS) b.cutoff_begin = static_cast<int>(r);
+      if (std::fabs(st.restart_cutoff_s[r] - bp.end_s) <= Vehicle::kMergeS) b.cutoff_end = static_cast<int>(r);
+    }
+    if (bp.coast_before_s > 0.0) {
+      b.restart = true;
+      b.coast_max_s = options.restart_coast_max_s > 0.0 ? options.restart_coast_max_s : 2.0 * bp.coast_before_s;
+    }
     if (!(b.nominal_duration_s > 0.0))
       throw InputError(mission.source, "start", "the optimisation must start within the first burn phase (before " +
                                                     std::to_string(bp.duration_s()) + " s)");
@@ -131,7 +148,8 @@ std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOpti
   for (std::size_t first = 0; first < out.size();) {
     std::size_t last = first;
     while (last + 1 < out.size() && phases[last + 1].stage == phases[last].stage && phases[last].burns_out.empty() &&
-           phases[last].jettisons.empty() && phases[last + 1].ignites.empty())
+           phases[last].jettisons.empty() && phases[last + 1].ignites.empty() &&
+           phases[last + 1].coast_before_s == 0.0)
       ++last;
     double total = 0.0;
     for (std::size_t j = first; j <= last; ++j) total += out[j].nominal_duration_s;

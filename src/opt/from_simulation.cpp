@@ -59,7 +59,8 @@ SimulatedStart start_from_simulation(const Mission& mission, const SimOptions& s
 
   SimulatedStart out;
   const std::size_t n = mission.vehicle.stages.size();
-  const std::size_t nb = mission.vehicle.burn_phases().size();
+  const std::vector<BurnPhase> phases = mission.vehicle.burn_phases();
+  const std::size_t nb = phases.size();
   const FlightEvent* from = steer_from == SteerFrom::kLiftoff ? gt.find(EventKind::kLiftoff) : handover(mission, gt);
   if (!from || !gt.injection || gt.find(EventKind::kBurnout, 0, static_cast<int>(n)) == nullptr ||
       gt.burns.size() != nb)
@@ -113,6 +114,23 @@ SimulatedStart start_from_simulation(const Mission& mission, const SimOptions& s
       push_coast(sep->at);
       for (const FlightPoint& p : samples)
         if (p.t_s > sep->at.t_s + eps && p.t_s < first.t_s - eps) push_coast(p);
+      push_coast(first);
+      out.guess.coasts.resize(nb);
+      out.guess.coasts[k] = std::move(cg);
+    }
+    // The coast of a restart (BurnPhase::coast_before_s): from the cut-off that ended
+    // the previous burn phase to this re-ignition.
+    if (k > 0 && phases[k].coast_before_s > 0.0) {
+      PhaseGuess cg;
+      const FlightPoint& cut = gt.burns[k - 1].end;
+      auto push_coast = [&](const FlightPoint& p) {
+        cg.time_s.push_back(p.t_s);
+        cg.state.push_back(p.x_eci);
+        cg.control.push_back(Eigen::VectorXd(0));
+      };
+      push_coast(cut);
+      for (const FlightPoint& p : samples)
+        if (p.t_s > cut.t_s + eps && p.t_s < first.t_s - eps) push_coast(p);
       push_coast(first);
       out.guess.coasts.resize(nb);
       out.guess.coasts[k] = std::move(cg);

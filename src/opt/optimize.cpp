@@ -161,9 +161,12 @@ void refine(const Mission& mission, const Atmosphere& atm, const OptimiserModels
 }
 
 template <class Atmosphere>
+void run_solves(Mission& m, const Atmosphere& atm, const OptimiserModels& models, const OptimizeRequest& rq,
+                OptimizeReport& rep);
+
+template <class Atmosphere>
 void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& models, const OptimizeRequest& rq,
          OptimizeReport& rep) {
-  const SteerFrom from = rq.program.steer_from;
   Mission m = input;
   const std::size_t n_stages = m.vehicle.stages.size();
   // The guess flies each free coast at a quarter of its bound (at most 60 s: a long
@@ -173,6 +176,29 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
     for (std::size_t k = 1; k < n_stages; ++k)
       m.staging.coast_before_s[k] = std::min(0.25 * rq.program.coast_max_s[k], 60.0);
   }
+  // Restarts: the bound of their coasts from the case (ProgramOptions::restart_coast_max_s),
+  // the guess flying each at most 60 s like the free coasts above.
+  OptimizeRequest rq_restart;
+  const OptimizeRequest* rq_used = &rq;
+  double longest = 0.0;
+  for (Stage& st : m.vehicle.stages)
+    for (double& c : st.restart_coast_s) {
+      longest = std::max(longest, c);
+      c = std::min(c, 60.0);
+    }
+  if (longest > 0.0 && rq.program.restart_coast_max_s == 0.0) {
+    rq_restart = rq;
+    rq_restart.program.restart_coast_max_s = 2.0 * longest;
+    rq_used = &rq_restart;
+  }
+  run_solves(m, atm, models, *rq_used, rep);
+}
+
+template <class Atmosphere>
+void run_solves(Mission& m, const Atmosphere& atm, const OptimiserModels& models, const OptimizeRequest& rq,
+                OptimizeReport& rep) {
+  const SteerFrom from = rq.program.steer_from;
+  const std::size_t n_stages = m.vehicle.stages.size();
   std::optional<AscentGuess> warm;
   for (int k = 0; k < rq.max_solves; ++k) {
     const SimulatedStart s = start_from_simulation(m, rq.sim, from, rq.guess_sample_step_s);
@@ -189,11 +215,22 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
     const double change = rep.solution.payload_kg - m.vehicle.payload_kg;
     m.vehicle.payload_kg = rep.solution.payload_kg;
     if (!rq.program.coast_max_s.empty()) m.staging.coast_before_s = rep.solution.coast_s;
+    // Restarts: the next program starts from the chosen split; the coasts of the
+    // simulated guess stay short (a long unpowered arc of the gravity turn falls back).
+    for (std::size_t k = 0; k < n_stages; ++k)
+      if (!m.vehicle.stages[k].restart_cutoff_s.empty())
+        m.vehicle.stages[k].restart_cutoff_s = rep.solution.restart_cutoff_s.at(k);
     // A lift-off start does not depend on the payload: one solve is exact.
     if (from == SteerFrom::kLiftoff || std::fabs(change) < rq.payload_tolerance_kg) break;
     warm = warm_guess(rep.result, rep.burn_stage.size());
   }
   if (rq.mesh.tolerance > 0.0) refine(m, atm, models, rq, rep);
+  // The re-flight flies the restarts' chosen split and coasts.
+  for (std::size_t k = 0; k < n_stages; ++k) {
+    if (m.vehicle.stages[k].restart_cutoff_s.empty()) continue;
+    m.vehicle.stages[k].restart_cutoff_s = rep.solution.restart_cutoff_s.at(k);
+    m.vehicle.stages[k].restart_coast_s = rep.solution.restart_coast_s.at(k);
+  }
   // A stage that cut off is re-flown with the burn it made; its unburnt propellant
   // counts as structure (it separates with the stage, or stays in the final mass).
   for (std::size_t k = 0; k < n_stages; ++k) {

@@ -52,6 +52,8 @@ const char* to_string(EventKind k) {
     case EventKind::kEndOfCoast: return "end_of_coast";
     case EventKind::kStepLimit: return "step_limit";
     case EventKind::kJettison: return "jettison";
+    case EventKind::kCutoff: return "cutoff";
+    case EventKind::kRestart: return "restart";
   }
   return "?";
 }
@@ -595,7 +597,8 @@ class Runner {
       }
       const double t_ig = t;
       if (k > 0) add_event(EventKind::kIgnition, 0, sn, t, x);
-      const double t_bo = t_ig + st.burn_time_s;
+      const double t_bo = t_ig + st.burn_time_s + st.restart_coast_total_s();
+      double coasted = 0.0;  // the restart coasts of this stage so far
       const double t_sep = last ? t_bo : t_bo + off;
 
       // The burn phases of this stage; within them the vertical rise and the kick
@@ -603,12 +606,21 @@ class Runner {
       for (; ph < phases.size() && phases[ph].stage == sn; ++ph) {
         const BurnPhase& bp = phases[ph];
         const int pn = static_cast<int>(ph) + 1;
+        if (bp.coast_before_s > 0.0) {  // a restart: cut-off, unpowered coast, re-ignition
+          add_event(EventKind::kCutoff, 0, sn, t, x);
+          FlightSystem coast(m_, Steering::kNone, 0.0, 0.0, true);
+          if (!flew_on(fly(sn, coast, t, x, t + bp.coast_before_s), t,
+                       "coasting before a restart of stage " + std::to_string(sn)))
+            return;
+          coasted += bp.coast_before_s;
+          add_event(EventKind::kRestart, 0, sn, t, x);
+        }
         for (int g : bp.ignites) add_event(EventKind::kIgnition, 0, sn, t, x, g + 1);
         BurnRecord rec;
         rec.phase = pn;
         rec.stage = sn;
         rec.begin = describe_state(m_, t, x);
-        const double t1 = t_ig + bp.end_s;
+        const double t1 = t_ig + coasted + bp.end_s;
         while (t < t1) {
           double t_end = t1;
           Steering s = turn;
@@ -621,7 +633,7 @@ class Runner {
             if (t_kick_end <= t1) { t_end = t_kick_end; end = EventKind::kEndOfKick; }
           }
           FlightSystem sys(m_, s, bp.thrust_N, bp.mdot_kgps, true, law_, pn);
-          sys.set_burn(&bp, t_ig);
+          sys.set_burn(&bp, t_ig + coasted);
           if (!flew_on(fly(sn, sys, t, x, t_end), t, "during the burn of stage " + std::to_string(sn)))
             return;
           t = t_end;

@@ -261,3 +261,14 @@ if(TARGET ascendo_cli)
       ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou.toml ${PROJECT_BINARY_DIR}/cli-test-out/liquid-kourou)
   set_tests_properties(cli_liquid_kourou_optimize PROPERTIES LABELS slow)
 endif()
+# The two-burn ascent of the Kourou example's restartable upper stage
+# (data/cases/liquid_kourou_restart.toml) to a 700 km circular orbit, re-flown by
+# CVODE, against the direct ascent of data/cases/liquid_kourou.toml
+# (tests/apps/liquid_kourou_restart_check.py).
+if(TARGET ascendo_cli)
+  add_test(NAME cli_liquid_kourou_restart_optimize
+    COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/liquid_kourou_restart_check.py $<TARGET_FILE:ascendo_cli>
+      ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou_restart.toml ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou.toml
+      ${PROJECT_SOURCE_DIR}/data/fits ${PROJECT_BINARY_DIR}/cli-test-out/liquid-kourou-restart)
+  set_tests_properties(cli_liquid_kourou_restart_optimize PROPERTIES LABELS slow)
+endif()

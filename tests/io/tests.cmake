@@ -81,3 +81,22 @@ ascendo_test(test_io_footprint_kml SOURCES io/test_footprint_kml.cpp LIBS ascend
 ascendo_test(test_io_dispersion_run SOURCES io/test_dispersion_run.cpp LIBS ascendo::io ascendo::sim)
 # A whole dispersion run of a case, its files against its parts: include/ascendo/io/dispersion_study.hpp
 ascendo_test(test_io_dispersion_study SOURCES io/test_dispersion_study.cpp LIBS ascendo::io ascendo::sim)
+# Restarts the model cannot fly (Stage::restart_cutoff_s): on a solid stage, after a
+# negative coast, at a cut-off that is not a number. Exit status 2, the file and the
+# key named, no output.
+if(TARGET ascendo_cli)
+  foreach(bad solid negative_coast nan)
+    if(bad STREQUAL "solid")
+      set(key "vehicle.stages.1..restart_cutoff_s: a solid stage")
+    elseif(bad STREQUAL "negative_coast")
+      set(key "vehicle.stages.1..restart_coast_s.0.: must lie in")
+    else()
+      set(key "vehicle.stages.1..restart_cutoff_s.0.")
+    endif()
+    add_test(NAME cli_simulate_bad_restart_${bad}
+      COMMAND ${CMAKE_COMMAND}
+        "-DCMD=$<TARGET_FILE:ascendo_cli>;simulate;${CMAKE_CURRENT_LIST_DIR}/../data/cases/bad_restart_${bad}.toml;--csv;${PROJECT_BINARY_DIR}/cli-test-out/bad_restart_${bad}"
+        -DRC=2 "-DREGEX=bad_restart_${bad}.toml: ${key}"
+        -DABSENT=${PROJECT_BINARY_DIR}/cli-test-out/bad_restart_${bad} -P ${CMAKE_CURRENT_LIST_DIR}/../apps/cli_expect.cmake)
+  endforeach()
+endif()

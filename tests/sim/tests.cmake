@@ -2,6 +2,7 @@ ascendo_test(test_sim_simulator SOURCES sim/test_simulator.cpp LIBS ascendo::io 
 ascendo_test(test_sim_boosters SOURCES sim/test_boosters.cpp LIBS ascendo::io ascendo::sim)
 # Throttled burns and jettisons in flight: include/ascendo/vehicle/vehicle.hpp
 ascendo_test(test_sim_engine_flight SOURCES sim/test_engine_flight.cpp LIBS ascendo::io ascendo::sim)
+ascendo_test(test_sim_restart SOURCES sim/test_restart.cpp LIBS ascendo::io ascendo::sim)
 # Jettisoned bodies followed to impact: the drag-free one on its Kepler ellipse, the
 # draggy one against RK4 with its own drag; outputs and keys (vehicle/vehicle.hpp).
 ascendo_test(test_sim_jettison_bodies SOURCES sim/test_jettison_bodies.cpp LIBS ascendo::io ascendo::sim)

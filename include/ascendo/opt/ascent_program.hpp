@@ -94,6 +94,10 @@ struct ProgramOptions {
   std::vector<double> cutoff_min_s;
   /// v_ref of the lift-off start (see the file comment).
   double liftoff_reference_speed_mps = 1.0;
+  /// The upper bound of every restart coast (Stage::restart_coast_s), whose duration
+  /// the program chooses in (0, bound]; 0: twice the mission's coast. The cut-offs
+  /// of a restarting stage are free too (the propellant split between its burns).
+  double restart_coast_max_s = 0.0;
 
   /// Segments per burn accepted: one Hermite–Simpson segment cannot follow a burn
   /// (the re-flight misses by tens of km), and the NLP and its Hessian grow with
@@ -132,6 +136,14 @@ struct ProgramBurn {
   double min_duration_s = 0.0;  ///< > 0: may cut off after this long (from the phase start)
   BurnPhase engine;           ///< the vehicle's phase: exit area, throttle schedule
   double ignition_time_s = 0.0;  ///< its stage's ignition (fixed when the stage is throttled)
+  /// A restart: the burn starts after a free coast of its stage (coast_max_s its
+  /// bound), without a separation. cutoff_begin / cutoff_end: the entry of the stage's
+  /// Stage::restart_cutoff_s at the burn's start / end, whose time the program
+  /// chooses (−1: a fixed boundary); begin_burn_s and end_burn_s: the burn's nominal
+  /// boundaries in burning seconds of the stage (the first from the program's start).
+  bool restart = false;
+  int cutoff_begin = -1, cutoff_end = -1;
+  double begin_burn_s = 0.0, end_burn_s = 0.0;
   /// Hermite–Simpson segments: ProgramOptions::segments_per_burn, shared by duration
   /// (at least kMinSegmentsPerBurn each) among the phases that only a throttle corner
   /// separates, so that the corners become mesh nodes without enlarging the mesh.
@@ -146,6 +158,9 @@ struct ProgramSolution {
   std::vector<double> stage_burn_s;  ///< per stage: its burn from ignition to cut-off or burnout
   double last_burn_s = 0.0;          ///< the last stage's burn
   PathExtremes path;                 ///< q, q·α, α extremes over the collocation points
+  /// Per stage: the chosen cut-offs (burning seconds) and coasts of its restarts
+  /// (Stage::restart_cutoff_s, restart_coast_s; empty without restarts).
+  std::vector<std::vector<double>> restart_cutoff_s, restart_coast_s;
   OrbitalElements orbit;             ///< osculating elements of the final state
 };
 
@@ -222,6 +237,9 @@ class AscentProgram {
   std::vector<PhaseHandle<7, 0, 0>> coasts_;
   std::vector<int> coast_before_;  ///< per burn: index into coasts_, −1 without
   VarBlock payload_;
+  /// Per stage, per restart: the cut-off time variable (burning seconds).
+  std::vector<std::vector<VarBlock>> restart_cutoffs_;
+  void add_restart_cutoffs(double margin_s);
 };
 
 /// The burn phases of `mission` as the program flies them from `start_time_s`,
@@ -269,6 +287,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
   double coast_total = 0.0;   // the latest ignition is t0 + the sum of the coasts so far
   double cutoff_total = 0.0;  // the earliest is t0 − the sum of the cut-off margins so far
   coast_before_.assign(burns_data_.size(), -1);
+  add_restart_cutoffs(1.0);
   // The mesh of the next phase: options_.phase_mesh when given, else uniform.
   std::size_t phase_count = 0;
   const auto set_mesh = [this, &phase_count](PhaseSpec& spec) {
@@ -322,6 +341,19 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
       ps.duration_lower_s = b.min_duration_s;
       cutoff_total += D - b.min_duration_s;
     }
+    if (b.cutoff_begin >= 0 || b.cutoff_end >= 0) {
+      // A boundary at a free cut-off: D = end − begin within the cut-offs' bounds.
+      const auto& cuts = restart_cutoffs_[static_cast<std::size_t>(b.stage - 1)];
+      const auto bound = [&](int c, double fixed, bool upper) {
+        if (c < 0) return fixed;
+        const VarBlock& v = cuts[static_cast<std::size_t>(c)];
+        return upper ? p.upper()[static_cast<std::size_t>(v[0])] : p.lower()[static_cast<std::size_t>(v[0])];
+      };
+      ps.duration_lower_s = std::max(1e-3, bound(b.cutoff_end, b.end_burn_s, false) - bound(b.cutoff_begin, b.begin_burn_s, true));
+      ps.duration_upper_s = bound(b.cutoff_end, b.end_burn_s, true) - bound(b.cutoff_begin, b.begin_burn_s, false);
+      cutoff_total += D - ps.duration_lower_s;
+      coast_total += ps.duration_upper_s - D;
+    }
     ps.time_scale_s = Tu;
     ps.state_lower = xlo;
     ps.state_upper = xhi;
@@ -336,6 +368,27 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
     const auto h = p.add_phase(ps, burn);
     burns_.push_back(h);
     p.set_phase_guess(h, guess.phases[k]);
+    if (b.cutoff_begin >= 0 || b.cutoff_end >= 0) {
+      const auto& cuts = restart_cutoffs_[static_cast<std::size_t>(b.stage - 1)];
+      const int dur = p.phase(h).duration;
+      const std::string n = "burn duration between cut-offs (" + ps.name + ")";
+      if (b.cutoff_begin >= 0 && b.cutoff_end >= 0) {
+        p.add_function_constraint<3, 1>(
+            n, gather_inputs<3>({scalar_block(dur), cuts[static_cast<std::size_t>(b.cutoff_begin)],
+                                 cuts[static_cast<std::size_t>(b.cutoff_end)]}),
+            [](const auto* in, auto* g) { g[0] = in[0] - (in[2] - in[1]); }, {0.0}, {0.0}, {D});
+      } else if (b.cutoff_end >= 0) {
+        const double b0 = b.begin_burn_s;
+        p.add_function_constraint<2, 1>(
+            n, gather_inputs<2>({scalar_block(dur), cuts[static_cast<std::size_t>(b.cutoff_end)]}),
+            [b0](const auto* in, auto* g) { g[0] = in[0] - (in[1] - b0); }, {0.0}, {0.0}, {D});
+      } else {
+        const double e0 = b.end_burn_s;
+        p.add_function_constraint<2, 1>(
+            n, gather_inputs<2>({scalar_block(dur), cuts[static_cast<std::size_t>(b.cutoff_begin)]}),
+            [e0](const auto* in, auto* g) { g[0] = in[0] - (e0 - in[1]); }, {0.0}, {0.0}, {D});
+      }
+    }
     p.add_path_constraint<7, 3, 0, 1>(
         h, "unit thrust direction (" + ps.name + ")",
         [](const auto&, const auto*, const auto* u, const auto*, auto* g) {
@@ -392,6 +445,37 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
       "initial mass", gather_inputs<2>({scalar_block(first.initial_state()[6]), payload_}),
       [base](const auto* in, auto* g) { g[0] = in[0] - in[1] - base; }, {0.0}, {0.0}, {M});
   p.set_objective_scale(Tu * 1e-3);
+}
+
+template <class A, class C>
+void AscentProgram<A, C>::add_restart_cutoffs(double margin_s) {
+  // Each cut-off lies between the fixed phase boundaries of its stage around it (its
+  // ignition or the program's start, timed jettisons, the burnout), `margin_s` (at most
+  // a quarter of the gap) inside them.
+  const std::vector<Stage>& stages = mission_.vehicle.stages;
+  restart_cutoffs_.assign(stages.size(), {});
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const Stage& st = stages[k];
+    std::vector<double> fixed;
+    for (const ProgramBurn& b : burns_data_) {
+      if (b.stage != static_cast<int>(k) + 1) continue;
+      if (b.cutoff_begin < 0) fixed.push_back(b.begin_burn_s);
+      if (b.cutoff_end < 0) fixed.push_back(b.end_burn_s);
+    }
+    for (std::size_t r = 0; r < st.restart_cutoff_s.size(); ++r) {
+      const double c = st.restart_cutoff_s[r];
+      double lo = -kInf, hi = kInf;
+      for (double f : fixed) {
+        if (f < c) lo = std::max(lo, f);
+        if (f > c) hi = std::min(hi, f);
+      }
+      ASCENDO_CHECK(std::isfinite(lo) && std::isfinite(hi), "a restart cut-off outside its stage's burn");
+      const double m = std::min(margin_s, 0.25 * (hi - lo));
+      restart_cutoffs_[k].push_back(problem_.add_variables(
+          "restart cut-off " + std::to_string(r + 1) + " of stage " + std::to_string(k + 1) + " (s)", {lo + m},
+          {hi - m}, {std::max(1.0, c)}, {c}));
+    }
+  }
 }
 
 template <class A, class C>
@@ -654,9 +738,24 @@ ProgramSolution AscentProgram<A, C>::read(const SolveResult& result) const {
   out.coast_s.assign(stages, 0.0);
   if (!result.z.empty())
     for (std::size_t k = 0; k < burns_data_.size(); ++k)
-      if (coast_before_[k] >= 0)
+      if (coast_before_[k] >= 0 && !burns_data_[k].restart)
         out.coast_s[static_cast<std::size_t>(burns_data_[k].stage - 1)] =
             result.z[static_cast<std::size_t>(problem_.phase(coasts_[static_cast<std::size_t>(coast_before_[k])]).duration)];
+  // The restarts: the cut-off variables and the coasts before the restarted burns.
+  out.restart_cutoff_s.assign(stages, {});
+  out.restart_coast_s.assign(stages, {});
+  for (std::size_t k = 0; k < stages; ++k)
+    for (const VarBlock& v : restart_cutoffs_[k])
+      out.restart_cutoff_s[k].push_back(result.z.empty() ? mission_.vehicle.stages[k].restart_cutoff_s.at(
+                                                               out.restart_cutoff_s[k].size())
+                                                         : result.z[static_cast<std::size_t>(v[0])]);
+  for (std::size_t k = 0; k < burns_data_.size(); ++k) {
+    if (!burns_data_[k].restart) continue;
+    const std::size_t si = static_cast<std::size_t>(burns_data_[k].stage - 1);
+    const int d = problem_.phase(coasts_[static_cast<std::size_t>(coast_before_[k])]).duration;
+    out.restart_coast_s[si].push_back(result.z.empty() ? burns_data_[k].coast_max_s
+                                                       : result.z[static_cast<std::size_t>(d)]);
+  }
   if (result.phases.empty()) return out;
   // The burn of each stage: its phases (several with boosters), from its ignition
   // (lift-off for stage 1, whose first phase starts at the program's start).

@@ -69,10 +69,12 @@ struct SimOptions {
 
 enum class EventKind { kLiftoff, kEndOfRise, kEndOfKick, kBurnout, kSeparation, kIgnition,
                        kMaxDynamicPressure, kApogee, kImpact, kInjection, kEndOfCoast,
-                       kStepLimit, kJettison };
+                       kStepLimit, kJettison, kCutoff, kRestart };
 /// "liftoff", ..., "end_of_coast"; kStepLimit is "step_limit": the body's flight was
 /// stopped after SimOptions::max_steps integrator steps in one segment; kJettison is
-/// "jettison": the vehicle dropped one of Vehicle::jettisons (FlightEvent::jettison).
+/// "jettison": the vehicle dropped one of Vehicle::jettisons (FlightEvent::jettison);
+/// kCutoff ("cutoff") and kRestart ("restart"): a stage's engine shuts down for a
+/// coast and re-ignites after it (Stage::restart_cutoff_s).
 const char* to_string(EventKind k);
 
 /// How the vehicle's flight ended. The vehicle is followed from lift-off through

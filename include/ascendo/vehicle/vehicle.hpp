@@ -49,6 +49,20 @@ struct Stage {
   double exit_area_m2 = 0.0;          ///< all its engines together
   int engines = 1;                    ///< engine count (reports; thrust and area are the stage's)
   ThrottleSchedule throttle{};        ///< empty: full throttle
+  bool solid = false;                 ///< a solid motor (case key propellant_type): no restart
+  /// Restarts of a liquid stage: the engine shuts down after `cutoff_s[i]` seconds of
+  /// burning since the ignition, coasts unpowered for `coast_s[i]` seconds and
+  /// re-ignites, with the same mass flow, the propellant left shared by the burns.
+  /// Empty: one burn. The stage's clock of burn phases, timed jettisons and
+  /// `burn_time_s` counts burning seconds only (the coasts excluded).
+  std::vector<double> restart_cutoff_s;
+  std::vector<double> restart_coast_s;  ///< one per restart_cutoff_s entry
+  /// The coasts of the restarts together, s.
+  double restart_coast_total_s() const {
+    double c = 0.0;
+    for (double v : restart_coast_s) c += v;
+    return c;
+  }
 
   double mdot_kgps() const {
     return throttle.empty() ? propellant_kg / burn_time_s : propellant_kg / throttle.integral(burn_time_s);
@@ -119,6 +133,11 @@ struct BurnPhase {
   std::vector<int> burns_out;    ///< booster groups that burn out and are dropped at end_s
   std::vector<int> jettisons;    ///< time-triggered Vehicle::jettisons (0-based) dropped at end_s
   double exit_area_m2 = 0.0;     ///< nozzle exit area of everything burning (thrust = T_vac − p·A_e)
+  /// > 0: the phase starts with a restart of its stage's engine after an unpowered
+  /// coast of this many seconds (Stage::restart_coast_s); begin_s and end_s count
+  /// burning seconds, so the phase flies from the ignition plus coast_before_s plus
+  /// the coasts of the earlier restarts.
+  double coast_before_s = 0.0;
   /// The core stage's throttle; thrust_N and mdot_kgps are full-throttle values, of
   /// which the stage's share (stage_thrust_N, stage_mdot_kgps) is scaled by it.
   ThrottleSchedule throttle;
@@ -199,6 +218,8 @@ struct Vehicle {
       // and the integrator's steps resolve without a kink inside them.
       for (const auto& tp : stages[k].throttle.points())
         if (tp.first > 0.0 && tp.first < end) cuts.push_back(tp.first);
+      // The cut-offs of the restarts end a burn: the coast after them is no burn phase.
+      for (double c : stages[k].restart_cutoff_s) cuts.push_back(c);
       std::sort(cuts.begin(), cuts.end());
       std::vector<double> u;
       for (double c : cuts)
@@ -215,6 +236,9 @@ struct Vehicle {
         p.throttle = stages[k].throttle;
         p.stage_thrust_N = p.thrust_N;
         p.stage_mdot_kgps = p.mdot_kgps;
+        const Stage& sk = stages[k];
+        for (std::size_t r = 0; r < sk.restart_cutoff_s.size(); ++r)
+          if (std::fabs(sk.restart_cutoff_s[r] - p.begin_s) <= kMergeS) p.coast_before_s = sk.restart_coast_s[r];
         for (std::size_t g = 0; g < boosters.size(); ++g) {
           const BoosterGroup& b = boosters[g];
           if (b.stage != sn) continue;
@@ -290,6 +314,7 @@ struct Vehicle {
       sea_level_thrust(file, stages[k].throttle.minimum() * stages[k].thrust_N(), stages[k].exit_area_m2, p);
       if (stages[k].engines < 1)
         throw InputError(file, p + "engines", "must be at least 1, got " + std::to_string(stages[k].engines));
+      validate_restarts(file, k);
     }
     for (std::size_t g = 0; g < boosters.size(); ++g) {
       const BoosterGroup& b = boosters[g];
@@ -385,6 +410,40 @@ struct Vehicle {
                            " m^2): the engine would not run at sea level");
   }
 
+  /// Throws InputError naming vehicle.stages[k].restart_cutoff_s or restart_coast_s:
+  /// restarts of a solid stage, with a throttle schedule or strap-on boosters on the
+  /// stage, sizes that differ, cut-offs not strictly increasing within the burn (more
+  /// than kMinGapS from the ignition, each other and the burnout), coasts not finite
+  /// or shorter than kMinGapS.
+  void validate_restarts(const std::string& file, std::size_t k) const {
+    const Stage& st = stages.at(k);
+    if (st.restart_cutoff_s.empty() && st.restart_coast_s.empty()) return;
+    const std::string p = "vehicle.stages[" + std::to_string(k) + "].";
+    if (st.solid)
+      throw InputError(file, p + "restart_cutoff_s", "a solid stage (propellant_type = \"solid\") cannot shut down and restart");
+    if (st.restart_coast_s.size() != st.restart_cutoff_s.size())
+      throw InputError(file, p + "restart_coast_s", "needs one coast per restart_cutoff_s entry (" +
+                                                        std::to_string(st.restart_cutoff_s.size()) + "), got " +
+                                                        std::to_string(st.restart_coast_s.size()));
+    if (!st.throttle.empty())
+      throw InputError(file, p + "restart_cutoff_s", "a stage with restarts flies at full throttle: give no throttle schedule");
+    for (const BoosterGroup& b : boosters)
+      if (b.stage == static_cast<int>(k) + 1)
+        throw InputError(file, p + "restart_cutoff_s", "a stage with strap-on boosters cannot restart");
+    double before = 0.0;
+    for (std::size_t r = 0; r < st.restart_cutoff_s.size(); ++r) {
+      const double c = st.restart_cutoff_s[r], coast = st.restart_coast_s[r];
+      const std::string i = "[" + std::to_string(r) + "]";
+      if (!(std::isfinite(c) && c > before + kMinGapS && c < st.burn_time_s - kMinGapS))
+        throw InputError(file, p + "restart_cutoff_s" + i,
+                         "must be finite, after " + number_text(before) + " s and before the burnout (" +
+                             number_text(st.burn_time_s) + " s of burning), by more than 1 ms; got " + number_text(c));
+      if (!(std::isfinite(coast) && coast >= kMinGapS && coast <= 1e6))
+        throw InputError(file, p + "restart_coast_s" + i, "must lie in [0.001, 1e6] s, got " + number_text(coast));
+      before = c;
+    }
+  }
+
   static constexpr double kMergeS = 1e-6;  ///< phase boundaries closer than this are one
   /// Distinct phase boundaries must lie further apart than this (below it and above
   /// kMergeS the order of the events would be ambiguous).
@@ -415,6 +474,9 @@ struct Vehicle {
         ev.push_back({boosters[g].ignition_delay_s, "the ignition of " + p});
         ev.push_back({boosters[g].burnout_s(), "the burnout of " + p});
       }
+      for (std::size_t r = 0; r < stages[k].restart_cutoff_s.size(); ++r)
+        ev.push_back({stages[k].restart_cutoff_s[r],
+                      "the cut-off vehicle.stages[" + std::to_string(k) + "].restart_cutoff_s[" + std::to_string(r) + "]"});
       for (std::size_t e = 0; e < jettisons.size(); ++e) {
         const Jettison& j = jettisons[e];
         if (j.trigger != Jettison::Trigger::kTime || j.stage != static_cast<int>(k) + 1) continue;

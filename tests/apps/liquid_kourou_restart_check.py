@@ -1,0 +1,135 @@
+"""The Kourou example launcher with a restartable second stage
+(data/cases/liquid_kourou_restart.toml): the maximum-payload two-burn ascent to a
+700 km circular orbit (burn into a low transfer orbit, coast, circularise) against
+the direct single-burn ascent of data/cases/liquid_kourou.toml to the same orbit,
+both with an angle-of-attack bound of 5 deg and a dynamic-pressure limit of 45 kPa.
+
+Checks, from the files the commands write and not from their summaries:
+  - `ascendo optimize` of the restart case exits 0 with status "solved";
+  - the re-flown vehicle's last state (resimulated_vehicle.csv) is on an orbit whose
+    perigee and apogee altitudes, computed here from its ECI position and velocity
+    (two-body elements, mean-radius altitudes as the JSON's), lie within 1 km of 700 km;
+  - resimulated_events.csv has a cut-off and a restart of stage 2, the vehicle's
+    mass the same at both (nothing is dropped in the coast), the coast more than
+    600 s long (a transfer, not a pause), its end within 1 km of the transfer's
+    apoapsis (the radius at the restart against a(1 + e) of the cut-off state);
+  - the two-burn payload exceeds the direct ascent's to the same orbit (which must
+    solve too, or fail to reach it: then any positive payload is a gain).
+
+Usage: liquid_kourou_restart_check.py ASCENDO RESTART_CASE DIRECT_CASE FITS OUTDIR.
+Exit status 1 with a message on a failure; the measured figures are printed.
+"""
+import csv
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+MU = 3.986004418e14      # WGS 84 GM, m^3/s^2
+TARGET_KM, ORBIT_TOL_KM = 700.0, 1.0
+LIMITS = ["--max-aoa-deg", "5", "--max-q-kpa", "45"]
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def state(r):
+    x = [float(r[c]) for c in ("x_eci_m", "y_eci_m", "z_eci_m")]
+    v = [float(r[c]) for c in ("vx_eci_mps", "vy_eci_mps", "vz_eci_mps")]
+    return x, v
+
+
+def elements(x, v):
+    """Semi-major axis and eccentricity of the two-body orbit through (x, v)."""
+    rn = math.sqrt(sum(c * c for c in x))
+    v2 = sum(c * c for c in v)
+    a = 1.0 / (2.0 / rn - v2 / MU)
+    h = (x[1] * v[2] - x[2] * v[1], x[2] * v[0] - x[0] * v[2], x[0] * v[1] - x[1] * v[0])
+    h2 = sum(c * c for c in h)
+    e = math.sqrt(max(0.0, 1.0 - h2 / (MU * a)))
+    return a, e
+
+
+def optimize(cli, case, fits, out):
+    shutil.rmtree(out, ignore_errors=True)
+    p = subprocess.run([cli, "optimize", case, "--fits", fits, "--target", "circular_km=%g" % TARGET_KM,
+                        "--maximize", "payload"] + LIMITS + ["--json", "--csv", out], capture_output=True, text=True)
+    return p, (json.loads(p.stdout) if p.returncode in (0, 1) and p.stdout.strip() else None)
+
+
+def main():
+    cli, restart_case, direct_case, fits, out = sys.argv[1:6]
+    failures = []
+    p, j = optimize(cli, restart_case, fits, os.path.join(out, "restart"))
+    if p.returncode != 0 or j is None:
+        print("optimize (restart) exited %d: %s" % (p.returncode, p.stderr.strip()))
+        return 1
+    print("two-burn: status %s, payload %.3f kg, %d iterations" % (j["status"], j["payload_kg"], j["iterations"]))
+    if j["status"] != "solved":
+        failures.append("two-burn status %s, expected solved" % j["status"])
+    # The re-flown orbit from the re-flown vehicle's last sample.
+    flown = rows(os.path.join(out, "restart", "resimulated_vehicle.csv"))
+    a, e = elements(*state(flown[-1]))
+    json_orbit = j["resimulated"]["orbit"]
+    # Altitudes above the mean radius the JSON reports them against (its a and perigee).
+    re_m = json_orbit["a_km"] * 1e3 * (1.0 - json_orbit["e"]) - json_orbit["perigee_alt_km"] * 1e3
+    hp, ha = (a * (1.0 - e) - re_m) / 1e3, (a * (1.0 + e) - re_m) / 1e3
+    print("re-flown orbit from the CSV: %.4f x %.4f km (reference radius %.1f m)" % (hp, ha, re_m))
+    for name, h in (("perigee", hp), ("apogee", ha)):
+        if not abs(h - TARGET_KM) <= ORBIT_TOL_KM:
+            failures.append("re-flown %s %.4f km, more than %g km from %g km" % (name, h, ORBIT_TOL_KM, TARGET_KM))
+    # The restart in the re-flown events.
+    events = rows(os.path.join(out, "restart", "resimulated_events.csv"))
+    veh = [ev for ev in events if ev["body"] == "vehicle" and ev["stage"] == "2"]
+    cut = next((ev for ev in veh if ev["event"] == "cutoff"), None)
+    on = next((ev for ev in veh if ev["event"] == "restart"), None)
+    if cut is None or on is None:
+        failures.append("no cutoff and restart of stage 2 in resimulated_events.csv")
+    else:
+        coast = float(on["t_s"]) - float(cut["t_s"])
+        dm = float(on["mass_kg"]) - float(cut["mass_kg"])
+        ac, ec = elements(*state(cut))
+        r_on = math.sqrt(sum(c * c for c in state(on)[0]))
+        print("cut-off at %.2f s, restart at %.2f s: coast %.1f s, mass change %.2e kg; transfer %.1f x %.1f km, "
+              "restart %.3f km from its apoapsis" % (float(cut["t_s"]), float(on["t_s"]), coast, dm,
+                                                      (ac * (1 - ec) - re_m) / 1e3, (ac * (1 + ec) - re_m) / 1e3,
+                                                      (r_on - ac * (1 + ec)) / 1e3))
+        if not coast > 600.0:
+            failures.append("coast of %.1f s: not a transfer to the apoapsis" % coast)
+        if not abs(dm) <= 1e-6 * float(cut["mass_kg"]):
+            failures.append("mass changes by %.3g kg in the coast" % dm)
+        if not abs(r_on - ac * (1 + ec)) <= 1e3:
+            failures.append("the restart lies %.3f km from the transfer's apoapsis" % ((r_on - ac * (1 + ec)) / 1e3))
+        # The collocation's restarted burn (its last burn in states.csv) against the re-flight.
+        col = rows(os.path.join(out, "restart", "states.csv"))
+        last = max(int(r["burn"]) for r in col)
+        first = next(r for r in col if int(r["burn"]) == last)
+        xc = [float(first[c]) for c in ("x_m", "y_m", "z_m")]
+        dt = float(first["t_s"]) - float(on["t_s"])
+        dx = math.sqrt(sum((p - q) ** 2 for p, q in zip(xc, state(on)[0])))
+        print("collocation restart at %.3f s (%+.4f s from the re-flight's), %.3f km from the re-flown position"
+              % (float(first["t_s"]), dt, dx / 1e3))
+        if not (abs(dt) <= 1e-3 and dx <= 2e3):
+            failures.append("collocation and re-flight disagree at the restart: %+.4f s, %.3f km" % (dt, dx / 1e3))
+    # The direct ascent to the same orbit.
+    pd, jd = optimize(cli, direct_case, fits, os.path.join(out, "direct"))
+    if jd is not None and jd["status"] == "solved":
+        print("direct: status %s, payload %.3f kg" % (jd["status"], jd["payload_kg"]))
+        if not j["payload_kg"] > jd["payload_kg"]:
+            failures.append("two-burn payload %.3f kg not above the direct ascent's %.3f kg" %
+                            (j["payload_kg"], jd["payload_kg"]))
+    else:
+        print("direct: exit %d, %s" % (pd.returncode, jd["status"] if jd else pd.stderr.strip()))
+        if not j["payload_kg"] > 0.0:
+            failures.append("two-burn payload %.3f kg not positive" % j["payload_kg"])
+    for f in failures:
+        print("FAIL:", f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
