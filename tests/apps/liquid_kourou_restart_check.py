@@ -1,8 +1,10 @@
 """The Kourou example launcher with a restartable second stage
 (data/cases/liquid_kourou_restart.toml): the maximum-payload two-burn ascent to a
-700 km circular orbit (burn into a low transfer orbit, coast, circularise) against
-the direct single-burn ascent of data/cases/liquid_kourou.toml to the same orbit,
-both with an angle-of-attack bound of 5 deg and a dynamic-pressure limit of 45 kPa.
+700 km circular orbit (burn into a low transfer orbit, coast, circularise; mesh
+refined to 1e-7) against the direct single-burn ascent of
+data/cases/liquid_kourou.toml to a lower orbit, 600 km (the direct ascent to 700 km
+does not converge in Ipopt's 500 iterations), both with an angle-of-attack bound of
+5 deg and a dynamic-pressure limit of 45 kPa.
 
 Checks, from the files the commands write and not from their summaries:
   - `ascendo optimize` of the restart case exits 0 with status "solved";
@@ -13,8 +15,10 @@ Checks, from the files the commands write and not from their summaries:
     mass the same at both (nothing is dropped in the coast), the coast more than
     600 s long (a transfer, not a pause), its end within 1 km of the transfer's
     apoapsis (the radius at the restart against a(1 + e) of the cut-off state);
-  - the two-burn payload exceeds the direct ascent's to the same orbit (which must
-    solve too, or fail to reach it: then any positive payload is a gain).
+  - the collocation's restarted burn starts where and when the re-flight restarts
+    (states.csv against resimulated_events.csv: within 1 ms and 2 km);
+  - the two-burn payload to 700 km exceeds the direct ascent's to 600 km, which
+    must solve.
 
 Usage: liquid_kourou_restart_check.py ASCENDO RESTART_CASE DIRECT_CASE FITS OUTDIR.
 Exit status 1 with a message on a failure; the measured figures are printed.
@@ -28,7 +32,7 @@ import subprocess
 import sys
 
 MU = 3.986004418e14      # WGS 84 GM, m^3/s^2
-TARGET_KM, ORBIT_TOL_KM = 700.0, 1.0
+TARGET_KM, DIRECT_KM, ORBIT_TOL_KM = 700.0, 600.0, 1.0
 LIMITS = ["--max-aoa-deg", "5", "--max-q-kpa", "45"]
 
 
@@ -54,17 +58,18 @@ def elements(x, v):
     return a, e
 
 
-def optimize(cli, case, fits, out):
+def optimize(cli, case, fits, km, out, extra):
     shutil.rmtree(out, ignore_errors=True)
-    p = subprocess.run([cli, "optimize", case, "--fits", fits, "--target", "circular_km=%g" % TARGET_KM,
-                        "--maximize", "payload"] + LIMITS + ["--json", "--csv", out], capture_output=True, text=True)
+    p = subprocess.run([cli, "optimize", case, "--fits", fits, "--target", "circular_km=%g" % km,
+                        "--maximize", "payload"] + LIMITS + extra + ["--json", "--csv", out],
+                       capture_output=True, text=True)
     return p, (json.loads(p.stdout) if p.returncode in (0, 1) and p.stdout.strip() else None)
 
 
 def main():
     cli, restart_case, direct_case, fits, out = sys.argv[1:6]
     failures = []
-    p, j = optimize(cli, restart_case, fits, os.path.join(out, "restart"))
+    p, j = optimize(cli, restart_case, fits, TARGET_KM, os.path.join(out, "restart"), ["--mesh-tol", "1e-7"])
     if p.returncode != 0 or j is None:
         print("optimize (restart) exited %d: %s" % (p.returncode, p.stderr.strip()))
         return 1
@@ -115,17 +120,16 @@ def main():
               % (float(first["t_s"]), dt, dx / 1e3))
         if not (abs(dt) <= 1e-3 and dx <= 2e3):
             failures.append("collocation and re-flight disagree at the restart: %+.4f s, %.3f km" % (dt, dx / 1e3))
-    # The direct ascent to the same orbit.
-    pd, jd = optimize(cli, direct_case, fits, os.path.join(out, "direct"))
+    # The direct ascent to a lower orbit.
+    pd, jd = optimize(cli, direct_case, fits, DIRECT_KM, os.path.join(out, "direct"), [])
     if jd is not None and jd["status"] == "solved":
-        print("direct: status %s, payload %.3f kg" % (jd["status"], jd["payload_kg"]))
+        print("direct to %g km: status %s, payload %.3f kg" % (DIRECT_KM, jd["status"], jd["payload_kg"]))
         if not j["payload_kg"] > jd["payload_kg"]:
             failures.append("two-burn payload %.3f kg not above the direct ascent's %.3f kg" %
                             (j["payload_kg"], jd["payload_kg"]))
     else:
-        print("direct: exit %d, %s" % (pd.returncode, jd["status"] if jd else pd.stderr.strip()))
-        if not j["payload_kg"] > 0.0:
-            failures.append("two-burn payload %.3f kg not positive" % j["payload_kg"])
+        failures.append("the direct ascent to %g km: exit %d, %s" %
+                        (DIRECT_KM, pd.returncode, jd["status"] if jd else pd.stderr.strip()))
     for f in failures:
         print("FAIL:", f)
     return 1 if failures else 0

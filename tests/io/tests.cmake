@@ -62,7 +62,8 @@ if(TARGET ascendo_cli)
       ${PROJECT_SOURCE_DIR}/data/cases/paper_guajira.toml
       ${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml
       ${PROJECT_SOURCE_DIR}/data/cases/mahia_two_stage.toml
-      ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou.toml)
+      ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou.toml
+      ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou_restart.toml)
 endif()
 # A case for another version of the format: the file, the key, the value and the
 # version read are named, exit status 2, no output.
