@@ -12,6 +12,7 @@
 #include "ascendo/core/orbit.hpp"
 #include "ascendo/environment/exponential_atmosphere.hpp"
 #include "ascendo/io/case_file.hpp"
+#include "ascendo/io/simulation_json.hpp"
 #include "ascendo/sim/simulator.hpp"
 
 namespace {
@@ -82,6 +83,12 @@ TEST(Restart, EachBurnFollowsTheRocketEquationAndTheCoastKeepsMassAndSpeed) {
   // The whole flight gains the ideal delta-v, as without the restart.
   ASSERT_TRUE(r.injection.has_value());
   EXPECT_NEAR(r.injection->inertial_speed_mps, m.vehicle.ideal_delta_v_mps(), 1e-6 * r.injection->inertial_speed_mps);
+  // The simulation JSON: stage 2's restart with its cut-off and coast.
+  const nlohmann::json j = simulation_json(m, r);
+  ASSERT_EQ(j["stages"][1]["restarts"].size(), 1u);
+  EXPECT_NEAR(j["stages"][1]["restarts"][0]["coast_s"].get<double>(), coast, 1e-9);
+  EXPECT_NEAR(j["stages"][1]["restarts"][0]["cutoff"]["t_s"].get<double>(), off->at.t_s, 1e-9);
+  EXPECT_FALSE(j["stages"][0].contains("restarts"));
   // Burn records: the split burn is two phases, the second starting at the restart.
   ASSERT_EQ(r.burns.size(), 4u);
   EXPECT_NEAR(r.burns[2].begin.t_s, on->at.t_s, 1e-9);
