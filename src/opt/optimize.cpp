@@ -208,6 +208,11 @@ Mission solve_program(Mission m, const Atmosphere& atm, const OptimiserModels& m
     const double change = rep.solution.payload_kg - m.vehicle.payload_kg;
     m.vehicle.payload_kg = rep.solution.payload_kg;
     if (!rq.program.coast_max_s.empty()) m.staging.coast_before_s = rep.solution.coast_s;
+    // Restarts: the next program starts from the chosen split; the coasts of the
+    // simulated guess stay short (a long unpowered arc of the gravity turn falls back).
+    for (std::size_t i = 0; i < m.vehicle.stages.size(); ++i)
+      if (!m.vehicle.stages[i].restart_cutoff_s.empty())
+        m.vehicle.stages[i].restart_cutoff_s = rep.solution.restart_cutoff_s.at(i);
     // A lift-off start does not depend on the payload: one solve is exact.
     if (from == SteerFrom::kLiftoff || std::fabs(change) < rq.payload_tolerance_kg) break;
     warm = warm_guess(rep.result, rep.burn_stage.size());
@@ -221,6 +226,12 @@ Mission solve_program(Mission m, const Atmosphere& atm, const OptimiserModels& m
 // Step 7: the solution re-flown and judged against the target. False when the
 // re-flight has no injection (the status is then set).
 bool fly_back(Mission m, const OptimizeRequest& rq, OptimizeReport& rep) {
+  // The restarts are re-flown with the split and the coasts the program chose.
+  for (std::size_t k = 0; k < m.vehicle.stages.size(); ++k) {
+    if (m.vehicle.stages[k].restart_cutoff_s.empty()) continue;
+    m.vehicle.stages[k].restart_cutoff_s = rep.solution.restart_cutoff_s.at(k);
+    m.vehicle.stages[k].restart_coast_s = rep.solution.restart_coast_s.at(k);
+  }
   // A stage that cut off is re-flown with the burn it made; its unburnt propellant
   // counts as structure (it separates with the stage, or stays in the final mass).
   for (std::size_t k = 0; k < m.vehicle.stages.size(); ++k) {
@@ -280,7 +291,16 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
     for (std::size_t k = 1; k < n_stages; ++k)
       m.staging.coast_before_s[k] = std::min(0.25 * rq.program.coast_max_s[k], 60.0);
   }
+  // Restarts: the bound of their coasts from the case (ProgramOptions::restart_coast_max_s),
+  // the guess flying each at most 60 s like the free coasts above.
   OptimizeRequest imposed = rq;
+  double longest = 0.0;
+  for (Stage& st : m.vehicle.stages)
+    for (double& c : st.restart_coast_s) {
+      longest = std::max(longest, c);
+      c = std::min(c, 60.0);
+    }
+  if (longest > 0.0 && rq.program.restart_coast_max_s == 0.0) imposed.program.restart_coast_max_s = 2.0 * longest;
   std::optional<AscentGuess> warm;
   std::optional<OptimizeReport> before;  // the answer before a back-off solve
   rep.backoff.imposed = {rq.limits};
