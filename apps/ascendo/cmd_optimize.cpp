@@ -32,6 +32,8 @@ struct OptimizeArgs {
   ProgressChoice progress;
   std::vector<std::string> targets, cutoffs, reflight_tols;  // KEY=VALUE items
   std::string epoch;  // --epoch: the UTC instant of lift-off
+  std::string guess_from;  // --guess-from (empty: auto)
+  double guess_kick_deg = std::nan(""), guess_rise_s = std::nan("");
   double coast_max_s = 0.0, max_q_kpa = 0.0, max_q_alpha_kpa_deg = 0.0, max_aoa_deg = 0.0, cutoff_min_s = 0.0,
          max_pitch_rate_dps = 0.0;
 };
@@ -81,6 +83,26 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
     } catch (const InputError& e) {
       throw InputError("command line", "--reflight-tol " + key, e.problem());
     }
+  }
+  if (!a.guess_from.empty()) {
+    if (!a.guess_dir.empty())
+      throw InputError("command line", "--guess-from", "a guess read with --guess replaces the generator: give one of them");
+    rq.guess_from = opt::guess_from_string(a.guess_from, "command line", "--guess-from");
+  }
+  if (!std::isnan(a.guess_kick_deg) || !std::isnan(a.guess_rise_s)) {
+    if (rq.guess_from == opt::GuessFrom::kInterpolate || !a.guess_dir.empty())
+      throw InputError("command line", std::isnan(a.guess_kick_deg) ? "--guess-rise-s" : "--guess-kick-deg",
+                       "sets the gravity turn of the guess, which --guess-from interpolate and --guess do not fly");
+    PitchProgram p = c.mission.pitch;
+    if (!std::isnan(a.guess_kick_deg)) {
+      if (!(std::fabs(a.guess_kick_deg) < 90.0)) throw InputError("command line", "--guess-kick-deg", "must lie in (-90, 90) deg");
+      p.kick_angle_deg = a.guess_kick_deg;
+    }
+    if (!std::isnan(a.guess_rise_s)) {
+      if (!(a.guess_rise_s >= 0.0 && a.guess_rise_s <= 1e4)) throw InputError("command line", "--guess-rise-s", "must lie in [0, 1e4] s");
+      p.rise_duration_s = a.guess_rise_s;
+    }
+    rq.guess_pitch = p;
   }
   rq.mesh.tolerance = a.mesh_tol;
   rq.mesh.max_passes = a.mesh_max_passes;
@@ -192,6 +214,13 @@ void add_optimize_command(CLI::App& app) {
                   "mesh_tolerance_unmet (exit 3) when they do not reach --mesh-tol")->check(integer_in(0, 50));
   cmd->add_option("--guess", a->guess_dir, "Start from the states.csv and pitch_program.csv that --csv wrote into this "
                   "directory (any mesh: interpolated onto this one)");
+  cmd->add_option("--guess-from", a->guess_from, "gravity-turn | interpolate | auto: what makes the initial guess "
+                  "(default auto: the simulated gravity turn, or where it does not reach the end of the last burn the "
+                  "flight interpolated towards the target; docs/optimizer.md)");
+  cmd->add_option("--guess-kick-deg", a->guess_kick_deg, "Pitch kick of the gravity turn that makes the guess (default: "
+                  "the case's; the start after the kick stays the case's) [deg]")->check(decimal_number());
+  cmd->add_option("--guess-rise-s", a->guess_rise_s, "Vertical rise of the gravity turn that makes the guess (default: "
+                  "the case's) [s]")->check(decimal_number());
   add_progress_options(cmd, a->progress);
   cmd->add_flag("--allow-yaw", a->allow_yaw, "Let the thrust leave the vertical plane (for plane targets)");
   cmd->add_option("--coast-max", a->coast_max_s, "Allow a coast of free duration up to this many seconds before the last "

@@ -218,6 +218,9 @@ json optimize_json(const std::string& case_name, const opt::OptimizeRequest& rq,
   j["steer_from"] = opt::to_string(rq.program.steer_from);
   j["start_time_s"] = rep.start.time_s;
   j["solves"] = rep.solves;
+  j["iterations_total"] = rep.iterations_total;
+  j["guess"] = {{"generator", rep.guess_generator}, {"requested", opt::to_string(rq.guess_from)}};
+  if (!rep.guess_note.empty()) j["guess"]["gravity_turn_failure"] = rep.guess_note;
   j["solve_time_s"] = rep.solve_wall_s;
   j["build_and_solve_wall_s"] = rep.build_and_solve_wall_s;
   j["build_and_solve_cpu_s"] = rep.build_and_solve_cpu_s;
@@ -328,6 +331,8 @@ std::string optimize_summary(const std::string& case_name, const opt::OptimizeRe
               rq.program.steer_from == opt::SteerFrom::kLiftoff ? "lift-off" : "end of the pitch kick");
   out += line("  status: %s (%s), %d iterations in the last of %d solves, %.3f s Ipopt wall\n", rep.status.c_str(),
               r.ipopt_status.c_str(), r.iterations, rep.solves, rep.solve_wall_s);
+  out += line("  guess: %s%s%s\n", rep.guess_generator.c_str(), rep.guess_note.empty() ? "" : " (the gravity turn: ",
+              rep.guess_note.empty() ? "" : (rep.guess_note + ")").c_str());
   if (rep.mesh) {
     const opt::MeshReport& m = *rep.mesh;
     out += line("  mesh: segments per phase %s, max segment error %.3g (tolerance %.3g, %s) after %d refinement passes\n",
@@ -438,6 +443,7 @@ json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& rq,
     phases.push_back({{"time_s", pg.time_s}, {"state", sx}, {"control", u}});
   }
   j["guess"] = phases;
+  j["guess_generator"] = opt::to_string(setup.start.generator);
   return j;
 }
 

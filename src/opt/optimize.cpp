@@ -69,6 +69,18 @@ AscentGuess resampled_guess(const SolveResult& r, const std::vector<std::vector<
   return g;
 }
 
+GuessSettings guess_settings(const OptimizeRequest& rq) {
+  GuessSettings g;
+  g.from = rq.guess_from;
+  g.pitch = rq.guess_pitch;
+  g.sample_step_s = rq.guess_sample_step_s;
+  return g;
+}
+
+GuessTarget request_guess_target(const Mission& m, const OptimizeRequest& rq) {
+  return guess_target(m.earth, rq.injection, rq.orbit);
+}
+
 // Builds the program of `mission` with the request's pieces and solves it.
 template <class Atmosphere>
 void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserModels& models,
@@ -98,6 +110,7 @@ void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
   for (const ProgramBurn& b : program.burn_data()) rep.burn_stage.push_back(b.stage);
   rep.start = start;
   ++rep.solves;
+  rep.iterations_total += rep.result.iterations;
   rep.solve_wall_s += rep.result.wall_time_s;
   if (rq.mesh.tolerance > 0.0) {
     MeshReport m = mesh_of(program.problem(), rep.result, rq.mesh);
@@ -175,8 +188,13 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
   }
   std::optional<AscentGuess> warm;
   for (int k = 0; k < rq.max_solves; ++k) {
-    const SimulatedStart s = start_from_simulation(m, rq.sim, from, rq.guess_sample_step_s);
+    const SimulatedStart s = start_with_guess(m, rq.sim, program_options(rq), request_guess_target(m, rq),
+                                              guess_settings(rq));
     rep.guess_injection = s.guess_injection;
+    if (k == 0) {
+      rep.guess_generator = rq.guess ? "file" : to_string(s.generator);
+      rep.guess_note = rq.guess ? "" : s.gravity_turn_failure;
+    }
     solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep);
     // The previous payload's solution usually starts the next solve close to its answer;
     // where Ipopt does not converge from it, the simulated gravity turn of this payload
@@ -244,6 +262,9 @@ void OptimizeRequest::validate(const Mission& mission) const {
   if (max_solves < 1) throw InputError(f, "max_solves", "at least one solve");
   if (!(payload_tolerance_kg > 0.0)) throw InputError(f, "payload_tolerance_kg", "must be positive");
   if (!(guess_sample_step_s > 0.0)) throw InputError(f, "guess_sample_step_s", "must be positive");
+  GuessSettings g;
+  g.pitch = guess_pitch;
+  g.validate();
   mesh.validate();
 }
 
@@ -262,7 +283,8 @@ OptimizeSetup prepare(const Mission& mission, const OptimizeRequest& request) {
   request.validate(mission);
   OptimizeSetup s;
   s.models = models_for(mission, request);
-  s.start = start_from_simulation(mission, request.sim, request.program.steer_from, request.guess_sample_step_s);
+  s.start = start_with_guess(mission, request.sim, program_options(request), request_guess_target(mission, request),
+                             guess_settings(request));
   s.burns = program_burns(mission, program_options(request), s.start.start.time_s);
   return s;
 }

@@ -116,6 +116,20 @@ if(TARGET ascendo_cli)
   add_test(NAME cli_optimize_bad_mesh_tol
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--mesh-tol;1e-20;--fits;${_fits}" -DRC=2
       "-DREGEX=--mesh-tol: below 1e-13" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  # The guess generator: an unknown value, a generator beside --guess DIR, and a kick
+  # for a generator that flies no gravity turn each exit 2 naming the option.
+  add_test(NAME cli_optimize_bad_guess_from
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--guess-from;tangent-law;--fits;${_fits}" -DRC=2
+      "-DREGEX=--guess-from: expected gravity-turn, interpolate or auto, got 'tangent-law'" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_guess_from_with_guess_dir
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--guess-from;interpolate;--guess;${CMAKE_CURRENT_BINARY_DIR};--fits;${_fits}" -DRC=2
+      "-DREGEX=--guess-from: a guess read with --guess replaces the generator" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_guess_kick_without_turn
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--guess-from;interpolate;--guess-kick-deg;2;--fits;${_fits}" -DRC=2
+      "-DREGEX=--guess-kick-deg: sets the gravity turn of the guess" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_bad_guess_kick
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--guess-kick-deg;95;--fits;${_fits}" -DRC=2
+      "-DREGEX=--guess-kick-deg: must lie in" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   add_test(NAME cli_optimize_bad_hessian
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--hessian;bfgs;--fits;${_fits}" -DRC=2
       "-DREGEX=--hessian: expected exact or lbfgs" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)

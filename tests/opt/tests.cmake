@@ -1,6 +1,8 @@
 ascendo_test(test_opt_collocation SOURCES opt/test_collocation.cpp LIBS ascendo::opt)
 ascendo_test(test_opt_ascent SOURCES opt/test_ascent.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_from_simulation SOURCES opt/test_from_simulation.cpp LIBS ascendo::opt ascendo::io)
+# Guesses without luck: the interpolated flight, and the gravity turn that falls back giving way to it.
+ascendo_test(test_opt_guess SOURCES opt/test_guess.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_orbit_target SOURCES opt/test_orbit_target.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_boosters SOURCES opt/test_boosters_orbit.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_hermite_simpson SOURCES opt/test_hermite_simpson.cpp LIBS ascendo::opt)

@@ -17,13 +17,22 @@
 /// separation offset is rejected (InputError). A coast before an ignition
 /// (StagingPlan::coast_before_s) is sampled into AscentGuess::coasts; `resimulate`
 /// steers the burns and flies the coasts of the mission.
+///
+/// Where the gravity turn gives no guess (it falls back or hits the ground before
+/// the end of the last burn), `start_with_guess` makes one without luck:
+/// `interpolated_guess` builds the flight between the start and the target's
+/// radius, speed and flight angle from the vehicle's own mass history (exact) and a
+/// kinematic profile of speed and flight angle along the Δv already spent, whose
+/// one shape parameter is solved so that the profile reaches the target radius.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ascendo/core/orbit.hpp"
 #include "ascendo/opt/ascent_dynamics.hpp"
 #include "ascendo/opt/ascent_program.hpp"
+#include "ascendo/opt/orbit_target.hpp"
 #include "ascendo/opt/path_limits.hpp"
 #include "ascendo/opt/solver.hpp"
 #include "ascendo/sim/mission.hpp"
@@ -31,12 +40,82 @@
 
 namespace ascendo::opt {
 
+/// What makes the initial guess of a program.
+enum class GuessFrom {
+  kGravityTurn,  ///< the simulated gravity turn's samples (fails when it does not reach the end of the last burn)
+  kInterpolate,  ///< interpolated_guess between the start and the target: always a guess
+  kAuto,         ///< the gravity turn where it reaches the end of the last burn, else the interpolation
+};
+/// "gravity-turn", "interpolate", "auto".
+const char* to_string(GuessFrom g);
+/// Inverse of to_string; throws InputError(file, key, ...) naming the accepted values.
+GuessFrom guess_from_string(const std::string& s, const std::string& file, const std::string& key);
+
 /// Where a program starts and the guess it starts from, from a simulated gravity turn.
 struct SimulatedStart {
   ProgramStart start;
   AscentGuess guess;
-  FlightPoint guess_injection;  ///< the gravity turn's injection (end of the last burn)
+  FlightPoint guess_injection;  ///< the guess's injection (end of the last burn)
+  GuessFrom generator = GuessFrom::kGravityTurn;  ///< what made `guess` (never kAuto)
+  /// Why the gravity turn did not make the guess (empty when it did).
+  std::string gravity_turn_failure;
 };
+
+/// The end of the last burn a guess heads for: radius, inertial speed and inertial
+/// flight angle from the local vertical (90°: horizontal), and the inclination of the
+/// orbit when the target fixes it.
+struct GuessTarget {
+  double radius_m = 0.0;
+  double speed_mps = 0.0;
+  double flight_angle_deg = 90.0;
+  /// The speed and angle above are relative to the rotating Earth (an Earth-relative
+  /// injection target) instead of inertial.
+  bool earth_relative = false;
+  std::optional<double> inclination_deg;
+};
+
+/// The GuessTarget of an injection target or of orbit elements (one of them): the
+/// injection state itself; for an orbit, its perigee (implied by the elements, else
+/// the semi-major axis, else the apogee, else 200 km) flown horizontally at the
+/// vis-viva speed of the orbit (the circular speed when the size is not fixed).
+GuessTarget guess_target(const EarthModel& earth, const std::optional<InjectionTarget>& injection,
+                         const OrbitTarget& orbit);
+
+/// How start_with_guess makes its guess.
+struct GuessSettings {
+  GuessFrom from = GuessFrom::kAuto;
+  /// The vertical rise and pitch kick of the gravity turn that makes the guess
+  /// (its rise_duration_s, kick_angle_deg, kick_duration_s); empty: the mission's.
+  /// The start of a kick program is always the mission's own kick.
+  std::optional<PitchProgram> pitch;
+  double sample_step_s = 1.0;  ///< sampling of the guess
+  /// Throws InputError (file "guess settings", key naming the field).
+  void validate() const;
+};
+
+/// The start of `program` (as start_from_simulation: the mission's own rise and
+/// kick, or the pad) and a guess by `settings.from`. With kAuto a gravity turn that
+/// does not reach the end of the last burn gives way to interpolated_guess (the
+/// reason in SimulatedStart::gravity_turn_failure); with kGravityTurn it throws
+/// InputError as start_from_simulation does. Throws InputError for an invalid
+/// mission or settings and for a mission whose start the simulator cannot reach.
+SimulatedStart start_with_guess(const Mission& mission, const SimOptions& sim, const ProgramOptions& program,
+                                const GuessTarget& target, const GuessSettings& settings);
+
+/// A guess of every burn phase (and of every coast before an ignition) of
+/// `program` from `start` to `target`, flown on the nominal timeline: burns of
+/// their nominal duration, the mission's coasts (StagingPlan::coast_before_s). Per
+/// sample: the mass of the vehicle's flow and drops (exact at full throttle); the
+/// speed relative to the Earth from the start's to the target's in proportion to
+/// the ideal Δv spent, the flight angle from the start's to the target's as
+/// (Δv fraction)^q, with q solved (bisection) so that the integrated radius ends on
+/// the target's (scaled onto it when no q reaches it); the ground track a great
+/// circle at the launch azimuth (with an inclination target and yaw allowed, the
+/// azimuth of that inclination nearest to it); the thrust along the relative
+/// velocity (vertical at rest). The first sample is `start.state` exactly; the
+/// difference between the start and the profile fades out over the first burn.
+AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& program, const ProgramStart& start,
+                               const GuessTarget& target, double sample_step_s = 1.0);
 
 /// Flies `mission`'s gravity turn with `sim` (its tolerances and integrator; the
 /// trajectory sampled every `sample_step_s`, spent stages not propagated) and

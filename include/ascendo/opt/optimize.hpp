@@ -7,7 +7,8 @@
 /// 1. the request is validated against the mission (targets before anything else);
 /// 2. the smooth models are chosen (opt/optimiser_models.hpp);
 /// 3. the mission's gravity turn is simulated for the start and the guess
-///    (opt/from_simulation.hpp);
+///    (opt/from_simulation.hpp); where it does not reach the end of the last burn
+///    the guess is interpolated towards the target (OptimizeRequest::guess_from);
 /// 4. the AscentProgram is built and the request's pieces added to it: the
 ///    steering cost, the injection or orbit target, path limits, the objective;
 ///    Ipopt solves it;
@@ -102,6 +103,13 @@ struct OptimizeRequest {
   int max_solves = 4;                  ///< payload iterations of a kick start
   double payload_tolerance_kg = 0.01;
   double guess_sample_step_s = 1.0;    ///< sampling of the simulated guess
+  /// What makes the guess when `guess` is empty (opt/from_simulation.hpp): kAuto
+  /// flies the gravity turn and interpolates towards the target where it does not
+  /// reach the end of the last burn.
+  GuessFrom guess_from = GuessFrom::kAuto;
+  /// The rise and kick of the gravity turn that makes the guess (empty: the
+  /// mission's); the start after the kick stays the mission's.
+  std::optional<PitchProgram> guess_pitch;
   /// Called on every program after the request's own pieces, before the solve: adds
   /// the user's constraints or costs. The re-flight checks only the target.
   std::function<void(ProgramPieces&)> extend;
@@ -128,7 +136,11 @@ struct OptimizeReport {
   /// structure), and without the rise and kick when steering from lift-off.
   Mission mission;
   ProgramStart start;           ///< of the last solve
-  FlightPoint guess_injection;  ///< the simulated gravity turn's
+  FlightPoint guess_injection;  ///< the guess's end of the last burn (of the simulated gravity turn, or interpolated)
+  /// What made the guess of the first solve: "gravity-turn", "interpolate", or "file"
+  /// (OptimizeRequest::guess); and why the gravity turn did not (empty when it did).
+  std::string guess_generator;
+  std::string guess_note;
   std::optional<FlightPoint> collocation_injection;
   std::optional<Resimulation> resimulated;
   std::optional<ReflightCheck> verification;
@@ -138,6 +150,7 @@ struct OptimizeReport {
   std::vector<std::string> warnings;
   std::optional<MeshReport> mesh;  ///< with a mesh tolerance: the mesh and its errors
   int solves = 0;
+  int iterations_total = 0;  ///< Ipopt iterations summed over the solves (payload iterations, mesh passes)
   double solve_wall_s = 0.0;            ///< Ipopt's time, summed over the solves
   double build_and_solve_wall_s = 0.0;  ///< building the NLP and solving it, summed
   double build_and_solve_cpu_s = 0.0;

@@ -1,0 +1,130 @@
+// Guesses that do not depend on a lucky gravity turn (opt/from_simulation.hpp):
+// the interpolated flight between the start and the target, and `auto`, which falls
+// back to it where the gravity turn does not reach the end of the last burn. The
+// solve from the fallback must end on the same optimum as the solve from the
+// case's own (good) gravity turn.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "ascendo/io/case_file.hpp"
+#include "ascendo/opt/from_simulation.hpp"
+#include "ascendo/opt/optimize.hpp"
+
+namespace {
+
+using namespace ascendo;
+using namespace ascendo::opt;
+
+std::string source(const char* rel) { return std::string(ASCENDO_SOURCE_DIR) + "/" + rel; }
+
+InjectionTarget table3(const CaseFile& c) {
+  return {c.target->radius_m, c.target->inertial_speed_mps, c.target->inertial_flight_angle_deg,
+          VelocityFrameKind::kInertial};
+}
+
+constexpr double kFallingKickDeg = 3.0;
+
+// A pitch kick far beyond the paper case's calibrated kick: the
+// gravity turn lies down too early, and the vehicle hits the ground before the last
+// burn ends (checked below with the simulator itself).
+PitchProgram falling_kick(const Mission& m) {
+  PitchProgram p = m.pitch;
+  p.kick_angle_deg = kFallingKickDeg;
+  return p;
+}
+
+TEST(OptGuess, InterpolatedGuessStartsOnTheLaunchStateAndEndsOnTheTargetRadius) {
+  for (const SteerFrom from : {SteerFrom::kLiftoff, SteerFrom::kKick}) {
+    const CaseFile c = load_default_case();
+    ProgramOptions program;
+    program.steer_from = from;
+    GuessSettings settings;
+    settings.from = GuessFrom::kInterpolate;
+    const GuessTarget target = guess_target(c.mission.earth, table3(c), OrbitTarget{});
+    const SimulatedStart s = start_with_guess(c.mission, c.sim, program, target, settings);
+    EXPECT_EQ(s.generator, GuessFrom::kInterpolate);
+    // The start is the simulator's: the pad at t = 0, or the end of the kick.
+    const SimulatedStart turn = start_from_simulation(c.mission, c.sim, from);
+    EXPECT_EQ(s.start.time_s, turn.start.time_s);
+    EXPECT_EQ((s.start.state - turn.start.state).norm(), 0.0);
+    ASSERT_EQ(s.guess.phases.size(), c.mission.vehicle.stages.size());
+    // The first sample is the launch state exactly, at t0.
+    const PhaseGuess& first = s.guess.phases.front();
+    EXPECT_EQ(first.time_s.front(), s.start.time_s);
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(first.state.front()(i), s.start.state(i)) << "component " << i;
+    // Every burn lasts its stage's burn time (the first from the start), its mass
+    // falls by the stage's flow, and each staging drops the stage's structure.
+    double t = s.start.time_s;
+    for (std::size_t k = 0; k < s.guess.phases.size(); ++k) {
+      const Stage& st = c.mission.vehicle.stages[k];
+      const PhaseGuess& g = s.guess.phases[k];
+      EXPECT_NEAR(g.time_s.front(), t, 1e-9);
+      const double D = st.burn_time_s - (k == 0 ? s.start.time_s : 0.0);
+      EXPECT_NEAR(g.time_s.back() - g.time_s.front(), D, 1e-9);
+      EXPECT_NEAR(g.state.front()(6) - g.state.back()(6), st.mdot_kgps() * D, 1e-6 * st.propellant_kg);
+      if (k > 0) {
+        EXPECT_NEAR(s.guess.phases[k - 1].state.back()(6) - g.state.front()(6),
+                    c.mission.vehicle.stages[k - 1].structure_kg, 1e-6);
+      }
+      for (const Eigen::VectorXd& u : g.control) EXPECT_NEAR(u.norm(), 1.0, 1e-12);
+      t = g.time_s.back();
+    }
+    // The last sample is on the target radius, and the last stage burnt out there.
+    const Eigen::VectorXd& xf = s.guess.phases.back().state.back();
+    EXPECT_NEAR(xf.head<3>().norm(), target.radius_m, 1e-3);
+    EXPECT_NEAR(xf(6), c.mission.vehicle.payload_kg + c.mission.vehicle.stages.back().structure_kg, 1e-6);
+  }
+}
+
+TEST(OptGuess, GravityTurnThatHitsTheGroundGivesWayToTheInterpolation) {
+  const CaseFile c = load_default_case();
+  // The simulator itself: with this kick the gravity turn does not reach the end of
+  // the last burn.
+  Mission steep = c.mission;
+  steep.pitch = falling_kick(c.mission);
+  const SimulationResult flown = simulate(steep, c.sim);
+  ASSERT_FALSE(flown.injection.has_value()) << flown.termination;
+
+  ProgramOptions program;
+  program.steer_from = SteerFrom::kLiftoff;
+  const GuessTarget target = guess_target(c.mission.earth, table3(c), OrbitTarget{});
+  GuessSettings settings;
+  settings.pitch = falling_kick(c.mission);
+  settings.from = GuessFrom::kGravityTurn;
+  EXPECT_THROW(start_with_guess(c.mission, c.sim, program, target, settings), InputError);
+  settings.from = GuessFrom::kAuto;
+  const SimulatedStart s = start_with_guess(c.mission, c.sim, program, target, settings);
+  EXPECT_EQ(s.generator, GuessFrom::kInterpolate);
+  EXPECT_FALSE(s.gravity_turn_failure.empty());
+  EXPECT_EQ(s.guess.phases.size(), c.mission.vehicle.stages.size());
+}
+
+// From lift-off the problem does not depend on the kick: the guess of a good gravity
+// turn (the case's) and the fallback from a falling one end on the same optimum.
+TEST(OptGuess, SolveFromTheFallbackEndsOnTheSameOptimum) {
+  const CaseFile c = load_default_case();
+  OptimizeRequest rq;
+  rq.injection = table3(c);
+  rq.sim = c.sim;
+  rq.fits_dir = source("data/fits");
+  rq.program.steer_from = SteerFrom::kLiftoff;
+  const OptimizeReport good = optimize(c.mission, rq);
+  ASSERT_EQ(good.status, "solved");
+  EXPECT_EQ(good.guess_generator, "gravity-turn");
+  EXPECT_TRUE(good.guess_note.empty());
+
+  rq.guess_pitch = falling_kick(c.mission);
+  const OptimizeReport fallback = optimize(c.mission, rq);
+  std::printf("gravity turn: %d iterations, J = %.12g; interpolated: %d iterations, J = %.12g\n",
+              good.result.iterations, good.result.objective, fallback.result.iterations, fallback.result.objective);
+  ASSERT_EQ(fallback.status, "solved");
+  EXPECT_EQ(fallback.guess_generator, "interpolate");
+  EXPECT_FALSE(fallback.guess_note.empty());
+  EXPECT_NEAR(fallback.result.objective, good.result.objective, 1e-6 * std::fabs(good.result.objective));
+  EXPECT_LE(fallback.result.iterations, 25);
+}
+
+}  // namespace
