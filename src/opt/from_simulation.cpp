@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "ascendo/core/angles.hpp"
@@ -450,6 +451,20 @@ SimulatedStart start_with_guess(const Mission& mission, const SimOptions& sim, c
                                out.guess_injection);
     } else {
       why = gravity_turn_guess(mission, gt, out.start, out.guess, out.guess_injection);
+    }
+    // auto: a gravity turn that ends far from the target (a lofted or flattened
+    // turn) starts Ipopt far from the answer, so the interpolation is taken there too.
+    if (why.empty() && settings.from == GuessFrom::kAuto && target.radius_m > 0.0) {
+      const FlightPoint& e = out.guess_injection;
+      const double h_target = target.radius_m - mission.earth.radius_m;
+      const double v = target.earth_relative ? e.speed_mps : e.inertial_speed_mps;
+      if (std::fabs(e.r_m - target.radius_m) > kAutoRadiusMiss * h_target ||
+          std::fabs(v - target.speed_mps) > kAutoSpeedMiss * target.speed_mps) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "it ends at %.1f km, %.0f m/s, far from the target's %.1f km, %.0f m/s",
+                      (e.r_m - mission.earth.radius_m) / 1e3, v, h_target / 1e3, target.speed_mps);
+        why = buf;
+      }
     }
     if (why.empty()) {
       out.generator = GuessFrom::kGravityTurn;

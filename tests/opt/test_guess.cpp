@@ -5,9 +5,12 @@
 // case's own (good) gravity turn.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "ascendo/io/case_file.hpp"
 #include "ascendo/opt/from_simulation.hpp"
@@ -128,3 +131,62 @@ TEST(OptGuess, SolveFromTheFallbackEndsOnTheSameOptimum) {
 }
 
 }  // namespace
+
+// A corner of the robustness matrix (tools/bench/guess_matrix.py runs the whole): the
+// boosters case from lift-off to the five-element orbit of tests/golden at 10
+// segments per burn, from guesses of every generator, with gravity turns that reach
+// orbit and one that hits the ground. Every run converges and verifies, the answers
+// agree to 1e-6 in the objective, and the median iteration count is at most 25.
+TEST(OptGuess, RobustnessMatrixCorner) {
+  const CaseFile c = load_case_file(source("data/cases/boosters_andoya.toml"));
+  OptimizeRequest base;
+  base.objective = AscentObjective::kMaximumPayload;
+  base.orbit.perigee_altitude_m = 250e3;
+  base.orbit.apogee_altitude_m = 800e3;
+  base.orbit.inclination_deg = 89.8;
+  base.orbit.raan_deg = 15.2;
+  base.orbit.arg_perigee_deg = 120.0;
+  base.program.allow_yaw = true;
+  base.program.steer_from = SteerFrom::kLiftoff;
+  base.program.segments_per_burn = 10;
+  base.sim = c.sim;
+  base.fits_dir = source("data/fits");
+  struct Combination {
+    GuessFrom from;
+    double kick_deg, rise_s;
+    const char* made_by;
+  };
+  // Kick 5 deg after a 1 s rise: the gravity turn hits the ground (`ascendo
+  // simulate` of the case with that kick), so auto interpolates.
+  // Kick 0.5 deg after 5 s: the turn lofts to 1220 km, far from the target, so auto
+  // interpolates (forced, the gravity turn takes hundreds of iterations from there).
+  const Combination runs[] = {{GuessFrom::kGravityTurn, 3.0042334, 5.0, "gravity-turn"},
+                              {GuessFrom::kAuto, 0.5, 5.0, "interpolate"},
+                              {GuessFrom::kAuto, 5.0, 1.0, "interpolate"},
+                              {GuessFrom::kInterpolate, 0.0, 0.0, "interpolate"}};
+  std::vector<double> objectives;
+  std::vector<int> iterations;
+  for (const Combination& k : runs) {
+    OptimizeRequest rq = base;
+    rq.guess_from = k.from;
+    if (k.from != GuessFrom::kInterpolate) {
+      PitchProgram p = c.mission.pitch;
+      p.kick_angle_deg = k.kick_deg;
+      p.rise_duration_s = k.rise_s;
+      rq.guess_pitch = p;
+    }
+    const OptimizeReport r = optimize(c.mission, rq);
+    std::printf("%s kick %.4g rise %.3g: %s by %s, %d iterations, J = %.12g\n", to_string(k.from), k.kick_deg,
+                k.rise_s, r.status.c_str(), r.guess_generator.c_str(), r.iterations_total, r.result.objective);
+    EXPECT_EQ(r.status, "solved");
+    EXPECT_EQ(r.guess_generator, k.made_by);
+    if (r.status != "solved") continue;
+    objectives.push_back(r.result.objective);
+    iterations.push_back(r.iterations_total);
+  }
+  ASSERT_EQ(objectives.size(), std::size(runs));
+  const auto [lo, hi] = std::minmax_element(objectives.begin(), objectives.end());
+  EXPECT_LE(*hi - *lo, 1e-6 * std::fabs(*lo));
+  std::sort(iterations.begin(), iterations.end());
+  EXPECT_LE(0.5 * (iterations[1] + iterations[2]), 25.0);
+}

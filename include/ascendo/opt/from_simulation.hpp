@@ -44,8 +44,13 @@ namespace ascendo::opt {
 enum class GuessFrom {
   kGravityTurn,  ///< the simulated gravity turn's samples (fails when it does not reach the end of the last burn)
   kInterpolate,  ///< interpolated_guess between the start and the target: always a guess
-  kAuto,         ///< the gravity turn where it reaches the end of the last burn, else the interpolation
+  /// the gravity turn where it reaches the end of the last burn near the target
+  /// (radius within kAutoRadiusMiss of the target's altitude, speed within
+  /// kAutoSpeedMiss of its speed), else the interpolation
+  kAuto,
 };
+inline constexpr double kAutoRadiusMiss = 0.5;
+inline constexpr double kAutoSpeedMiss = 0.1;
 /// "gravity-turn", "interpolate", "auto".
 const char* to_string(GuessFrom g);
 /// Inverse of to_string; throws InputError(file, key, ...) naming the accepted values.
@@ -95,8 +100,8 @@ struct GuessSettings {
 
 /// The start of `program` (as start_from_simulation: the mission's own rise and
 /// kick, or the pad) and a guess by `settings.from`. With kAuto a gravity turn that
-/// does not reach the end of the last burn gives way to interpolated_guess (the
-/// reason in SimulatedStart::gravity_turn_failure); with kGravityTurn it throws
+/// does not reach the end of the last burn, or ends far from `target` (GuessFrom),
+/// gives way to interpolated_guess (the reason in SimulatedStart::gravity_turn_failure); with kGravityTurn it throws
 /// InputError as start_from_simulation does. Throws InputError for an invalid
 /// mission or settings and for a mission whose start the simulator cannot reach.
 SimulatedStart start_with_guess(const Mission& mission, const SimOptions& sim, const ProgramOptions& program,
