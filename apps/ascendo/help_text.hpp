@@ -26,7 +26,7 @@ inline constexpr const char* kOptimizeHelp =
     "  solves again from the interpolated solution (at most --mesh-max-passes times); --guess DIR starts from\n"
     "  a previous --csv DIR.\n"
     "Guess: --guess-from auto (default) flies the case's gravity turn and, where it falls back or hits the ground\n"
-    "  before the end of the last burn or ends far from the target (altitude off by half, speed by a tenth),\n"
+    "  before the end of the last burn or ends far from the target (altitude off by more than the target's, speed by a tenth),\n"
     "  interpolates the flight towards the target instead; gravity-turn and\n"
     "  interpolate force one (the JSON's guess.generator says which made it); --guess-kick-deg and --guess-rise-s\n"
     "  fly the guess's gravity turn with another kick or rise.\n"

@@ -45,11 +45,11 @@ enum class GuessFrom {
   kGravityTurn,  ///< the simulated gravity turn's samples (fails when it does not reach the end of the last burn)
   kInterpolate,  ///< interpolated_guess between the start and the target: always a guess
   /// the gravity turn where it reaches the end of the last burn near the target
-  /// (radius within kAutoRadiusMiss of the target's altitude, speed within
-  /// kAutoSpeedMiss of its speed), else the interpolation
+  /// (radius within kAutoRadiusMiss times the target's altitude of the target's,
+  /// speed within kAutoSpeedMiss of its speed), else the interpolation
   kAuto,
 };
-inline constexpr double kAutoRadiusMiss = 0.5;
+inline constexpr double kAutoRadiusMiss = 1.0;
 inline constexpr double kAutoSpeedMiss = 0.1;
 /// "gravity-turn", "interpolate", "auto".
 const char* to_string(GuessFrom g);
