@@ -54,8 +54,10 @@ if(TARGET ascendo_cli)
   # states none; the optimiser has no default target).
   string(APPEND _boosters "\n[target]\nradius_km = 6649.7\ninertial_speed_mps = 8041.57\ninertial_flight_angle_deg = 90.94\n")
   file(WRITE ${_vout}/cases/boosters_light_stage2.toml "${_boosters}")
+  # From the gravity turn (--guess-from gravity-turn): auto interpolates here (the turn ends far from the
+  # target) and lands on a solution whose re-flight meets the target.
   ascendo_verify_json(boosters_light_stage2_mismatch 4 reflight_mismatch "inertial_speed_mps:failed:13:14.5;r_km:failed"
-    ${_vout}/cases/boosters_light_stage2.toml)
+    ${_vout}/cases/boosters_light_stage2.toml --guess-from gravity-turn)
   # Five elements from Andøya: every requested element is checked.
   ascendo_verify_json(boosters_five_elements 0 solved
     "perigee_alt_km:passed:-0.1:0.1;apogee_alt_km:passed:-0.1:0.1;inclination_deg:passed:-0.001:0.001;raan_deg:passed:-0.001:0.001;arg_perigee_deg:passed:-0.01:0.01"
