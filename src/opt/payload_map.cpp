@@ -108,7 +108,7 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
       if (rep.status == "solved" && rep.verified()) pt.payload_kg = rep.solution.payload_kg;
       if (rep.resimulated) pt.reflown_orbit = rep.resimulated->orbit;
       pt.solves = rep.solves;
-      pt.iterations = rep.total_iterations;
+      pt.iterations = rep.iterations_total;
       pt.warm_started = rep.first_solve_warm_started;
       pt.solve_s = rep.solve_wall_s;
       pt.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
