@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libsundials-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev
   nlohmann-json3-dev liberfa-dev libgeographiclib-dev
-  libopenmpi-dev openmpi-bin
+  libopenmpi-dev openmpi-bin librandom123-dev
   python3-dev python3-venv pybind11-dev
 )
 missing=()
