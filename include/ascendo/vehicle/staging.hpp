@@ -39,6 +39,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ascendo/core/constants.hpp"
@@ -250,7 +251,12 @@ struct StagingResult {
     v.payload_kg = payload_kg;
     for (std::size_t k = 0; k < stages.size(); ++k) {
       const StageSizing& st = stages[k];
-      v.stages.push_back({std::to_string(k + 1), st.propellant_kg, st.structure_kg, st.exhaust_velocity_mps, 0.0});
+      Stage s;  // by name: the fields after these keep their defaults
+      s.name = std::to_string(k + 1);
+      s.propellant_kg = st.propellant_kg;
+      s.structure_kg = st.structure_kg;
+      s.exhaust_velocity_mps = st.exhaust_velocity_mps;
+      v.stages.push_back(std::move(s));
     }
     return v;
   }
