@@ -299,9 +299,16 @@ std::vector<CsvFile> optimize_csv_files(const opt::OptimizeReport& rep) {
         std::find(throttled.begin(), throttled.end(), rep.burn_stage.at(k)) == throttled.end())
       throttled.push_back(rep.burn_stage.at(k));
   pitch << "# optimised thrust direction at the collocation points (nodes and midpoints)\n"
+           "# flown through each segment by the quadratic through its three rows, as the re-flight flies it:\n"
+           "# interpolation = collocation\n"
            "# the payload it was optimised for, flown by `ascendo simulate --pitch-table`:\n"
         << buf;
-  for (int sn : throttled) pitch << "# throttled_stage = " << sn << "\n";
+  for (int sn : throttled) {
+    const Stage& st = m.vehicle.stages.at(static_cast<std::size_t>(sn - 1));
+    pitch << "# throttled_stage = " << sn << "\n";
+    std::snprintf(buf, sizeof buf, "# throttle_bounds = %d, %.9g, %.9g\n", sn, st.throttle_min, st.throttle_max);
+    pitch << buf;
+  }
   pitch << "# pitch_deg: from the local vertical; yaw_deg: heading of the thrust's horizontal part"
            " from north, clockwise; angle_of_attack_deg: between the thrust and the Earth-relative"
            " velocity"

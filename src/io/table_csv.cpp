@@ -109,43 +109,55 @@ SteeringTable parse_steering_table(const std::string& text, const std::string& s
     }
   }
   if (auto it = c.values.find("throttle"); it != c.values.end()) t.throttle = it->second;
-  // A header comment `# payload_kg = X` states the payload the table was made for;
-  // `# throttled_stage = K` names a stage that flies the throttle column.
+  // Header comments `key = value` before the column names: `# payload_kg = X` states
+  // the payload the table was made for; `# throttled_stage = K` names a stage that
+  // flies the throttle column, `# throttle_bounds = K, MIN, MAX` its bounds;
+  // `# interpolation = pchip|collocation` how the rows are interpolated. Other comments
+  // are ignored.
   {
     std::istringstream in(text);
     std::string line;
     int line_no = 0;
-    const std::string key = "payload_kg";
+    bool interpolation_given = false;
+    const auto number = [](const std::string& v, double& x) {
+      char* end = nullptr;
+      x = std::strtod(v.c_str(), &end);
+      return !v.empty() && end == v.c_str() + v.size() && std::isfinite(x);
+    };
     while (std::getline(in, line)) {
       ++line_no;
       const std::string s = trim(line);
       if (s.empty()) continue;
       if (s[0] != '#') break;  // the header comments end at the column names
       const std::string body = trim(s.substr(1));
-      const std::string stage_key = "throttled_stage";
-      if (body.compare(0, stage_key.size(), stage_key) == 0) {
-        const std::string rest = trim(body.substr(stage_key.size()));
-        if (rest.empty() || rest[0] != '=') continue;
-        const std::string value = trim(rest.substr(1));
+      const std::size_t eq = body.find('=');
+      if (eq == std::string::npos) continue;
+      const std::string key = trim(body.substr(0, eq)), value = trim(body.substr(eq + 1));
+      const std::string where = "line " + std::to_string(line_no) + ", " + key;
+      if (key == "throttled_stage") {
         char* end = nullptr;
         const long k = std::strtol(value.c_str(), &end, 10);
         if (value.empty() || end != value.c_str() + value.size() || k < 1 || k > 1000)
-          throw InputError(source, "line " + std::to_string(line_no) + ", " + stage_key,
-                           "must be a stage number 1, 2, ..., got '" + value + "'");
+          throw InputError(source, where, "must be a stage number 1, 2, ..., got '" + value + "'");
         t.throttled_stages.push_back(static_cast<int>(k));
-        continue;
+      } else if (key == "throttle_bounds") {
+        const std::vector<std::string> f = split(value);
+        double k = 0.0, lo = 0.0, hi = 0.0;
+        if (f.size() != 3 || !number(f[0], k) || !(k >= 1.0 && k <= 1000.0 && k == std::floor(k)) ||
+            !number(f[1], lo) || !number(f[2], hi))
+          throw InputError(source, where, "must be STAGE, MIN, MAX (a stage number and two numbers), got '" + value + "'");
+        t.throttle_bounds.push_back({static_cast<int>(k), lo, hi});
+      } else if (key == "interpolation") {
+        if (interpolation_given) throw InputError(source, where, "is stated twice");
+        t.interpolation = table_interpolation_from_string(value, source, where);
+        interpolation_given = true;
+      } else if (key == "payload_kg") {
+        double kg = 0.0;
+        if (!number(value, kg) || !(kg >= 0.0 && kg <= 1e9))
+          throw InputError(source, where, "must be a payload mass in [0, 1e9] kg, got '" + value + "'");
+        if (t.payload_kg) throw InputError(source, where, "is stated twice");
+        t.payload_kg = kg;
       }
-      if (body.compare(0, key.size(), key) != 0) continue;
-      const std::string rest = trim(body.substr(key.size()));
-      if (rest.empty() || rest[0] != '=') continue;
-      const std::string where = "line " + std::to_string(line_no) + ", " + key;
-      const std::string value = trim(rest.substr(1));
-      char* end = nullptr;
-      const double kg = std::strtod(value.c_str(), &end);
-      if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(kg) || !(kg >= 0.0 && kg <= 1e9))
-        throw InputError(source, where, "must be a payload mass in [0, 1e9] kg, got '" + value + "'");
-      if (t.payload_kg) throw InputError(source, where, "is stated twice");
-      t.payload_kg = kg;
     }
   }
   t.validate();

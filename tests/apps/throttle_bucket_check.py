@@ -18,7 +18,7 @@ Checks, each from the files the commands write and not from their summaries:
     engines' full-throttle mass flow), and the throttle column of pitch_program.csv
     stay within [0.6, 1];
   - `ascendo simulate CASE --pitch-table DIR/pitch_program.csv` flies the table's
-    throttle and payload and reaches perigee and apogee within 5 km of the re-flight
+    throttle and payload and reaches perigee and apogee within 2 km of the re-flight
     (see TABLE_TOL_KM);
   - bounds that are reversed, out of (0, 1], NaN, on a stage the vehicle lacks or
     on a solid stage (the paper's case), on the command line or as the case keys
@@ -35,13 +35,13 @@ import shutil
 import subprocess
 import sys
 
-# The pitch-table flight interpolates the file's throttle column by PCHIP, not by the
-# collocation's quadratic through each segment's nodes and midpoint that the re-flight
-# flies: where the throttle switches (a midpoint at 0.6 between nodes at 0.97 and 0.76)
-# the two differ, stage 1 burns out 0.11 s later, and the orbit moves by 2.6 km in
-# perigee and 3.8 km in apogee. The check is the optimiser's own re-flight tolerance,
-# 5 km, not the 2 km of the fixed-schedule case (docs/liquid-launcher.md).
-TARGET_KM, TABLE_TOL_KM = 400.0, 5.0
+# pitch_program.csv states `# interpolation = collocation` and the throttle bounds: the
+# pitch-table flight flies through each segment the quadratic through its node, midpoint
+# and node, the control the re-flight flies, the throttle held within the bounds as the
+# re-flight holds it. Interpolated by PCHIP instead (a midpoint at 0.6 between nodes at
+# 0.97 and 0.76 is another throttle) the orbit moved by 3.1 km in perigee and 4.5 km in
+# apogee; the check is the 2 km of the fixed-schedule case (docs/liquid-launcher.md).
+TARGET_KM, TABLE_TOL_KM = 400.0, 2.0
 MAX_Q_PA, FIXED_Q_PA, Q_SLACK = 35000.0, 45000.0, 0.005
 TAU_MIN, TAU_MAX, TAU_SLACK = 0.6, 1.0, 2e-3
 MDOT_FULL = 9 * 25500.0 / (9.80665 * 311.0)

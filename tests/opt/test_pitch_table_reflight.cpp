@@ -1,10 +1,13 @@
 // An optimised steering program re-flown from the file `ascendo optimize --csv`
 // writes (pitch_program.csv, io/optimize_report.hpp) as a steering table
 // (io/table_csv.hpp): the simulator reaches the orbit of the optimiser's own CVODE
-// re-flight, which flies the solved control interpolant itself. The gap is the
-// difference between that quadratic interpolant in ECI and linear interpolation of
-// the printed pitch and yaw at the nodes and midpoints, measured at the actual
-// position. Paper case (kick start) and the boosters case (lift-off start).
+// re-flight, which flies the solved control interpolant itself. The file states
+// `# interpolation = collocation`: the table flies through each segment the quadratic
+// through the printed pitch and yaw of its node, midpoint and node, measured at the
+// actual position; the re-flight the quadratic through the ECI directions. The two
+// land within 2 m of each other here (PCHIP through the same rows: 24 m and 174 m on the
+// paper case, 4 m and 38 m on the boosters case, in perigee and apogee), and
+// 100 m is asked. Paper case (kick start) and the boosters case (lift-off start).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,6 +47,12 @@ void expect_table_reflight_matches(const OptimizeReport& rep, const SimOptions& 
               "speed %+.3f m/s (perigee %.3f km)\n",
               dperi, dapo, dr, r.injection->inertial_speed_mps - rep.resimulated->injection.inertial_speed_mps,
               (a.perigee_radius_m() - Re) / 1e3);
+  // The same rows by PCHIP, for comparison.
+  m.steering_table->interpolation = TableInterpolation::kPchip;
+  const SimulationResult pchip = simulate(m, sim);
+  if (pchip.orbit)
+    std::printf("the same rows by PCHIP: perigee %+.1f m, apogee %+.1f m\n",
+                pchip.orbit->perigee_radius_m() - a.perigee_radius_m(), pchip.orbit->apogee_radius_m() - a.apogee_radius_m());
   EXPECT_EQ(r.outcome, rep.resimulated->simulation.outcome);
   EXPECT_LT(std::fabs(dperi), tol_m);
   EXPECT_LT(std::fabs(dapo), tol_m);
@@ -59,7 +68,7 @@ TEST(PitchTableReflight, PaperTable3FromTheKick) {
   rq.fits_dir = source("data/fits");
   const OptimizeReport rep = optimize(c.mission, rq);
   ASSERT_EQ(rep.status, "solved");
-  expect_table_reflight_matches(rep, c.sim, 2000.0);
+  expect_table_reflight_matches(rep, c.sim, 100.0);
 }
 
 TEST(PitchTableReflight, BoostersFromLiftoff) {
@@ -73,7 +82,7 @@ TEST(PitchTableReflight, BoostersFromLiftoff) {
   rq.fits_dir = source("data/fits");
   const OptimizeReport rep = optimize(c.mission, rq);
   ASSERT_EQ(rep.status, "solved");
-  expect_table_reflight_matches(rep, c.sim, 2000.0);
+  expect_table_reflight_matches(rep, c.sim, 100.0);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include <GeographicLib/Geocentric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 #include <cstdio>
@@ -228,6 +229,82 @@ TEST(SteeringTable, StatedPayloadIsFlown) {
   EXPECT_EQ(key_of("# payload_kg = heavy\nt_s,pitch_deg,yaw_deg\n20,5,90\n"), "line 1, payload_kg");
   EXPECT_EQ(key_of("# payload_kg = -1\nt_s,pitch_deg,yaw_deg\n20,5,90\n"), "line 1, payload_kg");
   EXPECT_EQ(key_of("# payload_kg = 1\n# payload_kg = 2\nt_s,pitch_deg,yaw_deg\n20,5,90\n"), "line 2, payload_kg");
+}
+
+}  // namespace
+
+namespace {
+
+// `# interpolation = collocation`: the rows are collocation segments (node, midpoint,
+// node), flown through each by the quadratic through its rows. Two segments carrying
+// two different quadratics of time (a kink at the shared node) are reproduced exactly,
+// which PCHIP does not; and the throttle between the rows, held within the bounds the
+// file states, is that quadratic where it lies within them.
+TEST(SteeringTable, CollocationRowsFlyTheQuadraticOfEachSegment) {
+  const auto p1 = [](double t) { return 20.0 + 0.3 * (t - 10.0) + 0.02 * (t - 10.0) * (t - 10.0); };
+  const auto p2 = [&](double t) { return p1(20.0) + 0.9 * (t - 20.0) - 0.05 * (t - 20.0) * (t - 20.0); };
+  const auto pitch = [&](double t) { return t <= 20.0 ? p1(t) : p2(t); };
+  std::string text = "# interpolation = collocation\n# throttled_stage = 1\n# throttle_bounds = 1, 0.6, 1\n"
+                     "t_s,burn,pitch_deg,yaw_deg,throttle\n";
+  const double tau[] = {0.97, 0.6, 0.76, 0.8, 0.9};  // the first segment's quadratic dips below 0.6
+  for (int i = 0; i < 5; ++i) {
+    const double t = 10.0 + 5.0 * i;
+    char row[128];
+    std::snprintf(row, sizeof row, "%.6f,1,%.12f,90,%.3f\n", t, pitch(t), tau[i]);
+    text += row;
+  }
+  const SteeringTable t = parse_steering_table(text, "table.csv");
+  ASSERT_EQ(t.interpolation, TableInterpolation::kCollocation);
+  ASSERT_EQ(t.throttle_bounds.size(), 1u);
+  const EarthModel earth = EarthModel::paper();
+  Vec7<double> x;
+  x << earth.radius_m + 1e3, 0, 0, 0, 300.0, 300.0, 1e4;  // up = x, east = y
+  double worst = 0.0;
+  for (double time = 10.0; time <= 30.0; time += 0.37) {
+    const Vec3<double> u = t.direction(earth, time, x, 1);
+    worst = std::max(worst, std::fabs(rad_to_deg(std::acos(u(0))) - pitch(time)));
+    EXPECT_NEAR(u(2), 0.0, 1e-12);  // yaw 90: east
+  }
+  EXPECT_LT(worst, 1e-9);
+  SteeringTable pchip = t;
+  pchip.interpolation = TableInterpolation::kPchip;
+  EXPECT_GT(std::fabs(rad_to_deg(std::acos(pchip.direction(earth, 21.3, x, 1)(0))) - pitch(21.3)), 1e-3);
+
+  // The throttle: 16 samples a segment, evenly over it; the quadratic through 0.97,
+  // 0.6, 0.76 held at 0.6 where it dips below, the second segment's quadratic as it is.
+  const auto s = t.throttle_samples(0, 5, 8, 0.6, 1.0);
+  ASSERT_EQ(s.size(), 33u);
+  EXPECT_DOUBLE_EQ(s[16].first, 20.0);
+  EXPECT_NEAR(s[16].second, 0.76, 1e-12);
+  EXPECT_NEAR(s[8].second, 0.6, 1e-12);
+  const auto quad = [](double u) {  // through 0.76, 0.8, 0.9 at u = 0, 1/2, 1 of the second segment
+    return 0.76 * 2 * (u - 0.5) * (u - 1) - 0.8 * 4 * u * (u - 1) + 0.9 * 2 * u * (u - 0.5);
+  };
+  EXPECT_DOUBLE_EQ(s[20].first, 22.5);
+  EXPECT_NEAR(s[20].second, quad(0.25), 1e-12);
+  const auto low = t.throttle_samples(0, 5, 8);  // without bounds: the dip below 0.6
+  double lowest = 1.0, held = 1.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    lowest = std::min(lowest, low[i].second);
+    held = std::min(held, s[i].second);
+  }
+  EXPECT_LT(lowest, 0.595);  // the quadratic's minimum near 0.59 on the first segment
+  EXPECT_DOUBLE_EQ(held, 0.6);
+
+  // Bad headers and rows not in segments of three.
+  EXPECT_EQ(key_of("# interpolation = cubic\nt_s,pitch_deg,yaw_deg\n0,1,2\n"), "line 1, interpolation");
+  EXPECT_EQ(key_of("# interpolation = collocation\nt_s,pitch_deg,yaw_deg\n0,1,2\n5,2,3\n"), "interpolation");
+  EXPECT_EQ(key_of("# interpolation = collocation\nt_s,burn,pitch_deg,yaw_deg\n0,1,1,2\n5,1,2,3\n9,1,2,3\n"
+                   "9,2,2,3\n10,2,2,3\n"),
+            "interpolation");
+  EXPECT_EQ(key_of("# throttled_stage = 1\n# throttle_bounds = 1, 0.7\nt_s,burn,pitch_deg,yaw_deg,throttle\n0,1,1,2,1\n"),
+            "line 2, throttle_bounds");
+  EXPECT_EQ(key_of("# throttled_stage = 1\n# throttle_bounds = 1, 0.7, 0.6\nt_s,burn,pitch_deg,yaw_deg,throttle\n"
+                   "0,1,1,2,1\n"),
+            "throttle_bounds of stage 1");
+  EXPECT_EQ(key_of("# throttled_stage = 1\n# throttle_bounds = 2, 0.6, 1\nt_s,burn,pitch_deg,yaw_deg,throttle\n"
+                   "0,1,1,2,1\n"),
+            "throttle_bounds of stage 2");
 }
 
 }  // namespace

@@ -110,7 +110,9 @@ struct Mission {
       Vehicle v = vehicle;
       v.stages[static_cast<std::size_t>(sn - 1)].throttle = ThrottleSchedule::dense(st.throttle.points(), table.source, "throttle");
       const std::vector<BurnPhase> phases = v.burn_phases();
-      // The stage's rows, burn by burn, interpolated as the angles are (PCHIP).
+      // The stage's rows, burn by burn, interpolated as the angles are, within the
+      // stage's bounds the table states.
+      const std::pair<double, double> range = table.throttle_range(sn);
       std::vector<std::pair<double, double>> rows;
       double ignition_s = 0.0;
       for (std::size_t lo = 0; lo < table.t_s.size();) {
@@ -119,7 +121,7 @@ struct Mission {
         const std::size_t b = static_cast<std::size_t>(table.burn[lo] - 1);
         if (b < phases.size() && phases[b].stage == sn) {
           if (rows.empty() && sn > 1) ignition_s = table.t_s[lo];  // the stage's first row: its ignition
-          for (const auto& q : table.throttle_samples(lo, hi, 8)) rows.emplace_back(q.first - ignition_s, q.second);
+          for (const auto& q : table.throttle_samples(lo, hi, 8, range.first, range.second)) rows.emplace_back(q.first - ignition_s, q.second);
         }
         lo = hi;
       }

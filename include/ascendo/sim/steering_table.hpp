@@ -21,7 +21,13 @@
 /// (zero where they change sign), the end nodes take their secant. It passes through
 /// the rows, does not overshoot them, and is C1, so continuous as SteeringLaw requires
 /// within a burn phase; on smooth programs its error falls as the cube of the row
-/// spacing (linear interpolation's as the square). Rows may carry a burn phase number (the `burn` column of
+/// spacing (linear interpolation's as the square). A table stating `# interpolation =
+/// collocation` (TableInterpolation::kCollocation; the optimiser's file does) instead
+/// holds the nodes and midpoints of collocation segments, three rows to a segment with
+/// its end rows shared (2n + 1 rows per burn), and flies through each segment the
+/// quadratic through its three rows, the Hermite–Simpson control interpolant the
+/// optimiser's re-flight flies (PhaseTrajectory::control_at): continuous, with a kink at
+/// the nodes. Rows may carry a burn phase number (the `burn` column of
 /// the optimiser's file, Vehicle::burn_phases in firing order): phase k then flies
 /// its own rows, and a time shared by the end of one burn and the start of the next
 /// is not ambiguous. Without it one table serves every phase.
@@ -52,6 +58,20 @@
 namespace ascendo {
 
 enum class TableEnd { kHold, kGravityTurn };
+
+/// How the rows of a steering table are interpolated in time (see above).
+enum class TableInterpolation { kPchip, kCollocation };
+/// "pchip" or "collocation"; throws InputError(file, key, ...) otherwise.
+inline TableInterpolation table_interpolation_from_string(const std::string& s, const std::string& file,
+                                                          const std::string& key) {
+  if (s == "pchip") return TableInterpolation::kPchip;
+  if (s == "collocation") return TableInterpolation::kCollocation;
+  throw InputError(file, key, "unknown value '" + s + "' (expected pchip or collocation)");
+}
+
+/// The bounds the throttle of a stage was chosen within (`# throttle_bounds = K, MIN,
+/// MAX` in the optimiser's file): the interpolated throttle is held within them, as the
+/// optimiser's re-flight holds its control interpolant.
 /// "hold" or "gravity_turn"; throws InputError(file, key, ...) otherwise.
 inline TableEnd table_end_from_string(const std::string& s, const std::string& file, const std::string& key) {
   if (s == "hold") return TableEnd::kHold;
@@ -72,12 +92,20 @@ struct SteeringTable {
   /// stages keep theirs.
   std::vector<double> throttle;
   std::vector<int> throttled_stages;
+  struct ThrottleBounds {
+    int stage = 0;  ///< 1-based, one of throttled_stages
+    double min = 0.0, max = 1.0;
+  };
+  std::vector<ThrottleBounds> throttle_bounds;  ///< none for a stage: (0, 1]
+  TableInterpolation interpolation = TableInterpolation::kPchip;
   TableEnd after_end = TableEnd::kHold;
 
   /// Throws InputError(source, ...) for an empty table, columns of different
   /// lengths, a value that is not finite, a pitch outside [0°, 180°], burn numbers
   /// that do not start at 1 and rise by steps of 1, times that do not increase
-  /// strictly within a burn or go back from one burn to the next.
+  /// strictly within a burn or go back from one burn to the next, collocation rows not
+  /// in segments of three, throttle bounds of a stage the table does not throttle or
+  /// outside 0 < min <= max <= 1.
   void validate() const {
     const std::size_t n = t_s.size();
     if (n == 0) throw InputError(source, "rows", "a steering table needs at least one row");
@@ -87,6 +115,25 @@ struct SteeringTable {
     if (throttle.empty() != throttled_stages.empty() || (!throttle.empty() && burn.empty()))
       throw InputError(source, "column throttle",
                        "a throttle column needs the burn column and `# throttled_stage = K` header lines, and they it");
+    for (const ThrottleBounds& b : throttle_bounds) {
+      const std::string key = "throttle_bounds of stage " + std::to_string(b.stage);
+      if (std::find(throttled_stages.begin(), throttled_stages.end(), b.stage) == throttled_stages.end())
+        throw InputError(source, key, "the stage is not a throttled_stage of the table");
+      if (!(b.min > 0.0 && b.min <= b.max && b.max <= 1.0))
+        throw InputError(source, key, "must satisfy 0 < min <= max <= 1, got " + number_text(b.min) + ", " + number_text(b.max));
+    }
+    if (interpolation == TableInterpolation::kCollocation)
+      for (std::size_t lo = 0; lo < n;) {
+        std::size_t hi = lo + 1;
+        while (hi < n && !burn.empty() && burn[hi] == burn[lo]) ++hi;
+        if (burn.empty()) hi = n;
+        if ((hi - lo) % 2 == 0 || hi - lo < 3)
+          throw InputError(source, "interpolation",
+                           "collocation rows come in segments of three (node, midpoint, node; 2n + 1 rows a burn), " +
+                               (burn.empty() ? std::string("the table has ") : "burn " + std::to_string(burn[lo]) + " has ") +
+                               std::to_string(hi - lo));
+        lo = hi;
+      }
     for (std::size_t i = 0; i < throttle.size(); ++i)
       if (!(throttle[i] > 0.0 && throttle[i] <= 1.0))
         throw InputError(source, "row " + std::to_string(i + 1) + ", column throttle",
@@ -156,8 +203,8 @@ struct SteeringTable {
       const std::size_t k =
           static_cast<std::size_t>(std::upper_bound(t_s.begin() + static_cast<long>(lo),
                                                     t_s.begin() + static_cast<long>(hi), t) - t_s.begin()) - 1;
-      pitch = hermite(pitch_deg, lo, hi, k, t);
-      yaw = hermite(yaw_deg, lo, hi, k, t);
+      pitch = value(pitch_deg, lo, hi, k, t);
+      yaw = value(yaw_deg, lo, hi, k, t);
     }
     Vec3<double> up, east, north;
     local_axes_eci(earth, r, up, east, north);
@@ -166,17 +213,29 @@ struct SteeringTable {
   }
 
   /// The throttle column of rows [lo, hi) (one burn's, times increasing) interpolated
-  /// like the angles (PCHIP, no overshoot), sampled `per_interval` times between rows:
+  /// like the angles and held within [tau_min, tau_max], sampled `per_interval` times
+  /// between rows (collocation rows: 2 per_interval times a segment, evenly over it):
   /// (t, τ) pairs from t_s[lo] to t_s[hi − 1], for a dense ThrottleSchedule.
-  std::vector<std::pair<double, double>> throttle_samples(std::size_t lo, std::size_t hi, int per_interval) const {
+  std::vector<std::pair<double, double>> throttle_samples(std::size_t lo, std::size_t hi, int per_interval,
+                                                          double tau_min = 1e-6, double tau_max = 1.0) const {
     std::vector<std::pair<double, double>> out;
-    for (std::size_t k = lo; k + 1 < hi; ++k)
-      for (int i = 0; i < per_interval; ++i) {
-        const double t = t_s[k] + (t_s[k + 1] - t_s[k]) * i / per_interval;
-        out.emplace_back(t, std::clamp(hermite(throttle, lo, hi, k, t), 1e-6, 1.0));
+    const std::size_t step = interpolation == TableInterpolation::kCollocation ? 2 : 1;
+    const int n = per_interval * static_cast<int>(step);
+    for (std::size_t k = lo; k + step < hi; k += step)
+      for (int i = 0; i < n; ++i) {
+        const double t = t_s[k] + (t_s[k + step] - t_s[k]) * i / n;
+        const std::size_t row = step == 2 && 2 * i >= n ? k + 1 : k;  // the interval holding t
+        out.emplace_back(t, std::clamp(value(throttle, lo, hi, row, t), tau_min, tau_max));
       }
-    out.emplace_back(t_s[hi - 1], throttle[hi - 1]);
+    out.emplace_back(t_s[hi - 1], std::clamp(throttle[hi - 1], tau_min, tau_max));
     return out;
+  }
+
+  /// The bounds of the throttle of 1-based stage `stage` ((1e-6, 1) without any).
+  std::pair<double, double> throttle_range(int stage) const {
+    for (const ThrottleBounds& b : throttle_bounds)
+      if (b.stage == stage) return {b.min, b.max};
+    return {1e-6, 1.0};
   }
 
  private:
@@ -190,6 +249,15 @@ struct SteeringTable {
     const double h0 = t_s[k] - t_s[k - 1], h1 = t_s[k + 1] - t_s[k];
     const double w1 = 2.0 * h1 + h0, w2 = h1 + 2.0 * h0;
     return (w1 + w2) / (w1 / d0 + w2 / d1);
+  }
+  // y of the block [lo, hi) at t in [t_k, t_{k+1}], by the table's interpolation.
+  double value(const std::vector<double>& y, std::size_t lo, std::size_t hi, std::size_t k, double t) const {
+    if (interpolation == TableInterpolation::kPchip) return hermite(y, lo, hi, k, t);
+    // The segment's rows a (node), m (midpoint), b (node); the Lagrange quadratic through them.
+    const std::size_t a = lo + 2 * ((k - lo) / 2), m = a + 1, b = a + 2;
+    const double ta = t_s[a], tm = t_s[m], tb = t_s[b];
+    return y[a] * (t - tm) * (t - tb) / ((ta - tm) * (ta - tb)) + y[m] * (t - ta) * (t - tb) / ((tm - ta) * (tm - tb)) +
+           y[b] * (t - ta) * (t - tm) / ((tb - ta) * (tb - tm));
   }
   // The cubic Hermite interpolant of y on [t_k, t_{k+1}] at t.
   double hermite(const std::vector<double>& y, std::size_t lo, std::size_t hi, std::size_t k, double t) const {
