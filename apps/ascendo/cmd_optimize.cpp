@@ -259,8 +259,8 @@ void add_optimize_command(CLI::App& app) {
                 d.speed_mps, d.flight_angle_deg, d.altitude_m / 1e3, d.eccentricity, d.angle_deg, d.arg_perigee_deg);
   cmd->add_option("--reflight-tol", a->reflight_tols,
                   std::string("KEY=VALUE, repeatable: how far the CVODE re-flight may land from the target before the answer "
-                              "counts as wrong (status reflight_mismatch, exit 4; aoa_deg and q_rel: how far the re-flight may "
-                              "exceed the path limits, status path_limit_exceeded); keys ") +
+                              "counts as wrong (status reflight_mismatch, exit 4; aoa_deg, q_rel and rate_dps: how far the re-flight "
+                              "may exceed the path limits, status path_limit_exceeded); keys ") +
                       opt::kReflightToleranceKeys + defaults + " (docs/optimizer.md)");
   cmd->footer(kOptimizeHelp);
   cmd->callback([a] { run(*a); });

@@ -123,7 +123,8 @@ json path_check_json(const opt::OptimizeReport& rep) {
   for (const opt::AscentPathLimits& l : rep.backoff.imposed)
     imposed.push_back({{"max_q_kpa", l.max_dynamic_pressure_pa / 1e3},
                        {"max_q_alpha_kpa_deg", l.max_q_alpha_pa_rad / 1e3 * kDegPerRad},
-                       {"max_angle_of_attack_deg", l.max_angle_of_attack_deg}});
+                       {"max_angle_of_attack_deg", l.max_angle_of_attack_deg},
+                       {"max_pitch_rate_dps", l.max_pitch_rate_dps}});
   return {{"what", "CVODE re-flight samples against the requested limits"},
           {"passed", rep.path_check ? rep.path_check->passed() : false},
           {"checks", checks},
@@ -281,6 +282,7 @@ json optimize_json(const std::string& case_name, const opt::OptimizeRequest& rq,
     j["resimulated"] = {{"outcome", to_string(rep.resimulated->simulation.outcome)},
                         {"injection", flight_point_json(rep.resimulated->injection)},
                         {"orbit", orbital_elements_json(earth, rep.resimulated->orbit)},
+                        {"max_turn_rate_dps", opt::reflown_turn_rate(*rep.resimulated).max_dps},
                         {"path", path_json(rep.resimulated->path, "CVODE re-flight samples")}};
   return j;
 }
@@ -427,6 +429,8 @@ std::string optimize_summary(const std::string& case_name, const opt::OptimizeRe
   out += line("  %-28s %16.5f %16.5f %12.5f\n", "inertial flight angle [deg]", col.inertial_flight_angle_deg,
               sim.inertial_flight_angle_deg, sim.inertial_flight_angle_deg - col.inertial_flight_angle_deg);
   out += line("  %-28s %16.4f %16.4f %12.4f\n", "mass [kg]", col.mass_kg, sim.mass_kg, sim.mass_kg - col.mass_kg);
+  const double col_rate = max_turn_rate_dps(r), sim_rate = opt::reflown_turn_rate(*rep.resimulated).max_dps;
+  out += line("  %-28s %16.4f %16.4f %12.4f\n", "max turn rate [deg/s]", col_rate, sim_rate, sim_rate - col_rate);
   if (rep.mesh) {
     const auto [dr, dv] = injection_gap(rep);
     out += line("  re-flown injection apart from the collocation's by %.4g m, %.4g mm/s\n", dr, dv * 1e3);
@@ -451,8 +455,10 @@ std::string optimize_summary(const std::string& case_name, const opt::OptimizeRe
                   c.passed ? "ok" : "EXCEEDED");
     if (b.solves > 0) {
       const opt::AscentPathLimits& l = b.imposed.back();
-      out += line("  bounds imposed in the last solve: q %.4g kPa, q-alpha %.4g kPa deg, angle of attack %.4f deg\n",
-                  l.max_dynamic_pressure_pa / 1e3, l.max_q_alpha_pa_rad / 1e3 * kDegPerRad, l.max_angle_of_attack_deg);
+      out += line("  bounds imposed in the last solve: q %.4g kPa, q-alpha %.4g kPa deg, angle of attack %.4f deg, "
+                  "turn rate %.4f deg/s\n",
+                  l.max_dynamic_pressure_pa / 1e3, l.max_q_alpha_pa_rad / 1e3 * kDegPerRad, l.max_angle_of_attack_deg,
+                  l.max_pitch_rate_dps);
     }
   }
   return out;

@@ -292,6 +292,7 @@ AscentPathLimits backed_off(AscentPathLimits imposed, const PathLimitCheck& chec
     if (c.name == "q_kpa") imposed.max_dynamic_pressure_pa -= by * 1e3;
     else if (c.name == "q_alpha_kpa_deg") imposed.max_q_alpha_pa_rad -= by * 1e3 * kRadPerDeg;
     else if (c.name == "angle_of_attack_deg") imposed.max_angle_of_attack_deg -= by;
+    else if (c.name == "turn_rate_dps") imposed.max_pitch_rate_dps -= by;
   }
   return imposed;
 }
@@ -354,7 +355,8 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
     const auto spent = [](double requested, double tightened) { return requested > 0.0 && !(tightened > 0.0); };
     if (spent(rq.limits.max_dynamic_pressure_pa, next.max_dynamic_pressure_pa) ||
         spent(rq.limits.max_q_alpha_pa_rad, next.max_q_alpha_pa_rad) ||
-        spent(rq.limits.max_angle_of_attack_deg, next.max_angle_of_attack_deg)) {
+        spent(rq.limits.max_angle_of_attack_deg, next.max_angle_of_attack_deg) ||
+        spent(rq.limits.max_pitch_rate_dps, next.max_pitch_rate_dps)) {
       rep.backoff.stopped_by = "a bound tightened to zero";
       return;
     }

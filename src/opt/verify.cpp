@@ -46,6 +46,7 @@ void ReflightTolerances::validate() const {
   need(arg_perigee_deg, "arg_perigee_deg");
   need(angle_of_attack_deg, "angle_of_attack_deg");
   need(path_relative, "path_relative");
+  need(turn_rate_dps, "turn_rate_dps");
 }
 
 void ReflightTolerances::set(const std::string& key, double value) {
@@ -60,6 +61,7 @@ void ReflightTolerances::set(const std::string& key, double value) {
   else if (key == "argp_deg") arg_perigee_deg = value;
   else if (key == "aoa_deg") angle_of_attack_deg = value;
   else if (key == "q_rel") path_relative = value;
+  else if (key == "rate_dps") turn_rate_dps = value;
   else throw InputError(kWhere, key, std::string("unknown tolerance (") + kReflightToleranceKeys + ")");
 }
 
@@ -105,6 +107,24 @@ std::string PathLimitCheck::failures() const {
     s += buf;
   }
   return s;
+}
+
+TurnRate reflown_turn_rate(const Resimulation& reflight) {
+  TurnRate out;
+  const ReflownAttitude* last = nullptr;  // the last sample measured from
+  for (const ReflownAttitude& a : reflight.attitude) {
+    if (!last || a.burn != last->burn) {
+      last = &a;
+      continue;
+    }
+    const double dt = a.t_s - last->t_s;
+    if (!(dt >= 1e-3)) continue;
+    const Vec3<double>& u = last->thrust_dir_eci;
+    const double rate = std::atan2(u.cross(a.thrust_dir_eci).norm(), u.dot(a.thrust_dir_eci)) / dt * kDegPerRad;
+    if (rate > out.max_dps) out = {rate, a.t_s, a.burn};
+    last = &a;
+  }
+  return out;
 }
 
 PathLimitCheck verify_path_limits(const AscentPathLimits& lim, const Resimulation& reflight,
@@ -172,6 +192,18 @@ PathLimitCheck verify_path_limits(const AscentPathLimits& lim, const Resimulatio
       }
     }
     if (c.excess == -HUGE_VAL) c.excess = c.reflown - c.limit;  // no bounded sample
+    out.checks.push_back(c);
+  }
+  if (lim.max_pitch_rate_dps > 0.0) {
+    PathLimitCheckItem c;
+    c.name = "turn_rate_dps";
+    c.limit = lim.max_pitch_rate_dps;
+    c.tolerance = tol.turn_rate_dps;
+    const TurnRate r = reflown_turn_rate(reflight);
+    c.reflown = r.max_dps;
+    c.t_s = r.t_s;
+    c.burn = r.burn;
+    c.stage = stage_of(r.burn);
     out.checks.push_back(c);
   }
   for (PathLimitCheckItem& c : out.checks) {

@@ -209,11 +209,16 @@ TEST(PathLimits, TurnRateLimitHoldsBetweenEveryPairOfPoints) {
   const OptimizeReport run = optimize(c.mission, rq);
   ASSERT_TRUE(run.verified()) << run.status;
   const double rate = max_turn_rate_dps(run, c.mission);
-  std::printf("max turn rate free %.4f deg/s, limited to %.2f: %.6f deg/s; steering cost %.6f -> %.6f, %d iterations\n",
-              free_rate, limit, rate, free_run.result.objective, run.result.objective, run.result.iterations);
+  // The limit imposed in the last solve: the requested one, lowered by the re-flight's
+  // back-off where the flown interpolant turned faster between the points.
+  const double imposed = run.backoff.imposed.back().max_pitch_rate_dps;
+  std::printf("max turn rate free %.4f deg/s, limited to %.2f (imposed %.6f): %.6f deg/s; steering cost %.6f -> %.6f, "
+              "%d iterations\n",
+              free_rate, limit, imposed, rate, free_run.result.objective, run.result.objective, run.result.iterations);
   EXPECT_GT(free_rate, 1.3 * limit);
-  EXPECT_LE(rate, limit * (1.0 + 1e-6) + 1e-9);
-  EXPECT_GT(rate, 0.99 * limit);  // and it binds
+  EXPECT_LE(imposed, limit);
+  EXPECT_LE(rate, imposed * (1.0 + 1e-6) + 1e-9);
+  EXPECT_GT(rate, 0.99 * imposed);  // and it binds
   EXPECT_GT(run.result.objective, free_run.result.objective);
 }
 

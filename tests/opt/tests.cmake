@@ -34,3 +34,6 @@ ascendo_test(test_opt_throttled_dynamics SOURCES opt/test_throttled_dynamics.cpp
 ascendo_test(test_opt_throttle_optimize SOURCES opt/test_throttle_optimize.cpp LIBS ascendo::opt ascendo::io)
 # Primal-dual warm starts (opt/solver.hpp) and payload maps over circular orbits (opt/payload_map.hpp).
 ascendo_test(test_opt_payload_map SOURCES opt/test_payload_map.cpp LIBS ascendo::opt ascendo::io)
+# The turn-rate limit judged on the CVODE re-flight: constructed samples, and the paper's
+# rate-limited injection against its collocation controls.
+ascendo_test(test_opt_reflight_turn_rate SOURCES opt/test_reflight_turn_rate.cpp LIBS ascendo::opt ascendo::io)

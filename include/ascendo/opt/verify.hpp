@@ -46,20 +46,23 @@ struct ReflightTolerances {
   /// may exceed its bound, and q and q·α their limits, relative to the limit.
   double angle_of_attack_deg = 0.01;
   double path_relative = 0.002;
+  /// How far the re-flown turn rate of the thrust direction (reflown_turn_rate) may
+  /// exceed the turn-rate limit, deg/s.
+  double turn_rate_dps = 0.01;
 
   /// Throws InputError (file "reflight tolerances") for a tolerance that is not
   /// finite and positive.
   void validate() const;
 
   /// Sets the tolerance named by `key` (the keys of `--reflight-tol`: r_km, v_mps,
-  /// gamma_deg, alt_km, e, angle_deg, argp_deg, aoa_deg, q_rel) from `value` in that key's unit.
+  /// gamma_deg, alt_km, e, angle_deg, argp_deg, aoa_deg, q_rel, rate_dps) from `value` in that key's unit.
   /// Throws InputError (file "reflight tolerances", key `key`) for an unknown key or
   /// a value that is not finite and positive.
   void set(const std::string& key, double value);
 };
 
 /// The `set` keys, comma-separated, for help texts and messages.
-inline constexpr const char* kReflightToleranceKeys = "r_km, v_mps, gamma_deg, alt_km, e, angle_deg, argp_deg, aoa_deg, q_rel";
+inline constexpr const char* kReflightToleranceKeys = "r_km, v_mps, gamma_deg, alt_km, e, angle_deg, argp_deg, aoa_deg, q_rel, rate_dps";
 
 /// One compared quantity.
 struct ReflightCheckItem {
@@ -89,7 +92,7 @@ const char* verified_status(const SolveResult& result, const ReflightCheck& chec
 /// One requested path limit against the re-flight: the largest excess over the
 /// limit among the re-flown samples, and where it occurs.
 struct PathLimitCheckItem {
-  std::string name;       ///< "q_kpa", "q_alpha_kpa_deg" or "angle_of_attack_deg"; values in that unit
+  std::string name;       ///< "q_kpa", "q_alpha_kpa_deg", "angle_of_attack_deg" or "turn_rate_dps"; values in that unit
   double limit = 0.0;     ///< the requested limit where the excess is largest (α: the faded bound there)
   double reflown = 0.0;   ///< the re-flown value there
   double excess = 0.0;    ///< reflown − limit (negative: within it)
@@ -110,12 +113,27 @@ struct PathLimitCheck {
   std::string failures() const;
 };
 
+/// The largest turn rate of the re-flown thrust direction: over consecutive steered
+/// samples of the same burn (Resimulation::attitude; a sample less than 1 ms after the
+/// last one measured is skipped), the angle between their thrust directions over
+/// their time apart, in deg/s, and where (the later sample's time and burn). Not
+/// measured: the hand-over from the pitch kick (or the pad) to the steering and the
+/// shared instant of two burns, where the flown direction jumps by design (the
+/// collocation bounds the jump by the limit times a step, opt/path_limits.hpp). Zero
+/// without two such samples.
+struct TurnRate {
+  double max_dps = 0.0;
+  double t_s = 0.0;
+  int burn = 0;
+};
+TurnRate reflown_turn_rate(const Resimulation& reflight);
+
 /// The re-flight against the requested limits, with the tolerances
-/// ReflightTolerances::angle_of_attack_deg and path_relative: q over every recorded
-/// sample of the burns and coasts, q·α and α over the steered samples
+/// ReflightTolerances::angle_of_attack_deg, path_relative and turn_rate_dps: q over
+/// every recorded sample of the burns and coasts, q·α and α over the steered samples
 /// (Resimulation::attitude); α in the burns of the stages the bound applies to, against
-/// the bound as the program imposes it, faded with q (AscentPathLimits). The turn-rate
-/// limit is not judged here.
+/// the bound as the program imposes it, faded with q (AscentPathLimits); the turn rate
+/// as reflown_turn_rate measures it.
 PathLimitCheck verify_path_limits(const AscentPathLimits& limits, const Resimulation& reflight,
                                   const ReflightTolerances& tolerances = {});
 
