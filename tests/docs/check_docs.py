@@ -76,6 +76,7 @@ COMMANDS = {
     "aoa3s1": ["optimize", "--json", "--fits", FITS, "--target", "circular_km=400", "--max-aoa-deg", "3",
                "--aoa-stages", "1"] + PAYLOAD,
     "rate06": ["optimize", "--json", "--fits", FITS, "--max-pitch-rate-dps", "0.6"],
+    "rate06_first": ["optimize", "--json", "--fits", FITS, "--max-pitch-rate-dps", "0.6", "--limit-backoff", "0"],
     "boosters_inplane": ["optimize", "data/cases/boosters_andoya.toml", "--json", "--fits", FITS,
                          "--target", "perigee_km=250", "--target", "apogee_km=800"] + PAYLOAD,
     "boosters_five": ["optimize", "data/cases/boosters_andoya.toml", "--json", "--fits", FITS,
