@@ -12,7 +12,7 @@ namespace {
 ascendo::StagedVehicle two_stages() {
   ascendo::StagedVehicle v;
   v.payload_kg = 100.0;
-  v.stages = {{"1", 9000.0, 1000.0, 2500.0}, {"2", 900.0, 100.0, 3000.0}};
+  v.stages = {ascendo::sized_stage("1", 9000.0, 1000.0, 2500.0), ascendo::sized_stage("2", 900.0, 100.0, 3000.0)};
   return v;
 }
 

@@ -14,6 +14,7 @@
 namespace {
 
 using ascendo::InputError;
+using ascendo::sized_stage;
 using ascendo::StagedVehicle;
 using ascendo::StageSpec;
 using ascendo::StagingRequest;
@@ -173,7 +174,7 @@ TEST(Staging, LagrangeMultiplierIsTheLiftoffMassSensitivity) {
 
 TEST(Staging, DeltaVOfGivenMasses) {
   // Two stages by hand: stage 2 burns 800 of 1100 kg, stage 1 burns 8000 of 11000 kg.
-  const StagedVehicle v{100.0, {{"1", 8000.0, 1900.0, 2500.0}, {"2", 800.0, 200.0, 3000.0}}};
+  const StagedVehicle v{100.0, {sized_stage("1", 8000.0, 1900.0, 2500.0), sized_stage("2", 800.0, 200.0, 3000.0)}};
   const ascendo::StackDeltaV dv = ascendo::delta_v_of(v);
   EXPECT_DOUBLE_EQ(dv.liftoff_mass_kg, 11000.0);
   EXPECT_DOUBLE_EQ(dv.stages[1].ignition_mass_kg, 1100.0);
@@ -184,7 +185,7 @@ TEST(Staging, DeltaVOfGivenMasses) {
 }
 
 TEST(Staging, MotorSizingFromThrustToWeight) {
-  const StagedVehicle v{100.0, {{"1", 8000.0, 1900.0, 2500.0}, {"2", 800.0, 200.0, 3000.0}}};
+  const StagedVehicle v{100.0, {sized_stage("1", 8000.0, 1900.0, 2500.0), sized_stage("2", 800.0, 200.0, 3000.0)}};
   const ascendo::PropulsionSizing p = ascendo::size_propulsion(v, {1.4, 0.8}, 9.81);
   EXPECT_NEAR(p.stages[0].thrust_N, 1.4 * 9.81 * 11000.0, 1e-8);
   EXPECT_NEAR(p.stages[1].thrust_N, 0.8 * 9.81 * 1100.0, 1e-9);
@@ -200,9 +201,9 @@ TEST(Staging, MotorSizingFromThrustToWeight) {
 // ---- the paper's Tables 1 and 2 -----------------------------------------------
 
 // Table 1 as printed: propellant and structure of stages I-III (kg), payload 200 kg.
-const StagedVehicle kTable1{200.0, {{"1", 50416.36, 5601.81, 2160.0},
-                                    {"2", 7313.36, 812.60, 2160.0},
-                                    {"3", 1060.87, 117.85, 2160.0}}};
+const StagedVehicle kTable1{200.0, {sized_stage("1", 50416.36, 5601.81, 2160.0),
+                                    sized_stage("2", 7313.36, 812.60, 2160.0),
+                                    sized_stage("3", 1060.87, 117.85, 2160.0)}};
 
 TEST(StagingPaper, Table1MassesGive9508MpsNot9700) {
   const ascendo::StackDeltaV dv = ascendo::delta_v_of(kTable1);

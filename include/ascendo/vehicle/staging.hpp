@@ -154,6 +154,17 @@ struct StagingRequest {
   }
 };
 
+/// A stage given by what sizing reads (see StagedVehicle), the other fields at their
+/// defaults.
+inline Stage sized_stage(std::string name, double propellant_kg, double structure_kg, double exhaust_velocity_mps) {
+  Stage s;
+  s.name = std::move(name);
+  s.propellant_kg = propellant_kg;
+  s.structure_kg = structure_kg;
+  s.exhaust_velocity_mps = exhaust_velocity_mps;
+  return s;
+}
+
 /// A vehicle given by its masses: stage 1 (first to burn) first. Sizing reads each
 /// stage's propellant, structure (everything of the stage that is not propellant)
 /// and exhaust velocity; its burn time is what size_propulsion derives, not an input.
@@ -251,12 +262,7 @@ struct StagingResult {
     v.payload_kg = payload_kg;
     for (std::size_t k = 0; k < stages.size(); ++k) {
       const StageSizing& st = stages[k];
-      Stage s;  // by name: the fields after these keep their defaults
-      s.name = std::to_string(k + 1);
-      s.propellant_kg = st.propellant_kg;
-      s.structure_kg = st.structure_kg;
-      s.exhaust_velocity_mps = st.exhaust_velocity_mps;
-      v.stages.push_back(std::move(s));
+      v.stages.push_back(sized_stage(std::to_string(k + 1), st.propellant_kg, st.structure_kg, st.exhaust_velocity_mps));
     }
     return v;
   }
