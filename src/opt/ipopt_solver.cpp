@@ -25,19 +25,30 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+// Bound to one Nlp per solve (bind); a SolverSession keeps the object, because Ipopt
+// re-optimises only the TNLP it solved last.
 class AscendoTnlp final : public Ipopt::TNLP {
  public:
-  AscendoTnlp(Nlp& nlp, bool exact_hessian, const SolverOptions& options, double objective_scale,
-              const WarmStart* warm)
-      : nlp_(nlp), exact_(exact_hessian), progress_(options.progress), objective_scale_(objective_scale) {
+  void bind(Nlp& nlp, bool exact_hessian, const SolverOptions& options, double objective_scale,
+            const WarmStart* warm) {
+    nlp_ = &nlp;
+    exact_ = exact_hessian;
+    progress_ = &options.progress;
+    objective_scale_ = objective_scale;
+    finalized_ = false;
+    solver_return_ = Ipopt::UNASSIGNED;
+    iterations_ = 0;
+    objective_scaled_ = 0.0;
     const int n = nlp.num_variables(), m = nlp.num_constraints();
     last_zbar_.resize(n);
     nlp.starting_point(last_zbar_.data());
     last_g_.assign(m, 0.0);
     last_lambda_.assign(m, 0.0);
+    warm_ = warm != nullptr;
+    warm_zl_.clear();
+    warm_zu_.clear();
     if (warm != nullptr) {
       // The solver's scaled values: z̄ = z / s, λ̄ = λ s_g, z̄_L = z_L s (the inverse of solve()'s reading).
-      warm_ = true;
       const std::vector<double>& s = nlp.problem().scale();
       nlp.to_scaled(warm->z.data(), last_zbar_.data());
       warm_zl_.resize(n);
@@ -51,19 +62,24 @@ class AscendoTnlp final : public Ipopt::TNLP {
     last_zl_.assign(n, 0.0);
     last_zu_.assign(n, 0.0);
   }
+  // The Nlp dies with its solve: a kept TNLP holds none between solves.
+  void unbind() {
+    nlp_ = nullptr;
+    progress_ = nullptr;
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
                     IndexStyleEnum& style) override {
-    n = nlp_.num_variables();
-    m = nlp_.num_constraints();
-    nnz_jac = static_cast<Index>(nlp_.jacobian_rows().size());
-    nnz_h = exact_ ? static_cast<Index>(nlp_.hessian_rows().size()) : 0;
+    n = nlp_->num_variables();
+    m = nlp_->num_constraints();
+    nnz_jac = static_cast<Index>(nlp_->jacobian_rows().size());
+    nnz_h = exact_ ? static_cast<Index>(nlp_->hessian_rows().size()) : 0;
     style = C_STYLE;
     return true;
   }
   bool get_bounds_info(Index, Number* xl, Number* xu, Index, Number* gl, Number* gu) override {
-    nlp_.variable_bounds(xl, xu);
-    nlp_.constraint_bounds(gl, gu);
+    nlp_->variable_bounds(xl, xu);
+    nlp_->constraint_bounds(gl, gu);
     return true;
   }
   bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index m,
@@ -78,46 +94,46 @@ class AscendoTnlp final : public Ipopt::TNLP {
       return true;
     }
     if (init_z || init_lambda) return false;
-    if (init_x) nlp_.starting_point(x);
+    if (init_x) nlp_->starting_point(x);
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
-    return guard([&] { return nlp_.objective(x, f); });
+    return guard([&] { return nlp_->objective(x, f); });
   }
   bool eval_grad_f(Index, const Number* x, bool, Number* g) override {
-    return guard([&] { return nlp_.gradient(x, g); });
+    return guard([&] { return nlp_->gradient(x, g); });
   }
   bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    return guard([&] { return nlp_.constraints(x, g); });
+    return guard([&] { return nlp_->constraints(x, g); });
   }
   bool eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* rows, Index* cols,
                   Number* values) override {
     if (values == nullptr) {
       for (Index k = 0; k < nele; ++k) {
-        rows[k] = nlp_.jacobian_rows()[k];
-        cols[k] = nlp_.jacobian_cols()[k];
+        rows[k] = nlp_->jacobian_rows()[k];
+        cols[k] = nlp_->jacobian_cols()[k];
       }
       return true;
     }
-    return guard([&] { return nlp_.jacobian(x, values); });
+    return guard([&] { return nlp_->jacobian(x, values); });
   }
   bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool,
               Index nele, Index* rows, Index* cols, Number* values) override {
     if (!exact_) return false;
     if (values == nullptr) {
       for (Index k = 0; k < nele; ++k) {
-        rows[k] = nlp_.hessian_rows()[k];
-        cols[k] = nlp_.hessian_cols()[k];
+        rows[k] = nlp_->hessian_rows()[k];
+        cols[k] = nlp_->hessian_cols()[k];
       }
       return true;
     }
-    return guard([&] { return nlp_.hessian(x, sigma, lambda, values); });
+    return guard([&] { return nlp_->hessian(x, sigma, lambda, values); });
   }
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj_value, Number inf_pr,
                              Number inf_du, Number, Number, Number, Number, Number, Index,
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
-    if (progress_) {
+    if (progress_ != nullptr && *progress_) {
       IterationProgress p;
       p.iteration = iter;
       p.objective = obj_value * objective_scale_;
@@ -125,7 +141,7 @@ class AscendoTnlp final : public Ipopt::TNLP {
       p.dual_infeasibility = inf_du;
       p.restoration = mode == Ipopt::RestorationPhaseMode;
       guard([&] {
-        progress_(p);
+        (*progress_)(p);
         return true;
       });
     }
@@ -161,12 +177,15 @@ class AscendoTnlp final : public Ipopt::TNLP {
       return false;
     }
   }
-  Nlp& nlp_;
-  bool exact_;
-  const std::function<void(const IterationProgress&)>& progress_;
-  double objective_scale_;
+  Nlp* nlp_ = nullptr;
+  bool exact_ = true;
+  const std::function<void(const IterationProgress&)>* progress_ = nullptr;
+  double objective_scale_ = 1.0;
   std::vector<double> warm_zl_, warm_zu_;
 };
+
+// Ipopt's own default of `mu_init`, restored on a kept application for a cold start.
+constexpr double kIpoptDefaultMuInit = 0.1;
 
 SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
@@ -272,44 +291,133 @@ std::string SolveResult::brief_report() const {
 
 SolveResult solve(const Problem& problem, const SolverOptions& options) { return solve(problem, options, WarmStart{}); }
 
+namespace {
+
+// What Ipopt's spaces and MUMPS's symbolic analysis depend on: the sizes, the sparsity,
+// and which variables are fixed and which bounds exist (Ipopt splits the variables and
+// rows by their bounds once, when it builds its spaces).
+struct Layout {
+  std::vector<int> jac_row, jac_col, hes_row, hes_col;
+  std::vector<unsigned char> variable_kind, row_kind;  // bit 0: lower finite, 1: upper finite, 2: fixed/equality
+  bool operator==(const Layout& o) const {
+    return jac_row == o.jac_row && jac_col == o.jac_col && hes_row == o.hes_row && hes_col == o.hes_col &&
+           variable_kind == o.variable_kind && row_kind == o.row_kind;
+  }
+};
+
+std::vector<unsigned char> bound_kinds(const std::vector<double>& lo, const std::vector<double>& hi) {
+  // Ipopt's default nlp_lower_bound_inf / nlp_upper_bound_inf; Nlp sends ±2e19 for none.
+  constexpr double kInf = 1e19;
+  std::vector<unsigned char> k(lo.size());
+  for (std::size_t i = 0; i < lo.size(); ++i)
+    k[i] = static_cast<unsigned char>((lo[i] > -kInf ? 1 : 0) | (hi[i] < kInf ? 2 : 0) | (lo[i] == hi[i] ? 4 : 0));
+  return k;
+}
+
+Layout layout_of(const Nlp& nlp, bool exact_hessian) {
+  Layout L;
+  L.jac_row = nlp.jacobian_rows();
+  L.jac_col = nlp.jacobian_cols();
+  if (exact_hessian) {
+    L.hes_row = nlp.hessian_rows();
+    L.hes_col = nlp.hessian_cols();
+  }
+  const std::size_t n = static_cast<std::size_t>(nlp.num_variables()), m = static_cast<std::size_t>(nlp.num_constraints());
+  std::vector<double> lo(n), hi(n), glo(m), ghi(m);
+  nlp.variable_bounds(lo.data(), hi.data());
+  nlp.constraint_bounds(glo.data(), ghi.data());
+  L.variable_kind = bound_kinds(lo, hi);
+  L.row_kind = bound_kinds(glo, ghi);
+  return L;
+}
+
+// The options an application is set up with (all but the progress callback and the session).
+bool same_setup(const SolverOptions& a, const SolverOptions& b) {
+  return a.hessian == b.hessian && a.tolerance == b.tolerance && a.constraint_tolerance == b.constraint_tolerance &&
+         a.max_iterations == b.max_iterations && a.max_cpu_time_s == b.max_cpu_time_s &&
+         a.print_level == b.print_level && a.lbfgs_memory == b.lbfgs_memory && a.linear_solver == b.linear_solver &&
+         a.adaptive_barrier == b.adaptive_barrier && a.structural_sparsity == b.structural_sparsity &&
+         a.warm_start_bound_push == b.warm_start_bound_push &&
+         a.warm_start_mult_bound_push == b.warm_start_mult_bound_push && a.warm_start_mu_init == b.warm_start_mu_init;
+}
+
+// Statuses after which a kept application is not trusted again.
+bool broken(Ipopt::ApplicationReturnStatus st) {
+  return st == Ipopt::Internal_Error || st == Ipopt::Unrecoverable_Exception || st == Ipopt::NonIpopt_Exception_Thrown ||
+         st == Ipopt::Invalid_Problem_Definition || st == Ipopt::Invalid_Option || st == Ipopt::Insufficient_Memory;
+}
+
+}  // namespace
+
+struct SolverSession::Impl {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;  // null: none kept
+  Ipopt::SmartPtr<AscendoTnlp> tnlp;              // the TNLP `app` solved last
+  Layout layout;
+  SolverOptions options;                           // without progress and session
+  int solves = 0, reused = 0;
+};
+
+SolverSession::SolverSession() : impl_(std::make_unique<Impl>()) {}
+SolverSession::~SolverSession() = default;
+int SolverSession::solves() const { return impl_->solves; }
+int SolverSession::reused_solves() const { return impl_->reused; }
+void SolverSession::reset() {
+  impl_->app = nullptr;
+  impl_->tnlp = nullptr;
+  impl_->layout = Layout{};
+}
+
 SolveResult solve(const Problem& problem, const SolverOptions& options, const WarmStart& warm_start) {
   options.validate();
   const auto start = std::chrono::steady_clock::now();
   SolveResult res;
   Nlp nlp(problem, options.structural_sparsity);
   const bool warm = warm_start.fits(problem);
-  Ipopt::SmartPtr<AscendoTnlp> tnlp = new AscendoTnlp(nlp, options.hessian == HessianMode::kExact, options,
-                                                      problem.objective_scale(), warm ? &warm_start : nullptr);
+  const bool exact = options.hessian == HessianMode::kExact;
+  SolverSession::Impl* session = options.session ? options.session->impl_.get() : nullptr;
+  Layout layout;
+  if (session != nullptr) layout = layout_of(nlp, exact);
+  const bool reuse = session != nullptr && IsValid(session->app) && same_setup(session->options, options) &&
+                     session->layout == layout;
+  Ipopt::SmartPtr<AscendoTnlp> tnlp = reuse ? session->tnlp : Ipopt::SmartPtr<AscendoTnlp>(new AscendoTnlp);
+  tnlp->bind(nlp, exact, options, problem.objective_scale(), warm ? &warm_start : nullptr);
   res.warm_started = warm;
+  res.reused_session = reuse;
   Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   try {
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->RethrowNonIpoptException(false);
+    app = reuse ? session->app : Ipopt::SmartPtr<Ipopt::IpoptApplication>(IpoptApplicationFactory());
     auto o = app->Options();
-    o->SetIntegerValue("print_level", options.print_level);
-    o->SetStringValue("sb", "yes");
-    o->SetNumericValue("tol", options.tolerance);
-    o->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
-    o->SetIntegerValue("max_iter", options.max_iterations);
-    o->SetNumericValue("max_cpu_time", options.max_cpu_time_s);
-    o->SetStringValue("linear_solver", options.linear_solver);
-    o->SetStringValue("mu_strategy", options.adaptive_barrier ? "adaptive" : "monotone");
-    if (options.hessian == HessianMode::kLimitedMemory) {
-      o->SetStringValue("hessian_approximation", "limited-memory");
-      o->SetIntegerValue("limited_memory_max_history", options.lbfgs_memory);
-    }
-    if (warm) {
-      o->SetStringValue("warm_start_init_point", "yes");
+    if (!reuse) {
+      app->RethrowNonIpoptException(false);
+      o->SetIntegerValue("print_level", options.print_level);
+      o->SetStringValue("sb", "yes");
+      o->SetNumericValue("tol", options.tolerance);
+      o->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
+      o->SetIntegerValue("max_iter", options.max_iterations);
+      o->SetNumericValue("max_cpu_time", options.max_cpu_time_s);
+      o->SetStringValue("linear_solver", options.linear_solver);
+      o->SetStringValue("mu_strategy", options.adaptive_barrier ? "adaptive" : "monotone");
+      if (options.hessian == HessianMode::kLimitedMemory) {
+        o->SetStringValue("hessian_approximation", "limited-memory");
+        o->SetIntegerValue("limited_memory_max_history", options.lbfgs_memory);
+      }
       o->SetNumericValue("warm_start_bound_push", options.warm_start_bound_push);
       o->SetNumericValue("warm_start_bound_frac", options.warm_start_bound_push);
       o->SetNumericValue("warm_start_slack_bound_push", options.warm_start_bound_push);
       o->SetNumericValue("warm_start_slack_bound_frac", options.warm_start_bound_push);
       o->SetNumericValue("warm_start_mult_bound_push", options.warm_start_mult_bound_push);
-      o->SetNumericValue("mu_init", options.warm_start_mu_init);
+      st = app->Initialize();
+    } else {
+      // The kept spaces and symbolic analysis; the starting point and barrier are this solve's.
+      o->SetStringValue("warm_start_same_structure", "yes");
+      st = Ipopt::Solve_Succeeded;
     }
-    st = app->Initialize();
+    o->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    o->SetNumericValue("mu_init", warm ? options.warm_start_mu_init : kIpoptDefaultMuInit);
     if (st == Ipopt::Solve_Succeeded) {
-      st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+      st = reuse ? app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)))
+                 : app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
       Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
       if (IsValid(stats)) res.iterations = stats->IterationCount();
       else res.iterations = tnlp->iterations_;
@@ -318,6 +426,27 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
     st = Ipopt::NonIpopt_Exception_Thrown;
   } catch (...) {
     st = Ipopt::Unrecoverable_Exception;
+  }
+  tnlp->unbind();
+  if (session != nullptr) {
+    ++session->solves;
+    if (reuse) ++session->reused;
+    if (reuse && broken(st)) {
+      // The kept application failed where a new one may not: forget it and solve anew.
+      options.session->reset();
+      --session->solves;
+      --session->reused;
+      return solve(problem, options, warm_start);
+    }
+    // Kept only after an iteration: the symbolic analysis exists from the first one on.
+    if (!reuse && !broken(st) && tnlp->finalized_ && res.iterations > 0) {
+      session->app = app;
+      session->tnlp = tnlp;
+      session->layout = std::move(layout);
+      session->options = options;
+      session->options.progress = nullptr;
+      session->options.session.reset();
+    }
   }
   res.status = map_status(st);
   res.ipopt_status = ipopt_name(st);

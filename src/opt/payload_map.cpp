@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <utility>
 
 #include "ascendo/core/error.hpp"
@@ -85,6 +86,11 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
   if (rq.inclinations_deg.empty()) inclinations.push_back(std::nullopt);
   for (double i : rq.inclinations_deg) inclinations.emplace_back(i);
 
+  // One Ipopt application for the whole map: every solve of the map's layout after the
+  // first re-optimises it (SolverSession) instead of setting Ipopt and MUMPS up again.
+  if (rq.warm_start && !rq.base.solver.session) rq.base.solver.session = std::make_shared<SolverSession>();
+  const std::shared_ptr<SolverSession> session = rq.base.solver.session;
+
   PayloadMap map;
   std::optional<WarmStart> first_of_previous;  // the previous curve's first verified point
   for (const std::optional<double>& incl : inclinations) {
@@ -93,6 +99,7 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
     std::vector<std::pair<double, double>> curve;  // (altitude km, payload kg), verified points
     for (double h : rq.altitudes_km) {
       const auto t0 = Clock::now();
+      const int reused0 = session ? session->reused_solves() : 0;
       OptimizeRequest p = point_request(rq, h, incl);
       Mission m = mission;
       if (rq.warm_start) {
@@ -111,6 +118,7 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
       pt.iterations = rep.iterations_total;
       pt.warm_started = rep.first_solve_warm_started;
       pt.solve_s = rep.solve_wall_s;
+      pt.reused_solves = session ? session->reused_solves() - reused0 : 0;
       pt.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
       if (pt.payload_kg) {
         curve.emplace_back(h, *pt.payload_kg);

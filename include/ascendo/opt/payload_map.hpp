@@ -12,8 +12,12 @@
 /// (WarmStart, opt/solver.hpp): the previous altitude's, or for the first altitude the
 /// previous inclination's first point, with the payload extrapolated from the last two
 /// answers. A warm start from which Ipopt does not converge falls back to the simulated
-/// guess inside the pipeline. With `warm_start` false every point is solved as a lone
-/// `optimize` would solve it (the measure of what the warm starts save).
+/// guess inside the pipeline. The warm points share one Ipopt application
+/// (SolverSession, opt/solver.hpp; PayloadMapRequest::base.solver.session, made when
+/// none is given): a solve of the same layout re-optimises it with its spaces and MUMPS's
+/// symbolic analysis instead of building them again. With `warm_start` false every
+/// point is solved as a lone `optimize` would solve it (the measure of what the warm
+/// starts save).
 
 #include <functional>
 #include <optional>
@@ -50,6 +54,9 @@ struct PayloadMapPoint {
   int iterations = 0;                     ///< Ipopt iterations, summed over the point's solves
   int solves = 0;
   bool warm_started = false;              ///< the point's first solve started from a neighbour
+  /// Solves that re-optimised the map's kept Ipopt application (SolverSession) instead of
+  /// setting one up; 0 with `warm_start` false.
+  int reused_solves = 0;
   double solve_s = 0.0;                   ///< Ipopt's wall time, summed
   double wall_s = 0.0;                    ///< the whole point: guesses, solves, re-flight
 };

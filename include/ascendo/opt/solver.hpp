@@ -9,6 +9,7 @@
 /// the control is the quadratic through the node, midpoint and node controls.
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct IterationProgress {
   double dual_infeasibility = 0.0;  ///< Ipopt's inf_du
   bool restoration = false;         ///< the iterate belongs to Ipopt's feasibility restoration
 };
+
+class SolverSession;
 
 struct SolverOptions {
   HessianMode hessian = HessianMode::kExact;  ///< the faster one (docs/performance.md)
@@ -58,6 +61,10 @@ struct SolverOptions {
   double warm_start_bound_push = 1e-6;
   double warm_start_mult_bound_push = 1e-6;
   double warm_start_mu_init = 1e-4;
+  /// When set, the solves given these options share one Ipopt application
+  /// (SolverSession): a solve of the same layout as the session's last one re-optimises
+  /// in place instead of setting Ipopt up again. Copies of the options share the session.
+  std::shared_ptr<SolverSession> session;
 
   bool is_valid() const {
     return tolerance > 0.0 && constraint_tolerance > 0.0 && max_iterations >= 0 &&
@@ -120,6 +127,7 @@ struct SolveResult {
   /// scale); empty when Ipopt never reached finalize_solution.
   std::vector<double> bound_multipliers_lower, bound_multipliers_upper;
   bool warm_started = false;       ///< the solve started from a WarmStart's primal-dual point
+  bool reused_session = false;     ///< it re-optimised a SolverSession's kept application
   std::vector<PhaseTrajectory> phases;
 
   bool solved() const {
@@ -143,6 +151,36 @@ struct WarmStart {
   static WarmStart from(const SolveResult& r);
   /// Primal and multipliers sized for `problem` (else the solve starts cold).
   bool fits(const Problem& problem) const;
+};
+
+/// Ipopt's application, kept between the solves of a sequence of related problems (the
+/// points of a payload map, the payload iterations of one point). A solve whose problem
+/// has the layout of the session's last solve (the same variables and constraint rows,
+/// the same Jacobian and Hessian sparsity, the same fixed variables, equality rows and
+/// finite bounds) and the same options re-optimises in place (Ipopt's ReOptimizeTNLP with
+/// `warm_start_same_structure`): the application, its options and the internal spaces
+/// are not built again and MUMPS keeps its symbolic analysis (the ordering of the KKT
+/// matrix); bounds, fixed values, the starting point and the functions are the new
+/// problem's. Any other solve builds a new application, which the session then keeps.
+/// The answers are those of a new application up to the rounding of the factorisation.
+/// Not for concurrent solves: one session serves one thread at a time.
+class SolverSession {
+ public:
+  SolverSession();
+  ~SolverSession();
+  SolverSession(const SolverSession&) = delete;
+  SolverSession& operator=(const SolverSession&) = delete;
+
+  int solves() const;         ///< solves run in this session
+  int reused_solves() const;  ///< of them, those that re-optimised the kept application
+  /// Forgets the kept application (the next solve builds a new one).
+  void reset();
+
+  struct Impl;  ///< the Ipopt objects (src/opt/ipopt_solver.cpp)
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  friend SolveResult solve(const Problem&, const SolverOptions&, const WarmStart&);
 };
 
 /// Solves the problem with Ipopt. Never throws for a failed solve: the status says
