@@ -81,11 +81,31 @@ GuessTarget request_guess_target(const Mission& m, const OptimizeRequest& rq) {
   return guess_target(m.earth, rq.injection, rq.orbit);
 }
 
-// Builds the program of `mission` with the request's pieces and solves it.
+SimulatedStart simulated_start(const Mission& m, const OptimizeRequest& rq) {
+  return start_with_guess(m, rq.sim, program_options(rq), request_guess_target(m, rq), guess_settings(rq));
+}
+
+// The start alone (the same flight to the same state as simulated_start), its guess the
+// gravity turn's samples at most: what a solve from a previous solution needs.
+SimulatedStart start_of(const Mission& m, const OptimizeRequest& rq) {
+  GuessSettings g = guess_settings(rq);
+  g.from = GuessFrom::kGravityTurn;
+  g.pitch.reset();
+  try {
+    return start_with_guess(m, rq.sim, program_options(rq), request_guess_target(m, rq), g);
+  } catch (const InputError&) {  // the turn does not reach the end of the last burn
+    return simulated_start(m, rq);
+  }
+}
+
+// Builds the program of `mission` with the request's pieces and solves it. With
+// `guess_only_holds_the_start` (the guess is the gravity turn's samples, not the request's
+// guess) it solves only from a fitting WarmStart, else returns false without solving.
 template <class Atmosphere>
-void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserModels& models,
+bool solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserModels& models,
                 const OptimizeRequest& rq, const ProgramStart& start, const AscentGuess& guess, OptimizeReport& rep,
-                const std::vector<std::vector<double>>& phase_mesh = {}, const WarmStart* warm = nullptr) {
+                const std::vector<std::vector<double>>& phase_mesh = {}, const WarmStart* warm = nullptr,
+                bool guess_only_holds_the_start = false) {
   const std::clock_t cpu0 = std::clock();
   const auto wall0 = Clock::now();
   ProgramOptions options = program_options(rq);
@@ -102,6 +122,8 @@ void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
     ProgramPieces pieces{program.problem(), program.burns(), program.coasts(), program.payload(), program.mission()};
     rq.extend(pieces);
   }
+  // A placeholder guess is no start: without a fitting warm start the caller makes the guess.
+  if (guess_only_holds_the_start && !(warm && warm->fits(program.problem()))) return false;
   rep.result = warm ? solve(program.problem(), rq.solver, *warm) : solve(program.problem(), rq.solver);
   rep.build_and_solve_cpu_s += static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   rep.build_and_solve_wall_s += seconds_since(wall0);
@@ -121,6 +143,7 @@ void solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
     }
     rep.mesh = std::move(m);
   }
+  return true;
 }
 
 // Splits the segments above the mesh tolerance and solves again from the previous
@@ -206,21 +229,35 @@ Mission solve_program(Mission m, const Atmosphere& atm, const OptimiserModels& m
                       std::optional<AscentGuess> warm, std::optional<WarmStart> dual, OptimizeReport& rep) {
   const SteerFrom from = rq.program.steer_from;
   for (int k = 0; k < rq.max_solves; ++k) {
-    const SimulatedStart s = start_with_guess(m, rq.sim, program_options(rq), request_guess_target(m, rq),
-                                              guess_settings(rq));
-    rep.guess_injection = s.guess_injection;
-    if (k == 0 && rep.guess_generator.empty()) {  // the first solve of the run
-      rep.guess_generator = rq.guess ? "file" : to_string(s.generator);
-      rep.guess_note = rq.guess ? "" : s.gravity_turn_failure;
-    }
+    // A solve from a previous solution needs only the start: the simulated guess (an
+    // interpolation where the gravity turn misses) is made where a solve starts from it.
+    const bool from_solution = warm.has_value() || (dual.has_value() && !rq.guess);
+    SimulatedStart s = from_solution ? start_of(m, rq) : simulated_start(m, rq);
+    bool simulated_guess = !from_solution;
+    const auto make_guess = [&] {
+      if (!simulated_guess) s = simulated_start(m, rq);
+      simulated_guess = true;
+    };
     const bool dual_given = dual.has_value();
-    solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep, {},
-               dual ? &*dual : nullptr);
+    if (!solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep, {},
+                    dual ? &*dual : nullptr, !simulated_guess && !warm)) {
+      make_guess();
+      solve_once(m, atm, models, rq, s.start, s.guess, rep);
+    }
+    if (simulated_guess) rep.guess_injection = s.guess_injection;
+    if (k == 0 && rep.guess_generator.empty()) {  // the first solve of the run
+      rep.guess_generator = rq.guess ? "file" : rep.result.warm_started ? "warm start" : to_string(s.generator);
+      rep.guess_note = rq.guess || !simulated_guess ? "" : s.gravity_turn_failure;
+    }
     if (k == 0 && dual_given) rep.first_solve_warm_started = rep.result.warm_started;
     // The previous payload's solution usually starts the next solve close to its answer;
     // where Ipopt does not converge from it, the simulated gravity turn of this payload
     // is the independent second start.
-    if (!rep.result.solved() && (warm || dual)) solve_once(m, atm, models, rq, s.start, s.guess, rep);
+    if (!rep.result.solved() && (warm || dual)) {
+      make_guess();
+      rep.guess_injection = s.guess_injection;
+      solve_once(m, atm, models, rq, s.start, s.guess, rep);
+    }
     if (!rep.result.solved()) return m;
     const double change = rep.solution.payload_kg - m.vehicle.payload_kg;
     m.vehicle.payload_kg = rep.solution.payload_kg;
@@ -416,8 +453,7 @@ OptimizeSetup prepare(const Mission& mission, const OptimizeRequest& request) {
   request.validate(mission);
   OptimizeSetup s;
   s.models = models_for(mission, request);
-  s.start = start_with_guess(mission, request.sim, program_options(request), request_guess_target(mission, request),
-                             guess_settings(request));
+  s.start = simulated_start(mission, request);
   s.burns = program_burns(mission, program_options(request), s.start.start.time_s);
   return s;
 }

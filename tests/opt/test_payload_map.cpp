@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "ascendo/io/case_file.hpp"
@@ -110,6 +111,84 @@ TEST(PayloadMap, PayloadFallsWithAltitudeOnThePaperCase) {
   EXPECT_TRUE(map.points[2].warm_started);
   EXPECT_GT(*map.points[0].payload_kg, *map.points[1].payload_kg);
   EXPECT_GT(*map.points[1].payload_kg, *map.points[2].payload_kg);
+}
+
+// A solve in a SolverSession re-optimises the kept Ipopt application: from the same
+// warm start it reaches the answer of a new application (the 350 km target's, not the
+// 300 km one the application last solved: the bounds are the new problem's), verified by
+// its re-flight; a problem of another layout gets a new application.
+TEST(SolverSession, ReoptimisesTheKeptApplicationToTheNewProblemsAnswer) {
+  const CaseFile c = load_default_case();
+  const auto session = std::make_shared<SolverSession>();
+  OptimizeRequest low = circular(c, 300.0);
+  low.solver.session = session;
+  const OptimizeReport first = optimize(c.mission, low);
+  ASSERT_EQ(first.status, "solved");
+  EXPECT_FALSE(first.result.reused_session);
+  EXPECT_EQ(session->solves(), 1);
+  EXPECT_EQ(session->reused_solves(), 0);
+
+  OptimizeRequest rq = circular(c, 350.0);
+  rq.warm_start = WarmStart::from(first.result);
+  const OptimizeReport fresh = optimize(c.mission, rq);
+  rq.solver.session = session;
+  const OptimizeReport kept = optimize(c.mission, rq);
+  std::printf("new application %s\nkept application %s\n", fresh.result.brief_report().c_str(),
+              kept.result.brief_report().c_str());
+  ASSERT_EQ(fresh.status, "solved");
+  ASSERT_EQ(kept.status, "solved");
+  EXPECT_FALSE(fresh.result.reused_session);
+  EXPECT_TRUE(kept.result.reused_session);
+  EXPECT_TRUE(kept.result.warm_started);
+  EXPECT_EQ(session->reused_solves(), 1);
+  EXPECT_NEAR(kept.solution.payload_kg, fresh.solution.payload_kg, 1e-4);
+  EXPECT_NEAR(kept.result.objective, fresh.result.objective, 1e-6);
+  EXPECT_GT(first.solution.payload_kg - kept.solution.payload_kg, 10.0);  // the 350 km answer
+  EXPECT_LE(std::abs(kept.result.iterations - fresh.result.iterations), 2);
+
+  OptimizeRequest coarse = circular(c, 350.0);
+  coarse.program.segments_per_burn = 10;
+  coarse.solver.session = session;
+  const OptimizeReport other = optimize(c.mission, coarse);
+  EXPECT_EQ(other.status, "solved");
+  EXPECT_FALSE(other.result.reused_session);
+  EXPECT_EQ(session->reused_solves(), 1);
+}
+
+// After the kick the start depends on the payload, so each point is a fixed point of
+// several solves. A warm map (neighbour's primal-dual start, one kept Ipopt application,
+// no simulated guess) and a cold map (every point a lone `optimize`) reach the same
+// verified payload at 350 km, the warm point in fewer Ipopt iterations, its solves
+// re-optimising the kept application.
+TEST(PayloadMap, WarmAndColdPointsAgreeAfterTheKick) {
+  const CaseFile c = load_default_case();
+  PayloadMapRequest rq;
+  rq.base.sim = c.sim;
+  rq.base.fits_dir = source("data/fits");
+  rq.altitudes_km = {300.0, 350.0};
+  const PayloadMap warm = payload_map(c.mission, rq);
+  rq.warm_start = false;
+  const PayloadMap cold = payload_map(c.mission, rq);
+  ASSERT_EQ(warm.points.size(), 2u);
+  ASSERT_EQ(cold.points.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const PayloadMapPoint &w = warm.points[k], &cd = cold.points[k];
+    std::printf("%g km: warm %s kg, %d solves (%d re-optimised), %d iterations, %.3f s; cold %s kg, %d solves, %d "
+                "iterations, %.3f s\n",
+                w.altitude_km, w.payload_kg ? std::to_string(*w.payload_kg).c_str() : "-", w.solves, w.reused_solves,
+                w.iterations, w.wall_s, cd.payload_kg ? std::to_string(*cd.payload_kg).c_str() : "-", cd.solves,
+                cd.iterations, cd.wall_s);
+    ASSERT_TRUE(w.payload_kg);
+    ASSERT_TRUE(cd.payload_kg);
+    EXPECT_NEAR(*w.payload_kg, *cd.payload_kg, 1e-4);
+    EXPECT_EQ(cd.reused_solves, 0);
+  }
+  const PayloadMapPoint &w = warm.points[1], &cd = cold.points[1];
+  EXPECT_TRUE(w.warm_started);
+  EXPECT_FALSE(cd.warm_started);
+  EXPECT_LT(w.iterations, cd.iterations);
+  EXPECT_EQ(w.reused_solves, w.solves);  // the layout of the first point's solves
+  EXPECT_GE(warm.points[0].reused_solves, 1);  // its own payload iterations after the first
 }
 
 TEST(PayloadMap, RefusesBadGrids) {

@@ -168,8 +168,9 @@ struct OptimizeReport {
   Mission mission;
   ProgramStart start;           ///< of the last solve
   FlightPoint guess_injection;  ///< the guess's end of the last burn (of the simulated gravity turn, or interpolated)
-  /// What made the guess of the first solve: "gravity-turn", "interpolate", or "file"
-  /// (OptimizeRequest::guess); and why the gravity turn did not (empty when it did).
+  /// What made the guess of the first solve: "gravity-turn", "interpolate", "file"
+  /// (OptimizeRequest::guess), or "warm start" (it started from OptimizeRequest::warm_start,
+  /// and no simulated guess was made); and why the gravity turn did not (empty when it did).
   std::string guess_generator;
   std::string guess_note;
   std::optional<FlightPoint> collocation_injection;
