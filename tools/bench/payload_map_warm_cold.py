@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Warm against cold starts of `ascendo payload-map` on one case, alternating runs.
 
-    tools/bench/payload_map_warm_cold.py ASCENDO [--runs N] [--json OUT] -- PAYLOAD_MAP_ARGS...
+    tools/bench/payload_map_warm_cold.py ASCENDO [--runs N] [--json OUT] [--baseline OLD_ASCENDO] -- PAYLOAD_MAP_ARGS...
 
 Runs `ascendo payload-map ARGS --json` and the same with `--cold`, alternately, N times
-each, and prints per mode the median over runs of the per-point medians of Ipopt's wall
+each (with --baseline, the other executable's warm and cold runs in the same rounds,
+summarised under "baseline"), and prints per mode the median over runs of the per-point medians of Ipopt's wall
 time (solve_s), of the point's whole wall time (wall_s: guesses, solves, re-flight) and
 of the iterations. The first point of a warm map has no neighbour and starts cold: it is
 left out of both modes' medians, so they compare the same points. A point without a
@@ -46,16 +47,21 @@ def main() -> int:
     ap.add_argument("ascendo")
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--json", help="write the raw documents and the summary here")
+    ap.add_argument("--baseline", help="another ascendo executable, run in the same rounds")
     argv = sys.argv[1:]
     split = argv.index("--") if "--" in argv else len(argv)
     a = ap.parse_args(argv[:split])
     args = argv[split + 1:]
     load0 = os.getloadavg()[0]
     t0 = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
-    docs = {"warm": [], "cold": []}
+    exes = {"": a.ascendo}
+    if a.baseline:
+        exes["baseline "] = a.baseline
+    docs = {f"{tag}{mode}": [] for tag in exes for mode in ("warm", "cold")}
     for _ in range(a.runs):
-        for mode in ("warm", "cold"):
-            docs[mode].append(run_map(a.ascendo, args, mode == "cold"))
+        for tag, exe in exes.items():
+            for mode in ("warm", "cold"):
+                docs[f"{tag}{mode}"].append(run_map(exe, args, mode == "cold"))
     load1 = os.getloadavg()[0]
     summary = {"command": f"ascendo payload-map {' '.join(args)} --json [--cold]", "runs": a.runs, "cpu": cpu_model(),
                "started": t0, "load_before": load0, "load_after": load1}
@@ -71,8 +77,10 @@ def main() -> int:
         summary[mode]["points"] = len(runs[0]["points"])
         summary[mode]["failed"] = sorted(failed, key=str)
         summary[mode]["payload_kg"] = [p["payload_kg"] for p in runs[0]["points"]]
-    for key in ("solve_s", "wall_s", "iterations"):
-        summary[f"ratio_{key}"] = summary["cold"][key] / summary["warm"][key] if summary["warm"][key] else float("nan")
+    for tag in exes:
+        for key in ("solve_s", "wall_s", "iterations"):
+            w, c = summary[f"{tag}warm"][key], summary[f"{tag}cold"][key]
+            summary[f"{tag}ratio_{key}"] = c / w if w else float("nan")
     print(json.dumps(summary, indent=1))
     if a.json:
         with open(a.json, "w") as f:
