@@ -221,6 +221,16 @@ json target_json(const opt::OptimizeRequest& rq) {
   return j;
 }
 
+namespace {
+// The re-flight's drop of Vehicle::jettisons entry `e` (0-based) by its trigger, or null.
+const FlightEvent* reflown_jettison(const opt::OptimizeReport& rep, int e) {
+  if (!rep.resimulated) return nullptr;
+  for (const FlightEvent& ev : rep.resimulated->simulation.events)
+    if (ev.kind == EventKind::kJettison && ev.body == 0 && ev.jettison == e + 1) return &ev;
+  return nullptr;
+}
+}  // namespace
+
 json optimize_json(const std::string& case_name, const opt::OptimizeRequest& rq, const opt::OptimizeReport& rep) {
   const opt::SolveResult& r = rep.result;
   const EarthModel& earth = rep.mission.earth;
@@ -256,6 +266,16 @@ json optimize_json(const std::string& case_name, const opt::OptimizeRequest& rq,
                            {"t_end_s", ph->end_time_s()}, {"mass_begin_kg", ph->state.front()(6)},
                            {"mass_end_kg", ph->state.back()(6)}});
   j["burn_phases"] = burn_phases;
+  if (!rep.solution.event_jettisons.empty()) {  // the free boundaries of altitude- or q-triggered drops
+    json drops = json::array();
+    for (const opt::JettisonTiming& e : rep.solution.event_jettisons) {
+      const FlightEvent* flown = reflown_jettison(rep, e.jettison);
+      drops.push_back({{"name", rep.mission.vehicle.jettisons.at(static_cast<std::size_t>(e.jettison)).name},
+                       {"stage", e.stage}, {"t_s", e.t_s}, {"after_ignition_s", e.after_ignition_s},
+                       {"reflown_t_s", flown ? json(flown->at.t_s) : json(nullptr)}});
+    }
+    j["event_jettisons"] = drops;
+  }
   j["last_burn_s"] = rep.solution.last_burn_s;
   j["stage_burn_s"] = rep.solution.stage_burn_s;
   j["path"] = path_json(rep.solution.path, "collocation points");
@@ -394,6 +414,12 @@ std::string optimize_summary(const std::string& case_name, const opt::OptimizeRe
       out += line("  stage %zu burns %.3f s\n", k + 1, s.stage_burn_s[k]);
   for (std::size_t k = 0; k < s.coast_s.size(); ++k)
     if (s.coast_s[k] > 0.0) out += line("  coast before stage %zu: %.3f s\n", k + 1, s.coast_s[k]);
+  for (const opt::JettisonTiming& e : s.event_jettisons) {
+    const FlightEvent* flown = reflown_jettison(rep, e.jettison);
+    out += line("  jettison %s at its trigger: t = %.3f s (stage %d + %.3f s); re-flight drops it at %s\n",
+                rep.mission.vehicle.jettisons.at(static_cast<std::size_t>(e.jettison)).name.c_str(), e.t_s, e.stage,
+                e.after_ignition_s, flown ? line("t = %.3f s", flown->at.t_s).c_str() : "no time (never met)");
+  }
   out += path_summary(s.path, rep.resimulated ? &rep.resimulated->path : nullptr);
   if (!rep.resimulated) {
     out += "  re-flight: " + rep.reflight_error + "\n";

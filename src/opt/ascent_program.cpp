@@ -80,15 +80,70 @@ void ProgramOptions::validate(const Mission& mission) const {
   }
 }
 
-std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOptions& options, double start_time_s) {
+Vehicle with_timed_jettisons(const Vehicle& vehicle, const std::vector<JettisonTiming>& event_jettisons) {
+  Vehicle v = vehicle;
+  for (const JettisonTiming& e : event_jettisons) {
+    Jettison& j = v.jettisons.at(static_cast<std::size_t>(e.jettison));
+    j.trigger = Jettison::Trigger::kTime;
+    j.stage = e.stage;
+    j.value = e.after_ignition_s;
+  }
+  return v;
+}
+
+namespace {
+
+std::string trigger_key(const Vehicle& veh, std::size_t e) {
+  return "vehicle.jettison[" + std::to_string(e) + "]." +
+         (veh.jettisons[e].trigger == Jettison::Trigger::kAltitude ? "altitude_m" : "dynamic_pressure_below_pa");
+}
+
+// Refuses an altitude- or pressure-triggered jettison the program cannot drop at a
+// boundary of free time: none placed, before the start, or in a stage whose burn the
+// program shapes otherwise (restarts, an early cut-off, a throttle it chooses).
+void check_event_jettisons(const Mission& mission, const ProgramOptions& options, double start_time_s,
+                           const std::vector<JettisonTiming>& event_jettisons) {
   const Vehicle& veh = mission.vehicle;
+  for (std::size_t e = 0; e < veh.jettisons.size(); ++e) {
+    if (veh.jettisons[e].trigger == Jettison::Trigger::kTime) continue;
+    const std::string key = trigger_key(veh, e);
+    const auto it = std::find_if(event_jettisons.begin(), event_jettisons.end(),
+                                 [e](const JettisonTiming& t) { return t.jettison == static_cast<int>(e); });
+    if (it == event_jettisons.end())
+      throw InputError(mission.source, key,
+                       "the optimiser drops this jettison where a guess flight met its trigger, and none was given "
+                       "(ProgramStart::event_jettisons; start_with_guess finds it)");
+    if (it->stage < 1 || it->stage > static_cast<int>(veh.stages.size()))
+      throw InputError(mission.source, key, "placed in stage " + std::to_string(it->stage) + ", which the vehicle has not");
+    const std::size_t si = static_cast<std::size_t>(it->stage - 1);
+    const Stage& st = veh.stages[si];
+    const std::string in_stage = "its trigger is met in the burn of stage " + std::to_string(it->stage) + ", ";
+    const char* why = nullptr;
+    if (!st.restart_cutoff_s.empty()) why = "which restarts (restart_cutoff_s)";
+    if (st.throttleable()) why = "whose throttle the optimiser chooses (throttle_min, throttle_max)";
+    if (options.cutoff_min_of(si) > 0.0) why = "which may cut off early (cutoff_min_s)";
+    if (why)
+      throw InputError(mission.source, key,
+                       "the optimiser drops an altitude- or pressure-triggered jettison only within a burn of fixed "
+                       "length and full or scheduled throttle: " + in_stage + why);
+    if (!(it->after_ignition_s > (si == 0 ? start_time_s : 0.0) + Vehicle::kMinGapS &&
+          it->after_ignition_s < st.burn_time_s - Vehicle::kMinGapS))
+      throw InputError(mission.source, key,
+                       in_stage + std::to_string(it->after_ignition_s) + " s after its ignition: the optimiser drops it "
+                       "only within a burn it steers (after the start, " + std::to_string(start_time_s) +
+                       " s, before the stage's burnout)");
+  }
+}
+
+}  // namespace
+
+std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOptions& options, double start_time_s,
+                                       const std::vector<JettisonTiming>& event_jettisons) {
+  check_event_jettisons(mission, options, start_time_s, event_jettisons);
+  // An altitude- or pressure-triggered jettison cuts the burn where the guess met it.
+  const Vehicle timed = with_timed_jettisons(mission.vehicle, event_jettisons);
+  const Vehicle& veh = timed;
   const std::vector<BurnPhase> phases = veh.burn_phases();
-  for (std::size_t e = 0; e < veh.jettisons.size(); ++e)
-    if (veh.jettisons[e].trigger != Jettison::Trigger::kTime)
-      throw InputError(mission.source,
-                       "vehicle.jettison[" + std::to_string(e) + "]." +
-                           (veh.jettisons[e].trigger == Jettison::Trigger::kAltitude ? "altitude_m" : "dynamic_pressure_below_pa"),
-                       "the optimiser drops masses at fixed times only: give time_s (the simulator flies this trigger)");
   // A throttle schedule runs on the clock of its stage's ignition, which must then be
   // a fixed time of the program: no free coast or early cut-off up to that stage.
   bool ignition_free = false;
@@ -149,6 +204,19 @@ std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOpti
     for (std::size_t r = 0; r < st.restart_cutoff_s.size(); ++r) {
       if (std::fabs(st.restart_cutoff_s[r] - bp.begin_s) <= Vehicle::kMergeS) b.cutoff_begin = static_cast<int>(r);
       if (std::fabs(st.restart_cutoff_s[r] - bp.end_s) <= Vehicle::kMergeS) b.cutoff_end = static_cast<int>(r);
+    }
+    // A boundary at an event jettison: its time is free (the trigger decides it).
+    for (std::size_t i = 0; i < event_jettisons.size(); ++i) {
+      const int e = event_jettisons[i].jettison;
+      const auto drops = [e](const BurnPhase& p) { return std::count(p.jettisons.begin(), p.jettisons.end(), e) > 0; };
+      if (drops(bp)) {
+        if (b.ends_stage || bp.jettisons.size() > 1 || !bp.burns_out.empty())
+          throw InputError(mission.source, trigger_key(mission.vehicle, static_cast<std::size_t>(e)),
+                           "its trigger is met at another event of stage " + std::to_string(bp.stage) + " (" +
+                               std::to_string(bp.end_s) + " s after ignition): the optimiser cannot place it there");
+        b.event_end = static_cast<int>(i);
+      }
+      if (j > 0 && !b.starts_stage && drops(phases[j - 1])) b.event_begin = static_cast<int>(i);
     }
     if (bp.coast_before_s > 0.0) {
       b.restart = true;

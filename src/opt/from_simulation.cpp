@@ -154,6 +154,71 @@ std::string gravity_turn_guess(const Mission& mission, const SimulationResult& g
   return {};
 }
 
+bool has_event_jettisons(const Vehicle& v) {
+  return std::any_of(v.jettisons.begin(), v.jettisons.end(),
+                     [](const Jettison& j) { return j.trigger != Jettison::Trigger::kTime; });
+}
+
+// Where the flight `r` of `mission` met each altitude- or pressure-triggered jettison
+// (the simulator's own events); empty `why` when it met all, else which one it missed.
+std::vector<JettisonTiming> event_jettison_timings(const Mission& mission, const SimulationResult& r, std::string& why) {
+  std::vector<JettisonTiming> out;
+  why.clear();
+  const Vehicle& veh = mission.vehicle;
+  for (std::size_t e = 0; e < veh.jettisons.size(); ++e) {
+    const Jettison& j = veh.jettisons[e];
+    if (j.trigger == Jettison::Trigger::kTime) continue;
+    const auto it = std::find_if(r.events.begin(), r.events.end(), [e](const FlightEvent& f) {
+      return f.kind == EventKind::kJettison && f.body == 0 && f.jettison == static_cast<int>(e) + 1;
+    });
+    if (it == r.events.end()) {
+      const bool altitude = j.trigger == Jettison::Trigger::kAltitude;
+      char buf[300];
+      std::snprintf(buf, sizeof buf,
+                    "the gravity turn the optimiser starts from never %s (%s): the optimiser drops the mass where "
+                    "that flight meets the trigger",
+                    altitude ? "climbs through this altitude" : "sees the dynamic pressure fall through this value",
+                    r.termination.empty() ? "it reaches injection without" : r.termination.c_str());
+      why = "vehicle.jettison[" + std::to_string(e) + "]." + (altitude ? "altitude_m" : "dynamic_pressure_below_pa") +
+            "|" + buf;
+      return {};
+    }
+    double ignition_s = 0.0;  // stage 1: lift-off
+    if (it->stage > 1) {
+      const FlightEvent* ig = r.find(EventKind::kIgnition, 0, it->stage);
+      ASCENDO_CHECK(ig, "a jettison in a stage without its ignition event");
+      ignition_s = ig->at.t_s;
+    }
+    out.push_back({static_cast<int>(e), it->stage, it->at.t_s - ignition_s, it->at.t_s});
+  }
+  return out;
+}
+
+// event_jettison_timings, throwing InputError (file, key, what) when a trigger is missed.
+std::vector<JettisonTiming> met_event_jettisons(const Mission& mission, const SimulationResult& r) {
+  std::string why;
+  std::vector<JettisonTiming> t = event_jettison_timings(mission, r, why);
+  if (!why.empty()) {
+    const std::size_t bar = why.find('|');
+    throw InputError(mission.source, why.substr(0, bar), why.substr(bar + 1));
+  }
+  return t;
+}
+
+// The samples of the gravity turn `gt` as the guess, its event jettisons dropped at
+// the times it met them (ProgramStart::event_jettisons, set here): the program's phases.
+std::string event_cut_guess(const Mission& mission, const SimOptions& sim, double step_s, const SimulationResult& gt,
+                            SimulatedStart& out) {
+  if (!has_event_jettisons(mission.vehicle))
+    return gravity_turn_guess(mission, gt, out.start, out.guess, out.guess_injection);
+  std::string why;
+  out.start.event_jettisons = event_jettison_timings(mission, gt, why);
+  if (!why.empty()) return why.substr(why.find('|') + 1);
+  Mission timed = mission;
+  timed.vehicle = with_timed_jettisons(mission.vehicle, out.start.event_jettisons);
+  return gravity_turn_guess(timed, fly_gravity_turn(timed, sim, step_s), out.start, out.guess, out.guess_injection);
+}
+
 }  // namespace
 
 const char* to_string(GuessFrom g) {
@@ -277,7 +342,7 @@ AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& pro
   if (!(std::isfinite(target.radius_m) && target.radius_m > 0.0 && std::isfinite(target.speed_mps) &&
         target.speed_mps > 0.0 && std::isfinite(target.flight_angle_deg)))
     throw InputError(f, "target", "the guess needs a finite target radius, speed and flight angle");
-  const std::vector<ProgramBurn> burns = program_burns(mission, program, start.time_s);
+  const std::vector<ProgramBurn> burns = program_burns(mission, program, start.time_s, start.event_jettisons);
   // The nominal timeline: coasts (a free coast at the mission's value, else a quarter
   // of its bound, at most 60 s), then the burn.
   struct Span {
@@ -465,10 +530,9 @@ SimulatedStart start_with_guess(const Mission& mission, const SimOptions& sim, c
     if (settings.pitch) {
       Mission gm = mission;
       gm.pitch = *settings.pitch;
-      why = gravity_turn_guess(mission, fly_gravity_turn(gm, sim, settings.sample_step_s), out.start, out.guess,
-                               out.guess_injection);
+      why = event_cut_guess(gm, sim, settings.sample_step_s, fly_gravity_turn(gm, sim, settings.sample_step_s), out);
     } else {
-      why = gravity_turn_guess(mission, gt, out.start, out.guess, out.guess_injection);
+      why = event_cut_guess(mission, sim, settings.sample_step_s, gt, out);
     }
     // auto: a gravity turn that ends far from the target (a lofted or flattened
     // turn) starts Ipopt far from the answer, so the interpolation is taken there too.
@@ -493,6 +557,8 @@ SimulatedStart start_with_guess(const Mission& mission, const SimOptions& sim, c
   }
   out.gravity_turn_failure = why;
   out.generator = GuessFrom::kInterpolate;
+  // The interpolation drops the event jettisons where the mission's own gravity turn met them.
+  out.start.event_jettisons = met_event_jettisons(mission, gt);
   out.guess = interpolated_guess(mission, program, out.start, target, settings.sample_step_s);
   const PhaseGuess& last = out.guess.phases.back();
   out.guess_injection = describe_state(mission, last.time_s.back(), Vec7<double>(last.state.back()));
@@ -511,17 +577,33 @@ SimulatedStart start_from_simulation(const Mission& mission, const SimOptions& s
   return start_with_guess(mission, sim, program, GuessTarget{}, settings);
 }
 
-CollocationSteering::CollocationSteering(std::vector<PhaseTrajectory> phases)
-    : phases_(std::move(phases)) {
-  for (const PhaseTrajectory& p : phases_)
-    ASCENDO_CHECK(!p.time_s.empty() && p.control.size() == p.time_s.size(),
-                  "CollocationSteering: a phase without controls");
+CollocationSteering::CollocationSteering(std::vector<PhaseTrajectory> phases) {
+  for (PhaseTrajectory& p : phases) phases_.push_back({std::move(p)});
+  check();
+}
+
+CollocationSteering::CollocationSteering(std::vector<std::vector<PhaseTrajectory>> pieces)
+    : phases_(std::move(pieces)) {
+  check();
+}
+
+void CollocationSteering::check() const {
+  for (const std::vector<PhaseTrajectory>& g : phases_) {
+    ASCENDO_CHECK(!g.empty(), "CollocationSteering: a burn phase without collocation phases");
+    for (const PhaseTrajectory& p : g)
+      ASCENDO_CHECK(!p.time_s.empty() && p.control.size() == p.time_s.size(),
+                    "CollocationSteering: a phase without controls");
+  }
 }
 
 Vec3<double> CollocationSteering::direction(double t_s, const Vec7<double>&, int phase) const {
   ASCENDO_CHECK(phase >= 1 && phase <= static_cast<int>(phases_.size()),
                 "CollocationSteering: no collocation phase for this burn phase");
-  const Eigen::VectorXd u = phases_[static_cast<std::size_t>(phase - 1)].control_at(t_s);
+  const std::vector<PhaseTrajectory>& g = phases_[static_cast<std::size_t>(phase - 1)];
+  // The piece whose span holds t (the last after its end).
+  std::size_t i = 0;
+  while (i + 1 < g.size() && t_s > g[i].end_time_s()) ++i;
+  const Eigen::VectorXd u = g[i].control_at(t_s);
   const Vec3<double> d = u.head<3>();
   const double n = d.norm();
   ASCENDO_CHECK(n > 0.0, "CollocationSteering: zero control");
@@ -581,20 +663,35 @@ void measure_reflight_path(const Mission& mission, const CollocationSteering& la
 
 }  // namespace
 
-Resimulation resimulate(const Mission& mission, const SimOptions& sim, const SolveResult& result) {
+Resimulation resimulate(const Mission& mission, const SimOptions& sim, const SolveResult& result,
+                        const std::vector<JettisonTiming>& event_jettisons) {
   check_representable(mission);  // the burn phases below assume the optimiser's staging
   // The burns steer; coast phases (no control) are flown by the mission's
   // StagingPlan::coast_before_s.
   std::vector<PhaseTrajectory> burns;
   for (const PhaseTrajectory& ph : result.phases)
     if (!ph.is_coast()) burns.push_back(ph);
-  const std::size_t nb = mission.vehicle.burn_phases().size();
+  // The program's phases: cut at the event jettisons, which the simulator drops by
+  // their triggers within a phase of its own; the two collocation phases around such a
+  // boundary steer that one phase.
+  const std::vector<BurnPhase> program = with_timed_jettisons(mission.vehicle, event_jettisons).burn_phases();
+  const std::size_t nb = program.size();
   if (burns.size() != nb)
     throw InputError(mission.source, "vehicle.stages",
                      "the solution has " + std::to_string(burns.size()) +
                          " burns, the mission " + std::to_string(nb) + " burn phases");
   const double steer_start_s = burns.front().start_time_s();
-  const CollocationSteering law(std::move(burns));
+  std::vector<std::vector<PhaseTrajectory>> pieces;
+  for (std::size_t j = 0; j < nb; ++j) {
+    const bool joins = j > 0 && std::any_of(program[j - 1].jettisons.begin(), program[j - 1].jettisons.end(), [&](int e) {
+      return mission.vehicle.jettisons[static_cast<std::size_t>(e)].trigger != Jettison::Trigger::kTime;
+    });
+    if (!joins) pieces.emplace_back();
+    pieces.back().push_back(std::move(burns[j]));
+  }
+  ASCENDO_CHECK(pieces.size() == mission.vehicle.burn_phases().size(),
+                "resimulate: the program's phases do not join into the mission's");
+  const CollocationSteering law(std::move(pieces));
   Resimulation out;
   out.simulation = simulate(mission, sim, law);
   if (!out.simulation.injection || !out.simulation.orbit)

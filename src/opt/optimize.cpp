@@ -214,7 +214,10 @@ Mission solve_program(Mission m, const Atmosphere& atm, const OptimiserModels& m
       rep.guess_note = rq.guess ? "" : s.gravity_turn_failure;
     }
     const bool dual_given = dual.has_value();
-    solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep, {},
+    // A warm guess has the previous program's phases: its event jettisons where it chose them.
+    ProgramStart start = s.start;
+    if (warm) start.event_jettisons = rep.solution.event_jettisons;
+    solve_once(m, atm, models, rq, start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep, {},
                dual ? &*dual : nullptr);
     if (k == 0 && dual_given) rep.first_solve_warm_started = rep.result.warm_started;
     // The previous payload's solution usually starts the next solve close to its answer;
@@ -270,7 +273,7 @@ bool fly_back(Mission m, const OptimizeRequest& rq, OptimizeReport& rep) {
   rep.verification.reset();
   rep.path_check.reset();
   try {
-    rep.resimulated = resimulate(rep.mission, rq.sim, rep.result);
+    rep.resimulated = resimulate(rep.mission, rq.sim, rep.result, rep.start.event_jettisons);
   } catch (const VerificationError& e) {
     rep.reflight_error = e.what();
     rep.status = "reflight_mismatch";
@@ -418,7 +421,7 @@ OptimizeSetup prepare(const Mission& mission, const OptimizeRequest& request) {
   s.models = models_for(mission, request);
   s.start = start_with_guess(mission, request.sim, program_options(request), request_guess_target(mission, request),
                              guess_settings(request));
-  s.burns = program_burns(mission, program_options(request), s.start.start.time_s);
+  s.burns = program_burns(mission, program_options(request), s.start.start.time_s, s.start.start.event_jettisons);
   return s;
 }
 

@@ -11,6 +11,7 @@
 #include "ascendo/io/case_file.hpp"
 #include "ascendo/opt/optimize.hpp"
 #include "ascendo/opt/verify.hpp"
+#include "kourou_request.hpp"
 
 namespace {
 
@@ -356,16 +357,7 @@ TEST(Verify, PathLimitsJudgedOnTheReflownSamples) {
 }
 
 // The Kourou liquid launcher at 5 deg and 45 kPa, to 400 km at maximum payload.
-OptimizeRequest kourou_request(const CaseFile& c) {
-  OptimizeRequest rq;
-  rq.orbit.circular_altitude_m = 400e3;
-  rq.objective = AscentObjective::kMaximumPayload;
-  rq.limits.max_angle_of_attack_deg = 5.0;
-  rq.limits.max_dynamic_pressure_pa = 45e3;
-  rq.sim = c.sim;
-  rq.fits_dir = std::string(ASCENDO_SOURCE_DIR) + "/data/fits";
-  return rq;
-}
+using test::kourou_request;
 
 CaseFile kourou() { return load_case_file(std::string(ASCENDO_SOURCE_DIR) + "/data/cases/liquid_kourou.toml"); }
 

@@ -34,3 +34,6 @@ ascendo_test(test_opt_throttled_dynamics SOURCES opt/test_throttled_dynamics.cpp
 ascendo_test(test_opt_throttle_optimize SOURCES opt/test_throttle_optimize.cpp LIBS ascendo::opt ascendo::io)
 # Primal-dual warm starts (opt/solver.hpp) and payload maps over circular orbits (opt/payload_map.hpp).
 ascendo_test(test_opt_payload_map SOURCES opt/test_payload_map.cpp LIBS ascendo::opt ascendo::io)
+# Altitude- and pressure-triggered jettisons: the program's free boundary on the trigger,
+# the re-flight dropping the mass by its own trigger (data/cases/liquid_kourou.toml variants).
+ascendo_test(test_opt_event_jettison SOURCES opt/test_event_jettison.cpp LIBS ascendo::opt ascendo::io)

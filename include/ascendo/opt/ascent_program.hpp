@@ -117,11 +117,25 @@ struct ProgramOptions {
   void validate(const Mission& mission) const;
 };
 
+/// Where an altitude- or pressure-triggered jettison (Vehicle::jettisons) falls: the
+/// core stage burning then and the burning seconds since its ignition (the clock of
+/// a timed jettison), and the time of the flight, s.
+struct JettisonTiming {
+  int jettison = 0;  ///< 0-based Vehicle::jettisons entry
+  int stage = 1;     ///< 1-based core stage
+  double after_ignition_s = 0.0;
+  double t_s = 0.0;
+};
+
 /// Where the program starts: the time and ECI state there (the mass includes the
 /// mission's payload).
 struct ProgramStart {
   double time_s = 0.0;
   Vec7<double> state = Vec7<double>::Zero();
+  /// Every altitude- or pressure-triggered jettison as the flight the start comes from
+  /// met it (in Vehicle::jettisons order). The program drops it at a phase boundary of
+  /// free time, this one nominal, where the state meets the trigger.
+  std::vector<JettisonTiming> event_jettisons;
 };
 
 /// A burn phase as the program flies it (Vehicle::burn_phases).
@@ -150,6 +164,9 @@ struct ProgramBurn {
   bool restart = false;
   int cutoff_begin = -1, cutoff_end = -1;
   double begin_burn_s = 0.0, end_burn_s = 0.0;
+  /// The entry of ProgramStart::event_jettisons dropped at the burn's start / end: a
+  /// boundary whose time the program chooses where the trigger is met (−1: none).
+  int event_begin = -1, event_end = -1;
   /// Hermite–Simpson segments: ProgramOptions::segments_per_burn, shared by duration
   /// (at least kMinSegmentsPerBurn each) among the phases that only a throttle corner
   /// separates, so that the corners become mesh nodes without enlarging the mesh.
@@ -168,6 +185,8 @@ struct ProgramSolution {
   /// (Stage::restart_cutoff_s, restart_coast_s; empty without restarts).
   std::vector<std::vector<double>> restart_cutoff_s, restart_coast_s;
   OrbitalElements orbit;             ///< osculating elements of the final state
+  /// The boundaries chosen for ProgramStart::event_jettisons, in its order.
+  std::vector<JettisonTiming> event_jettisons;
 };
 
 template <class Atmosphere, class DragCoefficient>
@@ -250,11 +269,23 @@ class AscentProgram {
   /// Per stage, per restart: the cut-off time variable (burning seconds).
   std::vector<std::vector<VarBlock>> restart_cutoffs_;
   void add_restart_cutoffs(double margin_s);
+  /// Per entry of ProgramStart::event_jettisons: its time variable (burning seconds of
+  /// its stage), and the trigger constraints at its boundary.
+  std::vector<VarBlock> event_times_;
+  void add_event_times(double margin_s, const AscentGuess& guess);
+  void add_event_triggers();
 };
 
 /// The burn phases of `mission` as the program flies them from `start_time_s`,
-/// with the coasts and cut-offs of `options`.
-std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOptions& options, double start_time_s);
+/// with the coasts and cut-offs of `options`; an altitude- or pressure-triggered
+/// jettison is cut where `event_jettisons` places it (ProgramStart), which must hold
+/// every such jettison (InputError otherwise).
+std::vector<ProgramBurn> program_burns(const Mission& mission, const ProgramOptions& options, double start_time_s,
+                                       const std::vector<JettisonTiming>& event_jettisons = {});
+
+/// `vehicle` with each jettison of `event_jettisons` made a timed one (its stage, its
+/// burning seconds after the ignition): the burn phases of the program.
+Vehicle with_timed_jettisons(const Vehicle& vehicle, const std::vector<JettisonTiming>& event_jettisons);
 
 // ---- implementation --------------------------------------------------------------
 
@@ -273,7 +304,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
   mission_.vehicle.validate(f);
   options_.validate(mission_);
   const EarthModel& earth = mission_.earth;
-  burns_data_ = program_burns(mission_, options_, start_.time_s);
+  burns_data_ = program_burns(mission_, options_, start_.time_s, start_.event_jettisons);
   if (!(start_.state.allFinite() && start_.state.head<3>().norm() >= earth.polar_radius_m() * 0.999))
     throw InputError(f, "start", "the start position is below the surface or not finite");
   if (!(start_.state(6) > 0.0)) throw InputError(f, "start", "the start mass must be positive");
@@ -298,6 +329,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
   double cutoff_total = 0.0;  // the earliest is t0 − the sum of the cut-off margins so far
   coast_before_.assign(burns_data_.size(), -1);
   add_restart_cutoffs(1.0);
+  add_event_times(1.0, guess);
   // The mesh of the next phase: options_.phase_mesh when given, else uniform.
   std::size_t phase_count = 0;
   const auto set_mesh = [this, &phase_count](PhaseSpec& spec) {
@@ -343,6 +375,14 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
     PhaseSpec ps;
     ps.name = "burn " + std::to_string(k + 1);
     ps.segments = b.segments;
+    // The time variables of free boundaries (burning seconds of the stage), if any.
+    const auto free_boundary = [&](int cut, int event) -> const VarBlock* {
+      if (cut >= 0) return &restart_cutoffs_[static_cast<std::size_t>(b.stage - 1)][static_cast<std::size_t>(cut)];
+      if (event >= 0) return &event_times_[static_cast<std::size_t>(event)];
+      return nullptr;
+    };
+    const VarBlock* begin_var = free_boundary(b.cutoff_begin, b.event_begin);
+    const VarBlock* end_var = free_boundary(b.cutoff_end, b.event_end);
     const double D = b.nominal_duration_s;
     ps.start_time_lower_s = t0 - cutoff_total;
     ps.start_time_upper_s = t0 + coast_total;
@@ -358,16 +398,14 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
       ps.duration_upper_s = b.propellant_kg / (full * b.throttle_min);
       cutoff_total += std::max(0.0, D - ps.duration_lower_s);
       coast_total += std::max(0.0, ps.duration_upper_s - D);
-    } else if (b.cutoff_begin >= 0 || b.cutoff_end >= 0) {
-      // A boundary at a free cut-off: D = end − begin within the cut-offs' bounds.
-      const auto& cuts = restart_cutoffs_[static_cast<std::size_t>(b.stage - 1)];
-      const auto bound = [&](int c, double fixed, bool upper) {
-        if (c < 0) return fixed;
-        const VarBlock& v = cuts[static_cast<std::size_t>(c)];
-        return upper ? p.upper()[static_cast<std::size_t>(v[0])] : p.lower()[static_cast<std::size_t>(v[0])];
+    } else if (begin_var || end_var) {
+      // A boundary at a free cut-off or jettison: D = end − begin within their bounds.
+      const auto bound = [&](const VarBlock* v, double fixed, bool upper) {
+        if (!v) return fixed;
+        return upper ? p.upper()[static_cast<std::size_t>((*v)[0])] : p.lower()[static_cast<std::size_t>((*v)[0])];
       };
-      ps.duration_lower_s = std::max(1e-3, bound(b.cutoff_end, b.end_burn_s, false) - bound(b.cutoff_begin, b.begin_burn_s, true));
-      ps.duration_upper_s = bound(b.cutoff_end, b.end_burn_s, true) - bound(b.cutoff_begin, b.begin_burn_s, false);
+      ps.duration_lower_s = std::max(1e-3, bound(end_var, b.end_burn_s, false) - bound(begin_var, b.begin_burn_s, true));
+      ps.duration_upper_s = bound(end_var, b.end_burn_s, true) - bound(begin_var, b.begin_burn_s, false);
       cutoff_total += D - ps.duration_lower_s;
       coast_total += ps.duration_upper_s - D;
     }
@@ -410,24 +448,24 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
       p.set_phase_guess(h, guess.phases[k]);
     }
     burns_.push_back(h);
-    if (b.cutoff_begin >= 0 || b.cutoff_end >= 0) {
-      const auto& cuts = restart_cutoffs_[static_cast<std::size_t>(b.stage - 1)];
+    if (begin_var || end_var) {
       const int dur = p.phase(h).duration;
-      const std::string n = "burn duration between cut-offs (" + ps.name + ")";
-      if (b.cutoff_begin >= 0 && b.cutoff_end >= 0) {
+      const std::string n = std::string(b.cutoff_begin >= 0 || b.cutoff_end >= 0 ? "burn duration between cut-offs ("
+                                                                                 : "burn duration to a free jettison (") +
+                            ps.name + ")";
+      if (begin_var && end_var) {
         p.add_function_constraint<3, 1>(
-            n, gather_inputs<3>({scalar_block(dur), cuts[static_cast<std::size_t>(b.cutoff_begin)],
-                                 cuts[static_cast<std::size_t>(b.cutoff_end)]}),
+            n, gather_inputs<3>({scalar_block(dur), *begin_var, *end_var}),
             [](const auto* in, auto* g) { g[0] = in[0] - (in[2] - in[1]); }, {0.0}, {0.0}, {D});
-      } else if (b.cutoff_end >= 0) {
+      } else if (end_var) {
         const double b0 = b.begin_burn_s;
         p.add_function_constraint<2, 1>(
-            n, gather_inputs<2>({scalar_block(dur), cuts[static_cast<std::size_t>(b.cutoff_end)]}),
+            n, gather_inputs<2>({scalar_block(dur), *end_var}),
             [b0](const auto* in, auto* g) { g[0] = in[0] - (in[1] - b0); }, {0.0}, {0.0}, {D});
       } else {
         const double e0 = b.end_burn_s;
         p.add_function_constraint<2, 1>(
-            n, gather_inputs<2>({scalar_block(dur), cuts[static_cast<std::size_t>(b.cutoff_begin)]}),
+            n, gather_inputs<2>({scalar_block(dur), *begin_var}),
             [e0](const auto* in, auto* g) { g[0] = in[0] - (e0 - in[1]); }, {0.0}, {0.0}, {D});
       }
     }
@@ -478,6 +516,7 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
     }
     t0 += D;
   }
+  add_event_triggers();
   // Start: position and velocity fixed, mass through the payload.
   const PhaseLayout& first = p.phase(burns_.front());
   p.fix({first.initial_state().offset, 6}, {start_.state(0), start_.state(1), start_.state(2), start_.state(3),
@@ -517,6 +556,80 @@ void AscentProgram<A, C>::add_restart_cutoffs(double margin_s) {
           "restart cut-off " + std::to_string(r + 1) + " of stage " + std::to_string(k + 1) + " (s)", {lo + m},
           {hi - m}, {std::max(1.0, c)}, {c}));
     }
+  }
+}
+
+template <class A, class C>
+void AscentProgram<A, C>::add_event_times(double margin_s, const AscentGuess& guess) {
+  // Each lies between the fixed phase boundaries of its stage around it, `margin_s` (at
+  // most a quarter of the gap) inside them; it starts where the guess's phases put it.
+  const std::vector<JettisonTiming>& events = start_.event_jettisons;
+  std::vector<double> from_guess(events.size(), 0.0);
+  double clock = 0.0;  // burning seconds of the stage at the end of the burn before
+  for (std::size_t k = 0; k < burns_data_.size(); ++k) {
+    const ProgramBurn& b = burns_data_[k];
+    const PhaseGuess& g = guess.phases.at(k);
+    const double begin = b.event_begin >= 0 ? clock : b.begin_burn_s;
+    clock = g.time_s.size() >= 2 ? begin + (g.time_s.back() - g.time_s.front()) : b.end_burn_s;
+    if (b.event_end >= 0) from_guess[static_cast<std::size_t>(b.event_end)] = clock;
+  }
+  event_times_.clear();
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const JettisonTiming& e = events[i];
+    double lo = -kInf, hi = kInf;
+    for (const ProgramBurn& b : burns_data_) {
+      if (b.stage != e.stage) continue;
+      if (b.event_begin < 0 && b.begin_burn_s < e.after_ignition_s) lo = std::max(lo, b.begin_burn_s);
+      if (b.event_end < 0 && b.end_burn_s > e.after_ignition_s) hi = std::min(hi, b.end_burn_s);
+    }
+    ASCENDO_CHECK(std::isfinite(lo) && std::isfinite(hi), "an event jettison outside its stage's burn");
+    const double m = std::min(margin_s, 0.25 * (hi - lo));
+    const std::string& name = mission_.vehicle.jettisons.at(static_cast<std::size_t>(e.jettison)).name;
+    event_times_.push_back(problem_.add_variables(
+        "jettison " + name + " (s after stage " + std::to_string(e.stage) + " ignition)", {lo + m}, {hi - m},
+        {std::max(1.0, e.after_ignition_s)}, {std::clamp(from_guess[i], lo + m, hi - m)}));
+  }
+}
+
+template <class A, class C>
+void AscentProgram<A, C>::add_event_triggers() {
+  // At the boundary (the state before the drop) the state meets the trigger as the
+  // simulator measures it: the geodetic altitude, or q of the force model (the
+  // optimiser's atmosphere, the air-relative velocity in the wind).
+  const EarthModel earth = mission_.earth;
+  const A atm = atmosphere_;
+  const std::optional<WindProfile> wind = mission_.wind_copy();
+  for (std::size_t k = 0; k < burns_data_.size(); ++k) {
+    if (burns_data_[k].event_end < 0) continue;
+    const JettisonTiming& e = start_.event_jettisons[static_cast<std::size_t>(burns_data_[k].event_end)];
+    const Jettison& j = mission_.vehicle.jettisons.at(static_cast<std::size_t>(e.jettison));
+    const double value = j.value;
+    const VarBlock xf = problem_.phase(burns_[k]).final_state();
+    if (j.trigger == Jettison::Trigger::kAltitude) {
+      problem_.add_function_constraint<3, 1>(
+          "jettison " + j.name + " at its altitude", gather_inputs<3>({{xf.offset, 3}}),
+          [earth, value](const auto* in, auto* g) {
+            using T = std::decay_t<decltype(in[0])>;
+            g[0] = surface_height_m(earth, Vec3<T>(in[0], in[1], in[2])) - value;
+          },
+          {0.0}, {0.0}, {value});
+      continue;
+    }
+    const auto q_of = [earth, atm, wind](const auto* x) {
+      using T = std::decay_t<decltype(x[0])>;
+      Vec7<T> xx;
+      xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
+      return aero_state(earth, atm, xx, wind ? &*wind : nullptr).dynamic_pressure_pa;
+    };
+    problem_.add_function_constraint<7, 1>(
+        "jettison " + j.name + " at its dynamic pressure", gather_inputs<7>({{xf.offset, 7}}),
+        [q_of, value](const auto* in, auto* g) { g[0] = q_of(in) - value; }, {0.0}, {0.0}, {value});
+    // The simulator drops it where q falls through the value: q stays below it over
+    // the next burn phase, so the boundary is on the falling side of the q peak.
+    problem_.add_path_constraint<7, 3, 0, 1>(
+        burns_.at(k + 1), "dynamic pressure below the trigger of jettison " + j.name,
+        [q_of](const auto&, const auto* x, const auto*, const auto*, auto* g) { g[0] = q_of(x); }, {-kInf}, {value},
+        {value});
   }
 }
 
@@ -798,7 +911,18 @@ ProgramSolution AscentProgram<A, C>::read(const SolveResult& result) const {
     out.restart_coast_s[si].push_back(result.z.empty() ? burns_data_[k].coast_max_s
                                                        : result.z[static_cast<std::size_t>(d)]);
   }
+  // The free jettison boundaries: their stage's clock from the time variables, the
+  // flight's time where the burn before them ends.
+  out.event_jettisons = start_.event_jettisons;
+  if (!result.z.empty())
+    for (std::size_t i = 0; i < event_times_.size(); ++i)
+      out.event_jettisons[i].after_ignition_s = result.z[static_cast<std::size_t>(event_times_[i][0])];
   if (result.phases.empty()) return out;
+  for (std::size_t i = 0, burn = 0; i < result.phases.size(); ++i) {
+    if (result.phases[i].is_coast()) continue;
+    const int e = burns_data_.at(burn++).event_end;
+    if (e >= 0) out.event_jettisons[static_cast<std::size_t>(e)].t_s = result.phases[i].end_time_s();
+  }
   // The burn of each stage: its phases (several with boosters), from its ignition
   // (lift-off for stage 1, whose first phase starts at the program's start).
   out.stage_burn_s.assign(stages, 0.0);

@@ -146,10 +146,14 @@ class CollocationSteering final : public SteeringLaw {
   /// One collocation phase per burn phase, in firing order (the burns of
   /// SolveResult::phases of an ascent).
   explicit CollocationSteering(std::vector<PhaseTrajectory> phases);
+  /// Per burn phase, the collocation phases that steer it one after another (several
+  /// where the program cuts the burn at an event jettison, ProgramStart::event_jettisons).
+  explicit CollocationSteering(std::vector<std::vector<PhaseTrajectory>> pieces);
   Vec3<double> direction(double t_s, const Vec7<double>& x_eci, int phase) const override;
 
  private:
-  std::vector<PhaseTrajectory> phases_;
+  void check() const;
+  std::vector<std::vector<PhaseTrajectory>> phases_;
 };
 
 /// The re-flown vehicle at one recorded sample of a steered burn: the thrust
@@ -179,7 +183,10 @@ struct Resimulation {
 /// with CollocationSteering of its phases, and measures its path extremes. Throws InputError when the result does
 /// not have one burn per burn phase of the mission, and when the re-flown vehicle has
 /// no injection point (it hit the ground).
-Resimulation resimulate(const Mission& mission, const SimOptions& sim, const SolveResult& result);
+/// `event_jettisons`: where the program cut the burns at altitude- or pressure-triggered
+/// jettisons (ProgramStart::event_jettisons); the re-flight drops them by their triggers.
+Resimulation resimulate(const Mission& mission, const SimOptions& sim, const SolveResult& result,
+                        const std::vector<JettisonTiming>& event_jettisons = {});
 
 /// The injection point of a collocation solution: the last state of the last burn,
 /// described as the simulator describes its states.
