@@ -7,7 +7,9 @@
 /// `AscentProgram<Atmosphere, Cd>` lays out one collocation phase per burn phase of
 /// the vehicle (Vehicle::burn_phases: one per stage without boosters, one per
 /// interval of constant thrust with them) and one per free coast, linked by the
-/// mass dropped at each staging, with:
+/// mass dropped at each staging (a burn is also cut where an altitude- or
+/// pressure-triggered jettison falls, at a boundary of free time on the trigger:
+/// ProgramStart::event_jettisons), with:
 ///  - the dynamics of the one force model (opt/ascent_dynamics.hpp), with the
 ///    smooth `Atmosphere` and drag coefficient `Cd` given to the constructor and
 ///    the vehicle's reference area and CL;
