@@ -239,7 +239,10 @@ Mission solve_program(Mission m, const Atmosphere& atm, const OptimiserModels& m
       simulated_guess = true;
     };
     const bool dual_given = dual.has_value();
-    if (!solve_once(m, atm, models, rq, s.start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep, {},
+    // A warm guess has the previous program's phases: its event jettisons where it chose them.
+    ProgramStart start = s.start;
+    if (warm) start.event_jettisons = rep.solution.event_jettisons;
+    if (!solve_once(m, atm, models, rq, start, warm ? *warm : rq.guess ? *rq.guess : s.guess, rep, {},
                     dual ? &*dual : nullptr, !simulated_guess && !warm)) {
       make_guess();
       solve_once(m, atm, models, rq, s.start, s.guess, rep);
@@ -307,7 +310,7 @@ bool fly_back(Mission m, const OptimizeRequest& rq, OptimizeReport& rep) {
   rep.verification.reset();
   rep.path_check.reset();
   try {
-    rep.resimulated = resimulate(rep.mission, rq.sim, rep.result);
+    rep.resimulated = resimulate(rep.mission, rq.sim, rep.result, rep.start.event_jettisons);
   } catch (const VerificationError& e) {
     rep.reflight_error = e.what();
     rep.status = "reflight_mismatch";
@@ -456,7 +459,7 @@ OptimizeSetup prepare(const Mission& mission, const OptimizeRequest& request) {
   OptimizeSetup s;
   s.models = models_for(mission, request);
   s.start = simulated_start(mission, request);
-  s.burns = program_burns(mission, program_options(request), s.start.start.time_s);
+  s.burns = program_burns(mission, program_options(request), s.start.start.time_s, s.start.start.event_jettisons);
   return s;
 }
 

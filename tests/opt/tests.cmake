@@ -37,3 +37,6 @@ ascendo_test(test_opt_payload_map SOURCES opt/test_payload_map.cpp LIBS ascendo:
 # The turn-rate limit judged on the CVODE re-flight: constructed samples, and the paper's
 # rate-limited injection against its collocation controls.
 ascendo_test(test_opt_reflight_turn_rate SOURCES opt/test_reflight_turn_rate.cpp LIBS ascendo::opt ascendo::io)
+# Altitude- and pressure-triggered jettisons: the program's free boundary on the trigger,
+# the re-flight dropping the mass by its own trigger (data/cases/liquid_kourou.toml variants).
+ascendo_test(test_opt_event_jettison SOURCES opt/test_event_jettison.cpp LIBS ascendo::opt ascendo::io)
