@@ -107,6 +107,8 @@ void run(const PayloadMapArgs& a) {
                   p.payload_kg ? number_text(*p.payload_kg).c_str() : "-", p.iterations, p.solve_s,
                   status_word(p).c_str());
     }
+    for (const opt::PayloadMapPoint& p : map.points)
+      if (!p.message.empty()) std::printf("  %s km: %s\n", number_text(p.altitude_km).c_str(), p.message.c_str());
     if (!a.csv_dir.empty()) std::printf("  written to %s/payload_map.csv\n", a.csv_dir.c_str());
   }
   std::size_t failed = 0;

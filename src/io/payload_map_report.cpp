@@ -40,6 +40,7 @@ nlohmann::json payload_map_json(const std::string& case_name, const opt::Payload
                         {"inclination_deg", or_null(inclination(p, r))},
                         {"payload_kg", or_null(p.payload_kg)},
                         {"status", p.status},
+                        {"message", p.message.empty() ? nlohmann::json(nullptr) : nlohmann::json(p.message)},
                         {"iterations", p.iterations},
                         {"solves", p.solves},
                         {"warm_started", p.warm_started},

@@ -80,7 +80,10 @@ ProgramStart program_start(const Mission& mission, const SimulationResult& gt, S
                      "the vehicle climbs vertically where the optimisation starts (end of the "
                      "pitch kick): the steering plane is undefined; give a kick or an initial "
                      "flight angle, or steer from lift-off");
-  return {from->at.t_s, from->at.x_eci};
+  ProgramStart start;
+  start.time_s = from->at.t_s;
+  start.state = from->at.x_eci;
+  return start;
 }
 
 // The samples of every burn phase (and coast) of the gravity turn `gt` from `start`
@@ -371,16 +374,33 @@ AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& pro
     const Span& sp = spans[k];
     const int n = std::max(2, static_cast<int>(std::ceil((sp.t1 - sp.t0) / sample_step_s - 1e-9)) + 1);
     const ProgramBurn* b = sp.coast ? nullptr : &burns[burn];
+    // Thrust and mass flow as the engine gives them: constant, or a throttle schedule's,
+    // linear in time within a phase, so the trapezoid integrates its mass exactly.
+    const bool scheduled = b && !b->engine.throttle.empty();
+    double t_prev = sp.t0, thrust_prev = b ? b->thrust_N : 0.0, mdot_prev = b ? b->mass_flow_kgps : 0.0;
+    if (scheduled) b->engine.vacuum_thrust_at(t_prev - b->ignition_time_s, thrust_prev, mdot_prev);
     const double m0 = m;
+    double m_prev = m, dv_prev = dv;
     for (int j = 0; j < n; ++j) {
       const double tj = j + 1 == n ? sp.t1 : sp.t0 + (sp.t1 - sp.t0) * j / (n - 1);
-      double mj = m0, dvj = dv;
-      if (b) {
+      double mj = m0, dvj = dv, thrust = 0.0, mdot = 0.0;
+      if (scheduled) {
+        b->engine.vacuum_thrust_at(tj - b->ignition_time_s, thrust, mdot);
+        mj = m_prev - 0.5 * (mdot_prev + mdot) * (tj - t_prev);
+        if (!(mj > 0.0)) throw InputError(f, "vehicle", "a burn phase burns more than the vehicle's mass");
+        dvj = dv_prev + (thrust_prev + thrust) / (mdot_prev + mdot) * std::log(m_prev / mj);
+      } else if (b) {
+        thrust = b->thrust_N;
         mj = m0 - b->mass_flow_kgps * (tj - sp.t0);
         if (!(mj > 0.0)) throw InputError(f, "vehicle", "a burn phase burns more than the vehicle's mass");
         dvj = dv + b->thrust_N / b->mass_flow_kgps * std::log(m0 / mj);
       }
-      samples.push_back({tj, mj, dvj, k, b ? b->thrust_N / mj : 0.0});
+      samples.push_back({tj, mj, dvj, k, b ? thrust / mj : 0.0});
+      t_prev = tj;
+      thrust_prev = thrust;
+      mdot_prev = mdot;
+      m_prev = mj;
+      dv_prev = dvj;
     }
     m = samples.back().mass_kg;
     dv = samples.back().dv_mps;

@@ -107,10 +107,22 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
         p.dual_warm_start = true;
         m.vehicle.payload_kg = predicted_payload(curve, h, mission.vehicle.payload_kg);
       }
-      const OptimizeReport rep = optimize(m, p);
       PayloadMapPoint pt;
       pt.altitude_km = h;
       pt.inclination_deg = incl;
+      // Every target passed validate(): what fails here is this point's own start (its
+      // guess flight), which leaves the rest of the map to solve.
+      OptimizeReport rep;
+      try {
+        rep = optimize(m, p);
+      } catch (const InputError& e) {
+        pt.status = "not_started";
+        pt.message = e.what();
+        pt.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+        map.points.push_back(pt);
+        if (on_point) on_point(map.points.back());
+        continue;
+      }
       pt.status = rep.status;
       if (rep.status == "solved" && rep.verified()) pt.payload_kg = rep.solution.payload_kg;
       if (rep.resimulated) pt.reflown_orbit = rep.resimulated->orbit;

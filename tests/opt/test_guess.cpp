@@ -190,3 +190,36 @@ TEST(OptGuess, RobustnessMatrixCorner) {
   std::sort(iterations.begin(), iterations.end());
   EXPECT_LE(0.5 * (iterations[1] + iterations[2]), 25.0);
 }
+
+// A throttle schedule in the interpolated guess: each burn phase's mass falls by the
+// propellant its schedule burns (the integrated throttle, Vehicle::burn_phases), not by
+// the full flow over the phase; at full flow the Kourou stage 1 (throttled through max
+// q) would burn more than the vehicle's mass.
+TEST(OptGuess, InterpolatedGuessBurnsTheThrottleSchedulesPropellant) {
+  const CaseFile c = load_case_file(source("data/cases/liquid_kourou.toml"));
+  const Vehicle& veh = c.mission.vehicle;
+  const std::vector<BurnPhase> phases = veh.burn_phases();
+  bool throttled = false;
+  for (const BurnPhase& bp : phases) throttled = throttled || !bp.throttle.empty();
+  ASSERT_TRUE(throttled) << "the case must fly a throttle schedule";
+  ProgramOptions program;
+  program.steer_from = SteerFrom::kLiftoff;
+  GuessSettings settings;
+  settings.from = GuessFrom::kInterpolate;
+  OrbitTarget orbit;
+  orbit.circular_altitude_m = 300e3;
+  const GuessTarget target = guess_target(c.mission.earth, std::nullopt, orbit);
+  const SimulatedStart s = start_with_guess(c.mission, c.sim, program, target, settings);
+  ASSERT_EQ(s.guess.phases.size(), phases.size());
+  double burnt_total = 0.0;
+  for (std::size_t k = 0; k < phases.size(); ++k) {
+    const PhaseGuess& g = s.guess.phases[k];
+    const double burnt = phases[k].throttle.empty() ? phases[k].mdot_kgps * phases[k].duration_s()
+                                                    : phases[k].propellant_burnt_kg();
+    EXPECT_NEAR(g.state.front()(6) - g.state.back()(6), burnt, 1e-6 * burnt) << "phase " << k;
+    burnt_total += burnt;
+  }
+  double propellant = 0.0;
+  for (const Stage& st : veh.stages) propellant += st.propellant_kg;
+  EXPECT_NEAR(burnt_total, propellant, 1e-6 * propellant);
+}

@@ -113,6 +113,30 @@ TEST(PayloadMap, PayloadFallsWithAltitudeOnThePaperCase) {
   EXPECT_GT(*map.points[1].payload_kg, *map.points[2].payload_kg);
 }
 
+// A point whose start cannot be made (here: the fairing's trigger altitude lies above
+// anything the guess flight reaches) is reported as such, with the reason naming the
+// case key, and the map goes on to its next point instead of ending.
+TEST(PayloadMap, PointWithoutAStartIsReportedAndTheMapGoesOn) {
+  CaseFile c = load_case_file(source("data/cases/liquid_kourou_fairing_altitude.toml"));
+  ASSERT_EQ(c.mission.vehicle.jettisons.size(), 1u);
+  ASSERT_EQ(c.mission.vehicle.jettisons[0].trigger, Jettison::Trigger::kAltitude);
+  c.mission.vehicle.jettisons[0].value = 5000e3;
+  PayloadMapRequest rq;
+  rq.base.sim = c.sim;
+  rq.base.fits_dir = source("data/fits");
+  rq.altitudes_km = {350.0, 400.0};
+  std::size_t reported = 0;
+  const PayloadMap map = payload_map(c.mission, rq, [&](const PayloadMapPoint&) { ++reported; });
+  ASSERT_EQ(map.points.size(), 2u);
+  EXPECT_EQ(reported, 2u);
+  for (const PayloadMapPoint& p : map.points) {
+    EXPECT_EQ(p.status, "not_started");
+    EXPECT_FALSE(p.payload_kg);
+    EXPECT_FALSE(p.reflown_orbit);
+    EXPECT_NE(p.message.find("vehicle.jettison[0].altitude_m"), std::string::npos) << p.message;
+  }
+}
+
 // A solve in a SolverSession re-optimises the kept Ipopt application: from the same
 // warm start it reaches the answer of a new application (the 350 km target's, not the
 // 300 km one the application last solved: the bounds are the new problem's), verified by

@@ -48,7 +48,11 @@ struct PayloadMapRequest {
 struct PayloadMapPoint {
   double altitude_km = 0.0;
   std::optional<double> inclination_deg;  ///< the target's; none without an inclination list
-  std::string status;                     ///< OptimizeReport::status ("solved" when verified)
+  /// OptimizeReport::status ("solved" when verified), or "not_started" when the point's
+  /// start or guess could not be made (a flight that never meets the program's
+  /// assumptions at this orbit); `message` then says why.
+  std::string status;
+  std::string message;
   std::optional<double> payload_kg;       ///< only for a verified point
   std::optional<OrbitalElements> reflown_orbit;  ///< the re-flight's, when there is one
   int iterations = 0;                     ///< Ipopt iterations, summed over the point's solves
