@@ -714,21 +714,22 @@ CaseFile build(const toml::table& doc, const std::string& source, const std::str
         j.mass_kg = s.number("mass_kg");
         need_range(s, "mass_kg", j.mass_kg);
         const char* trigger = nullptr;
-        for (const char* k : {"time_s", "altitude_m", "dynamic_pressure_below_pa"})
+        for (const char* k : {"time_s", "altitude_m", "dynamic_pressure_below_pa", "heat_flux_below_w_m2"})
           if (s.has(k)) {
             if (trigger)
-              throw InputError(source, s.key(k), "give exactly one of time_s, altitude_m and dynamic_pressure_below_pa");
+              throw InputError(source, s.key(k), "give exactly one of time_s, altitude_m, dynamic_pressure_below_pa and heat_flux_below_w_m2");
             trigger = k;
           }
         if (!trigger)
-          throw InputError(source, s.key("time_s"), "give exactly one of time_s, altitude_m and dynamic_pressure_below_pa");
+          throw InputError(source, s.key("time_s"), "give exactly one of time_s, altitude_m, dynamic_pressure_below_pa and heat_flux_below_w_m2");
         j.value = s.number(trigger);
         need_range(s, trigger, j.value);
         const std::string t = trigger;
-        j.trigger = t == "time_s" ? Jettison::Trigger::kTime
-                    : t == "altitude_m" ? Jettison::Trigger::kAltitude : Jettison::Trigger::kDynamicPressureBelow;
+        for (const Jettison::Trigger k : {Jettison::Trigger::kTime, Jettison::Trigger::kAltitude,
+                                          Jettison::Trigger::kDynamicPressureBelow, Jettison::Trigger::kHeatFluxBelow})
+          if (t == Jettison::key_of(k)) j.trigger = k;
         if (s.has("stage") && j.trigger != Jettison::Trigger::kTime)
-          throw InputError(source, s.key("stage"), "goes with time_s only (an altitude or a pressure needs no clock)");
+          throw InputError(source, s.key("stage"), "goes with time_s only (an altitude, a pressure or a heat flux needs no clock)");
         const long stage = s.integer_or("stage");
         need_range(s, "stage", static_cast<double>(stage));
         if (stage > static_cast<long>(m.vehicle.stages.size()))

@@ -309,16 +309,21 @@ std::vector<CaseKey> make_rows() {
                   .required().unit("kg").min(0.0, true).max(1e9).example("120.0"));
   r.push_back(Row("vehicle.jettison", "time_s", T::kNumber,
                   "dropped this long after the ignition of `stage`, within its burn; give exactly one of time_s, "
-                  "altitude_m and dynamic_pressure_below_pa")
+                  "altitude_m, dynamic_pressure_below_pa and heat_flux_below_w_m2")
                   .unit("s").range(1e-3, 1e6).example("100.0"));
   r.push_back(Row("vehicle.jettison", "stage", T::kInteger, "with time_s: the core stage whose ignition starts the clock (1: lift-off)")
                   .def(1).min(1).note("at most the number of stages").example("1"));
   r.push_back(Row("vehicle.jettison", "altitude_m", T::kNumber,
-                  "dropped when the vehicle climbs through this altitude (simulator only; the optimiser refuses it)")
+                  "dropped when the vehicle climbs through this geodetic altitude (the optimiser places the drop "
+                  "at a boundary of free time on it)")
                   .unit("m").min(0.0, true).max(1e7).example("110000.0"));
   r.push_back(Row("vehicle.jettison", "dynamic_pressure_below_pa", T::kNumber,
-                  "dropped when the dynamic pressure falls through this value (simulator only; the optimiser refuses it)")
+                  "dropped when the dynamic pressure falls through this value (the optimiser likewise)")
                   .unit("Pa").min(0.0, true).max(1e7).example("50.0"));
+  r.push_back(Row("vehicle.jettison", "heat_flux_below_w_m2", T::kNumber,
+                  "dropped when the free-molecular heat flux 1/2 rho |v_rel|^3 falls through this value (the "
+                  "optimiser likewise)")
+                  .unit("W/m^2").min(0.0, true).max(1e9).example("1135.0"));
   r.push_back(Row("vehicle.jettison", "drag_area_m2", T::kNumber,
                   "drag reference area of the dropped body; with cd, the simulator follows it to impact as a body "
                   "of its own (without both the mass just leaves)")
@@ -550,7 +555,7 @@ const std::vector<CaseKeyGroup>& case_key_groups() {
       {"vehicle.boosters", {"burn_time_s", "thrust_vac_n"}, true},
       {"vehicle.stages", {"isp_sl_s", "nozzle_exit_area_m2"}, false},
       {"vehicle.boosters", {"isp_sl_s", "nozzle_exit_area_m2"}, false},
-      {"vehicle.jettison", {"time_s", "altitude_m", "dynamic_pressure_below_pa"}, true},
+      {"vehicle.jettison", {"time_s", "altitude_m", "dynamic_pressure_below_pa", "heat_flux_below_w_m2"}, true},
   };
   return groups;
 }

@@ -94,8 +94,7 @@ Vehicle with_timed_jettisons(const Vehicle& vehicle, const std::vector<JettisonT
 namespace {
 
 std::string trigger_key(const Vehicle& veh, std::size_t e) {
-  return "vehicle.jettison[" + std::to_string(e) + "]." +
-         (veh.jettisons[e].trigger == Jettison::Trigger::kAltitude ? "altitude_m" : "dynamic_pressure_below_pa");
+  return "vehicle.jettison[" + std::to_string(e) + "]." + Jettison::key_of(veh.jettisons[e].trigger);
 }
 
 // Refuses an altitude- or pressure-triggered jettison the program cannot drop at a

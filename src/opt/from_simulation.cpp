@@ -175,15 +175,16 @@ std::vector<JettisonTiming> event_jettison_timings(const Mission& mission, const
       return f.kind == EventKind::kJettison && f.body == 0 && f.jettison == static_cast<int>(e) + 1;
     });
     if (it == r.events.end()) {
-      const bool altitude = j.trigger == Jettison::Trigger::kAltitude;
+      const char* what = j.trigger == Jettison::Trigger::kAltitude ? "climbs through this altitude"
+                         : j.trigger == Jettison::Trigger::kHeatFluxBelow
+                             ? "sees the free-molecular heat flux fall through this value"
+                             : "sees the dynamic pressure fall through this value";
       char buf[300];
       std::snprintf(buf, sizeof buf,
                     "the gravity turn the optimiser starts from never %s (%s): the optimiser drops the mass where "
                     "that flight meets the trigger",
-                    altitude ? "climbs through this altitude" : "sees the dynamic pressure fall through this value",
-                    r.termination.empty() ? "it reaches injection without" : r.termination.c_str());
-      why = "vehicle.jettison[" + std::to_string(e) + "]." + (altitude ? "altitude_m" : "dynamic_pressure_below_pa") +
-            "|" + buf;
+                    what, r.termination.empty() ? "it reaches injection without" : r.termination.c_str());
+      why = "vehicle.jettison[" + std::to_string(e) + "]." + Jettison::key_of(j.trigger) + "|" + buf;
       return {};
     }
     double ignition_s = 0.0;  // stage 1: lift-off

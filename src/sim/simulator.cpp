@@ -308,7 +308,7 @@ class FlightSystem final : public OdeSystem {
     dirs[kRootMaxQ] = -1;    // dq/dt falls through zero at a maximum of q
     dirs[kRootApogee] = -1;  // r-dot falls through zero at apogee
     dirs[kRootImpact] = -1;  // altitude falls through zero
-    for (std::size_t i = 0; i < untimed_.size(); ++i)  // climbing through an altitude, q falling through a value
+    for (std::size_t i = 0; i < untimed_.size(); ++i)  // climbing through an altitude, q or the heat flux falling
       dirs[kNumRoots + i] = m_.vehicle.jettisons[static_cast<std::size_t>(untimed_[i])].trigger ==
                                     Jettison::Trigger::kAltitude ? 1 : -1;
   }
@@ -328,8 +328,10 @@ class FlightSystem final : public OdeSystem {
                                               : surface_height_m(m_.earth, Vec3<double>(x.head<3>()));
         g[kNumRoots + i] = h - j.value;
       } else {
-        // The q of the force model: the flown (dispersed) density, the air-relative velocity in the wind.
-        g[kNumRoots + i] = aero_state(m_.earth, m_.flown_atmosphere(), x, m_.wind_model()).dynamic_pressure_pa - j.value;
+        // q or ½ρv³ of the force model: the flown (dispersed) density, the air-relative velocity in the wind.
+        const AeroState<double> a = aero_state(m_.earth, m_.flown_atmosphere(), x, m_.wind_model());
+        g[kNumRoots + i] = (j.trigger == Jettison::Trigger::kHeatFluxBelow ? free_molecular_heat_flux(a)
+                                                                            : a.dynamic_pressure_pa) - j.value;
       }
     }
     const Vec3<double> r = x.head<3>(), v = x.segment<3>(3);

@@ -40,6 +40,14 @@ const FlightEvent* reflown_drop(const OptimizeReport& rep) {
   return it == ev.end() ? nullptr : &*it;
 }
 
+// Verified by the re-flight, with the one event-triggered drop placed by the program.
+::testing::AssertionResult solved_with_one_event_drop(const OptimizeReport& rep) {
+  if (rep.status != "solved") return ::testing::AssertionFailure() << "status " << rep.status;
+  if (rep.solution.event_jettisons.size() != 1)
+    return ::testing::AssertionFailure() << rep.solution.event_jettisons.size() << " event drops";
+  return ::testing::AssertionSuccess();
+}
+
 // The state of the solution at the end of the burn its event jettison ends.
 Eigen::VectorXd boundary_state(const OptimizeReport& rep, double t_s) {
   for (const PhaseTrajectory& ph : rep.result.phases)
@@ -145,8 +153,7 @@ TEST(EventJettison, PressureTriggeredFairingDropsOnTheFallingSide) {
   const double q_drop = 2e3;
   const CaseFile c = kourou(Jettison::Trigger::kDynamicPressureBelow, q_drop);
   const OptimizeReport rep = optimize(c.mission, kourou_request(c));
-  ASSERT_EQ(rep.status, "solved");
-  ASSERT_EQ(rep.solution.event_jettisons.size(), 1u);
+  ASSERT_TRUE(solved_with_one_event_drop(rep));
   const JettisonTiming& e = rep.solution.event_jettisons[0];
   // After the maximum of q (the re-flight's), where the re-flight drops it.
   const FlightEvent* max_q = rep.resimulated->simulation.max_q();
@@ -159,6 +166,33 @@ TEST(EventJettison, PressureTriggeredFairingDropsOnTheFallingSide) {
   std::printf("pressure trigger: payload %.2f kg, boundary %.3f s (stage %d, re-flown drop %.3f s), perigee %.2f km, "
               "apogee %.2f km, iterations %d in %d solves\n",
               rep.solution.payload_kg, e.t_s, e.stage, drop->at.t_s,
+              (rep.resimulated->orbit.perigee_radius_m() - 6378137.0) / 1e3,
+              (rep.resimulated->orbit.apogee_radius_m() - 6378137.0) / 1e3, rep.iterations_total, rep.solves);
+}
+
+// The usual fairing criterion: the free-molecular heat flux ½ρv³ falling through
+// 1135 W/m². The re-flight drops it where its own flux (recomputed from the flown air at
+// the drop's state) meets the value, at the optimiser's boundary and after max q.
+TEST(EventJettison, HeatFluxTriggeredFairingVerifiesOnTheReflight) {
+  const double flux = 1135.0;
+  const CaseFile c = kourou(Jettison::Trigger::kHeatFluxBelow, flux);
+  const OptimizeReport rep = optimize(c.mission, kourou_request(c));
+  ASSERT_TRUE(solved_with_one_event_drop(rep));
+  const JettisonTiming& e = rep.solution.event_jettisons[0];
+  const FlightEvent* drop = reflown_drop(rep);
+  ASSERT_NE(drop, nullptr);
+  const AeroState<double> a =
+      aero_state(c.mission.earth, c.mission.flown_atmosphere(), drop->at.x_eci, c.mission.wind_model());
+  EXPECT_NEAR(0.5 * a.density_kgpm3 * std::pow(a.speed_mps, 3), flux, 0.01 * flux);
+  EXPECT_NEAR(drop->at.t_s, e.t_s, 0.1);
+  const FlightEvent* max_q = rep.resimulated->simulation.max_q();
+  ASSERT_NE(max_q, nullptr);
+  EXPECT_GT(e.t_s, max_q->at.t_s);
+  // The flux, not q, sets the drop: q is far below 1135 Pa there.
+  EXPECT_LT(drop->at.dynamic_pressure_pa, 0.1 * flux);
+  std::printf("heat-flux trigger: payload %.2f kg, boundary %.3f s (stage %d, re-flown drop %.3f s at %.1f km), "
+              "perigee %.2f km, apogee %.2f km, iterations %d in %d solves\n",
+              rep.solution.payload_kg, e.t_s, e.stage, drop->at.t_s, drop->at.altitude_m / 1e3,
               (rep.resimulated->orbit.perigee_radius_m() - 6378137.0) / 1e3,
               (rep.resimulated->orbit.apogee_radius_m() - 6378137.0) / 1e3, rep.iterations_total, rep.solves);
 }

@@ -174,32 +174,70 @@ TEST(EngineFlight, AltitudeAndPressureTriggersFireOnTheirValues) {
 // The falling-q trigger watches the q of the force model: the dispersed density
 // (density_scale) and the velocity relative to the air in a wind. Recomputed here
 // from the atmosphere table at the event's altitude, the scale, and v − ω × r − wind.
-TEST(EngineFlight, PressureTriggerUsesTheDispersedAirAndTheWind) {
+//
+// The paper case in air 1.25 times denser than the table with a constant 40 m/s wind
+// towards the east, dropping one mass by `trigger`, flown; and the independent
+// recomputation of the flown density and air-relative speed at a state.
+struct WindyDrop {
+  static constexpr double kScale = 1.25, kEastMps = 40.0;
   Mission m = load_default_case().mission;
-  m.density_scale = 1.25;
-  WindProfile w;
-  w.altitude_m = {0.0};
-  w.east_mps = {40.0};  // a constant wind towards the east
-  w.north_mps = {0.0};
-  m.wind = w;
-  Jettison q;
-  q.name = "cover";
-  q.mass_kg = 2.0;
-  q.trigger = Jettison::Trigger::kDynamicPressureBelow;
-  q.value = 5000.0;
-  m.vehicle.jettisons = {q};
-  const SimulationResult r = simulate(m, quiet());
-  const FlightEvent* e = find_event(r, EventKind::kJettison);
+  SimulationResult r;
+  explicit WindyDrop(Jettison::Trigger trigger, double value) {
+    m.density_scale = kScale;
+    WindProfile w;
+    w.altitude_m = {0.0};
+    w.east_mps = {kEastMps};
+    w.north_mps = {0.0};
+    m.wind = w;
+    Jettison j;
+    j.name = "cover";
+    j.mass_kg = 2.0;
+    j.trigger = trigger;
+    j.value = value;
+    m.vehicle.jettisons = {j};
+    r = simulate(m, quiet());
+  }
+  double altitude_m(const Vec7<double>& x) const { return x.head<3>().norm() - m.earth.radius_m; }  // the sphere
+  double table_density(const Vec7<double>& x) const {
+    return atmosphere_at(m.atmosphere_model(), altitude_m(x)).density_kgpm3;
+  }
+  Vec3<double> ground_velocity(const Vec7<double>& x) const {
+    const Vec3<double> pos = x.head<3>();
+    return Vec3<double>(x.segment<3>(3)) - Vec3<double>(0.0, 0.0, m.earth.omega_radps).cross(pos);
+  }
+  double air_speed(const Vec7<double>& x) const {
+    const Vec3<double> pos = x.head<3>();
+    const Vec3<double> east = Vec3<double>(0.0, 0.0, 1.0).cross(pos).normalized();
+    return (ground_velocity(x) - kEastMps * east).norm();
+  }
+};
+
+TEST(EngineFlight, PressureTriggerUsesTheDispersedAirAndTheWind) {
+  const WindyDrop d(Jettison::Trigger::kDynamicPressureBelow, 5000.0);
+  const FlightEvent* e = find_event(d.r, EventKind::kJettison);
   ASSERT_NE(e, nullptr);
-  const Vec3<double> pos = e->at.x_eci.head<3>(), v = e->at.x_eci.segment<3>(3);
-  const double h = pos.norm() - m.earth.radius_m;  // the paper's sphere
-  const double rho = atmosphere_at(m.atmosphere_model(), h).density_kgpm3;
-  const Vec3<double> east = Vec3<double>(0.0, 0.0, 1.0).cross(pos).normalized();
-  const Vec3<double> v_ground = v - Vec3<double>(0.0, 0.0, m.earth.omega_radps).cross(pos);
-  const double q_flown = 0.5 * 1.25 * rho * (v_ground - 40.0 * east).squaredNorm();
-  EXPECT_NEAR(q_flown, 5000.0, 0.05);
+  const double rho = d.table_density(e->at.x_eci), speed = d.air_speed(e->at.x_eci);
+  EXPECT_NEAR(0.5 * WindyDrop::kScale * rho * speed * speed, 5000.0, 0.05);
   // The undispersed still air gives another q there: the trigger would fire elsewhere.
-  EXPECT_GT(std::fabs(0.5 * rho * v_ground.squaredNorm() - 5000.0), 500.0);
+  EXPECT_GT(std::fabs(0.5 * rho * d.ground_velocity(e->at.x_eci).squaredNorm() - 5000.0), 500.0);
+}
+
+// The free-molecular heat-flux trigger: the drop where ½ρ|v_rel|³ of the flown air falls
+// through the value, recomputed as above; after the flux's peak, and not where q
+// would put it (the flux is q times the speed, a few km/s).
+TEST(EngineFlight, HeatFluxTriggerFiresWhereHalfRhoVCubedFallsThroughItsValue) {
+  const WindyDrop d(Jettison::Trigger::kHeatFluxBelow, 1135.0);
+  const FlightEvent* e = find_event(d.r, EventKind::kJettison);
+  ASSERT_NE(e, nullptr);
+  const double rho = WindyDrop::kScale * d.table_density(e->at.x_eci), speed = d.air_speed(e->at.x_eci);
+  EXPECT_NEAR(0.5 * rho * speed * speed * speed, 1135.0, 0.05);
+  const FlightEvent* mq = d.r.max_q();
+  ASSERT_NE(mq, nullptr);
+  EXPECT_GT(e->at.t_s, mq->at.t_s);
+  EXPECT_GT(d.altitude_m(e->at.x_eci), 60e3);
+  EXPECT_LT(0.5 * rho * speed * speed, 1.0);
+  ASSERT_TRUE(d.r.injection.has_value());
+  EXPECT_LT(e->at.t_s, d.r.injection->t_s);
 }
 
 TEST(EngineFlight, JettisonInputIsCheckedByFileAndKey) {
@@ -218,6 +256,9 @@ TEST(EngineFlight, JettisonInputIsCheckedByFileAndKey) {
       {"altitude_m = 1e5\nstage = 1\n", "vehicle.jettison[0].stage", "time_s only"},
       {"time_s = 20.0\nstage = 2\n", "vehicle.jettison[0].stage", "core stage"},
       {"dynamic_pressure_below_pa = -1.0\n", "vehicle.jettison[0].dynamic_pressure_below_pa", "must lie"},
+      {"heat_flux_below_w_m2 = 0.0\n", "vehicle.jettison[0].heat_flux_below_w_m2", "must lie"},
+      {"heat_flux_below_w_m2 = 1135.0\naltitude_m = 1e5\n", "vehicle.jettison[0].heat_flux_below_w_m2", "exactly one"},
+      {"heat_flux_below_w_m2 = 1135.0\nstage = 1\n", "vehicle.jettison[0].stage", "time_s only"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.keys);

@@ -44,6 +44,13 @@ struct AeroState {
   T pressure_pa;  ///< ambient static pressure (the nozzle's back pressure)
 };
 
+/// Free-molecular heat flux on a surface normal to the air-relative velocity,
+/// ½ρ|v_rel|³ (W/m², full accommodation): the criterion of a fairing drop.
+template <class T>
+T free_molecular_heat_flux(const AeroState<T>& a) {
+  return 0.5 * a.density_kgpm3 * a.speed_mps * a.speed_mps * a.speed_mps;
+}
+
 template <class T>
 void local_axes_eci(const Vec3<T>& r, Vec3<T>& up, Vec3<T>& east, Vec3<T>& north);
 template <class T>

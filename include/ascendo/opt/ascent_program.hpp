@@ -617,19 +617,23 @@ void AscentProgram<A, C>::add_event_triggers() {
           {0.0}, {0.0}, {value});
       continue;
     }
-    const auto q_of = [earth, atm, wind](const auto* x) {
+    // q, or the free-molecular heat flux ½ρv³, as the simulator's trigger measures it.
+    const bool heat = j.trigger == Jettison::Trigger::kHeatFluxBelow;
+    const auto q_of = [earth, atm, wind, heat](const auto* x) {
       using T = std::decay_t<decltype(x[0])>;
       Vec7<T> xx;
       xx << x[0], x[1], x[2], x[3], x[4], x[5], x[6];
-      return aero_state(earth, atm, xx, wind ? &*wind : nullptr).dynamic_pressure_pa;
+      const AeroState<T> a = aero_state(earth, atm, xx, wind ? &*wind : nullptr);
+      return heat ? free_molecular_heat_flux(a) : a.dynamic_pressure_pa;
     };
+    const std::string what = heat ? "free-molecular heat flux" : "dynamic pressure";
     problem_.add_function_constraint<7, 1>(
-        "jettison " + j.name + " at its dynamic pressure", gather_inputs<7>({{xf.offset, 7}}),
+        "jettison " + j.name + " at its " + what, gather_inputs<7>({{xf.offset, 7}}),
         [q_of, value](const auto* in, auto* g) { g[0] = q_of(in) - value; }, {0.0}, {0.0}, {value});
-    // The simulator drops it where q falls through the value: q stays below it over
-    // the next burn phase, so the boundary is on the falling side of the q peak.
+    // The simulator drops it where the value is crossed falling: it stays below over
+    // the next burn phase, so the boundary is on the falling side of the peak.
     problem_.add_path_constraint<7, 3, 0, 1>(
-        burns_.at(k + 1), "dynamic pressure below the trigger of jettison " + j.name,
+        burns_.at(k + 1), what + " below the trigger of jettison " + j.name,
         [q_of](const auto&, const auto* x, const auto*, const auto*, auto* g) { g[0] = q_of(x); }, {-kInf}, {value},
         {value});
   }

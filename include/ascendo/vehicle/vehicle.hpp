@@ -117,8 +117,10 @@ struct BoosterGroup {
 
 /// A mass the vehicle drops in flight (a payload fairing, an interstage skirt): at a
 /// time after the ignition of a core stage, within that stage's burn (`stage` 1:
-/// after lift-off), at an altitude reached climbing, or when the dynamic pressure
-/// falls below a value. It is part of the vehicle's mass until then.
+/// after lift-off), at an altitude reached climbing, when the dynamic pressure falls
+/// below a value, or when the free-molecular heat flux ½ρ|v_rel|³ on a surface facing
+/// the air-relative velocity falls below a value (the usual criterion of a fairing
+/// drop, about 1.1 kW/m²). It is part of the vehicle's mass until then.
 ///
 /// With a drag area and a drag coefficient (both, or neither) the dropped mass is a
 /// body of its own that the simulator follows to its impact like a spent stage:
@@ -126,7 +128,17 @@ struct BoosterGroup {
 /// velocity (a constant cd: a tumbling fairing half has no Mach table of its own).
 /// Without them the mass just leaves the vehicle.
 struct Jettison {
-  enum class Trigger { kTime, kAltitude, kDynamicPressureBelow };
+  enum class Trigger { kTime, kAltitude, kDynamicPressureBelow, kHeatFluxBelow };
+  /// The case-file key that gives the trigger's value.
+  static const char* key_of(Trigger t) {
+    switch (t) {
+      case Trigger::kTime: return "time_s";
+      case Trigger::kAltitude: return "altitude_m";
+      case Trigger::kDynamicPressureBelow: return "dynamic_pressure_below_pa";
+      case Trigger::kHeatFluxBelow: return "heat_flux_below_w_m2";
+    }
+    return "time_s";
+  }
   std::string name;
   double mass_kg = 0.0;
   Trigger trigger = Trigger::kTime;
@@ -373,7 +385,7 @@ struct Vehicle {
         if (!(std::isfinite(j.value) && j.value > kMinGapS))
           throw InputError(file, p + "time_s", "must be finite and more than 1 ms after the ignition, got " + number_text(j.value));
       } else {
-        positive(j.value, p + (j.trigger == Jettison::Trigger::kAltitude ? "altitude_m" : "dynamic_pressure_below_pa"));
+        positive(j.value, p + Jettison::key_of(j.trigger));
       }
       if (j.drag_area_m2.has_value() != j.cd.has_value())
         throw InputError(file, p + (j.cd ? "drag_area_m2" : "cd"),
