@@ -150,7 +150,13 @@ void run(const OptimizeArgs& a) {
   FitSearch search;
   search.fits_dir = a.fits_dir;
   rq.models = optimiser_models(c.mission, search);
-  if (!a.guess_dir.empty()) rq.guess = read_optimize_guess(a.guess_dir, c.mission.earth, c.mission.vehicle.burn_phases().size());
+  if (!a.guess_dir.empty()) {
+    // The program's burn phases: the vehicle's, each cut once more where an altitude-,
+    // pressure- or heat-flux-triggered jettison drops its mass (as --csv numbers them).
+    std::size_t phases = c.mission.vehicle.burn_phases().size();
+    for (const Jettison& j : c.mission.vehicle.jettisons) phases += j.trigger == Jettison::Trigger::kTime ? 0 : 1;
+    rq.guess = read_optimize_guess(a.guess_dir, c.mission.earth, phases);
+  }
   if (!a.export_guess.empty()) {
     const nlohmann::json j = ascent_problem_json(c.mission, rq, opt::prepare(c.mission, rq));
     // nlohmann_json writes doubles round-trip exact; every write is checked.

@@ -311,3 +311,22 @@ if(TARGET ascendo_cli)
       ${PROJECT_SOURCE_DIR}/data/fits ${PROJECT_BINARY_DIR}/cli-test-out/liquid-kourou-restart)
   set_tests_properties(cli_liquid_kourou_restart_optimize PROPERTIES LABELS slow)
 endif()
+
+# --guess DIR on a case whose fairing drops at an altitude: the files --csv wrote number
+# the program's burn phases (the stage-2 burn cut at the drop), and the solve started
+# from them verifies.
+if(TARGET ascendo_cli)
+  set(_fairing_guess ${PROJECT_BINARY_DIR}/cli-test-out/fairing-altitude-guess)
+  set(_fairing_args --fits ${PROJECT_SOURCE_DIR}/data/fits --target circular_km=400 --maximize payload
+    --max-aoa-deg 5 --max-q-kpa 45)
+  add_test(NAME cli_fairing_altitude_writes_guess
+    COMMAND ascendo_cli optimize ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou_fairing_altitude.toml ${_fairing_args}
+      --csv ${_fairing_guess})
+  add_test(NAME cli_fairing_altitude_from_guess
+    COMMAND ascendo_cli optimize ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou_fairing_altitude.toml ${_fairing_args}
+      --guess ${_fairing_guess})
+  set_tests_properties(cli_fairing_altitude_writes_guess PROPERTIES FIXTURES_SETUP fairing_guess
+    PASS_REGULAR_EXPRESSION "status: solved")
+  set_tests_properties(cli_fairing_altitude_from_guess PROPERTIES FIXTURES_REQUIRED fairing_guess
+    PASS_REGULAR_EXPRESSION "status: solved.*guess: file.*jettison fairing at its trigger: t = 148\\.[0-9]+ s")
+endif()
