@@ -12,6 +12,7 @@
 // The include directory is Ipopt's own (pkg-config's -I.../coin, or ASCENDO_IPOPT_DIR).
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
+#include <IpUtils.hpp>
 #include <IpTNLP.hpp>
 #include <IpoptConfig.h>
 
@@ -355,6 +356,10 @@ struct SolverSession::Impl {
   Layout layout;
   SolverOptions options;                           // without progress and session
   int solves = 0, reused = 0;
+  // Ipopt's CPU clock (Ipopt::CpuTime) when `app` first solved: Ipopt 3.11 starts its
+  // max_cpu_time clock once per application, so a re-optimisation is allowed the limit
+  // plus what the process spent since.
+  double cpu_at_build = 0.0;
 };
 
 SolverSession::SolverSession() : impl_(std::make_unique<Impl>()) {}
@@ -385,6 +390,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
   res.reused_session = reuse;
   Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  const double cpu_at_start = Ipopt::CpuTime();
   try {
     app = reuse ? session->app : Ipopt::SmartPtr<Ipopt::IpoptApplication>(IpoptApplicationFactory());
     auto o = app->Options();
@@ -411,6 +417,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
     } else {
       // The kept spaces and symbolic analysis; the starting point and barrier are this solve's.
       o->SetStringValue("warm_start_same_structure", "yes");
+      o->SetNumericValue("max_cpu_time", options.max_cpu_time_s + (cpu_at_start - session->cpu_at_build));
       st = Ipopt::Solve_Succeeded;
     }
     o->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
@@ -431,7 +438,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
   if (session != nullptr) {
     ++session->solves;
     if (reuse) ++session->reused;
-    if (reuse && broken(st)) {
+    if (reuse && (broken(st) || st == Ipopt::Maximum_CpuTime_Exceeded)) {
       // The kept application failed where a new one may not: forget it and solve anew.
       options.session->reset();
       --session->solves;
@@ -442,6 +449,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
     if (!reuse && !broken(st) && tnlp->finalized_ && res.iterations > 0) {
       session->app = app;
       session->tnlp = tnlp;
+      session->cpu_at_build = cpu_at_start;
       session->layout = std::move(layout);
       session->options = options;
       session->options.progress = nullptr;

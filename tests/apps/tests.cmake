@@ -327,6 +327,8 @@ if(TARGET ascendo_cli)
       --guess ${_fairing_guess})
   set_tests_properties(cli_fairing_altitude_writes_guess PROPERTIES FIXTURES_SETUP fairing_guess
     PASS_REGULAR_EXPRESSION "status: solved")
+  set_tests_properties(cli_fairing_altitude_writes_guess cli_fairing_altitude_from_guess PROPERTIES
+    FAIL_REGULAR_EXPRESSION "error:")
   set_tests_properties(cli_fairing_altitude_from_guess PROPERTIES FIXTURES_REQUIRED fairing_guess
     PASS_REGULAR_EXPRESSION "status: solved.*guess: file.*jettison fairing at its trigger: t = 148\\.[0-9]+ s")
 endif()

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <string>
 
@@ -177,6 +178,30 @@ TEST(SolverSession, ReoptimisesTheKeptApplicationToTheNewProblemsAnswer) {
   EXPECT_EQ(other.status, "solved");
   EXPECT_FALSE(other.result.reused_session);
   EXPECT_EQ(session->reused_solves(), 1);
+}
+
+// Ipopt 3.11 starts an application's max_cpu_time clock at its first solve only: a
+// re-optimisation after the process has spent more than the limit elsewhere (flights,
+// re-flights, other points of a map) must still get the whole limit for itself.
+TEST(SolverSession, ReoptimisationGetsItsOwnCpuTimeLimit) {
+  const CaseFile c = load_default_case();
+  const auto session = std::make_shared<SolverSession>();
+  OptimizeRequest rq = circular(c, 300.0);
+  rq.solver.session = session;
+  rq.solver.max_cpu_time_s = 4.0;
+  const OptimizeReport first = optimize(c.mission, rq);
+  ASSERT_EQ(first.status, "solved");
+  // More CPU than the limit, spent outside Ipopt (the process's CPU clock; Ipopt reads
+  // its user time).
+  const std::clock_t t0 = std::clock();
+  volatile double sink = 0.0;
+  while (static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC < 1.25 * rq.solver.max_cpu_time_s)
+    for (int i = 0; i < 1000000; ++i) sink = sink + std::sqrt(sink + 1.0);  // user time, few clock reads
+  rq.warm_start = WarmStart::from(first.result);
+  const OptimizeReport again = optimize(c.mission, rq);
+  EXPECT_EQ(again.status, "solved") << again.result.brief_report();
+  EXPECT_TRUE(again.result.reused_session);
+  EXPECT_NEAR(again.solution.payload_kg, first.solution.payload_kg, 1e-4);
 }
 
 // After the kick the start depends on the payload, so each point is a fixed point of

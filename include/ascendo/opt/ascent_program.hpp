@@ -607,6 +607,17 @@ void AscentProgram<A, C>::add_event_triggers() {
     const Jettison& j = mission_.vehicle.jettisons.at(static_cast<std::size_t>(e.jettison));
     const double value = j.value;
     const VarBlock xf = problem_.phase(burns_[k]).final_state();
+    // Nothing happens to the steering at a drop: the thrust direction is continuous
+    // across the cut, as it is within the simulator's one phase there.
+    const PhaseLayout& before = problem_.phase(burns_[k]);
+    const VarBlock u_end = before.control(before.points() - 1), u_begin = problem_.phase(burns_.at(k + 1)).control(0);
+    problem_.add_function_constraint<6, 3>(
+        "thrust direction continuous across the drop of " + j.name,
+        gather_inputs<6>({{u_end.offset, 3}, {u_begin.offset, 3}}),
+        [](const auto* in, auto* g) {
+          for (int i = 0; i < 3; ++i) g[i] = in[i] - in[3 + i];
+        },
+        {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
     if (j.trigger == Jettison::Trigger::kAltitude) {
       problem_.add_function_constraint<3, 1>(
           "jettison " + j.name + " at its altitude", gather_inputs<3>({{xf.offset, 3}}),
