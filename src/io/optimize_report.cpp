@@ -342,14 +342,29 @@ std::vector<CsvFile> optimize_csv_files(const opt::OptimizeReport& rep) {
             "t_s,burn,r_km,altitude_km,speed_mps,inertial_speed_mps,flight_angle_deg,"
             "inertial_flight_angle_deg,azimuth_deg,latitude_deg,longitude_deg,mass_kg,"
             "x_m,y_m,z_m,vx_mps,vy_mps,vz_mps\n";
+  // The table numbers the vehicle's burn phases, as the simulator flies them: the two
+  // program phases around an altitude-, pressure- or heat-flux-triggered drop are one
+  // phase there, and the second's first row (the joint, where the thrust direction is
+  // continuous) is not repeated. states.csv keeps the program's phases (--guess).
+  const auto starts_at_event_cut = [&](std::size_t k) {
+    if (k == 0) return false;
+    for (const opt::JettisonTiming& e : rep.solution.event_jettisons)
+      if (std::fabs(burns[k]->time_s.front() - e.t_s) < 1e-9 && std::fabs(burns[k - 1]->time_s.back() - e.t_s) < 1e-9)
+        return true;
+    return false;
+  };
+  std::size_t table_burn = 0;
   for (std::size_t k = 0; k < burns.size(); ++k) {
     const opt::PhaseTrajectory& ph = *burns[k];
+    const bool joined = starts_at_event_cut(k);
+    if (!joined) ++table_burn;
     for (std::size_t j = 0; j < ph.time_s.size(); ++j) {
       const Vec7<double> x = ph.state[j].head<7>();
       const opt::SteeringAngles a = opt::steering_angles(m.earth, x, Vec3<double>(ph.control[j].head<3>()));
-      std::snprintf(buf, sizeof buf, "%.6f,%zu,%.9f,%.9f,%.9f", ph.time_s[j], k + 1, a.pitch_deg, a.yaw_deg,
+      std::ostringstream row;
+      std::snprintf(buf, sizeof buf, "%.6f,%zu,%.9f,%.9f,%.9f", ph.time_s[j], table_burn, a.pitch_deg, a.yaw_deg,
                     a.angle_of_attack_deg);
-      pitch << buf;
+      row << buf;
       if (!throttled.empty()) {
         const Stage& st = m.vehicle.stages.at(static_cast<std::size_t>(rep.burn_stage.at(k) - 1));
         // A scheduled stage's τ: its schedule at the time since its ignition (the row's
@@ -365,9 +380,9 @@ std::vector<CsvFile> optimize_csv_files(const opt::OptimizeReport& rep) {
           tau = st.throttle.at(ph.time_s[j] - ignition_s);
         }
         std::snprintf(buf, sizeof buf, ",%.9f", tau);
-        pitch << buf;
+        row << buf;
       }
-      pitch << "\n";
+      if (!(joined && j == 0)) pitch << row.str() << "\n";
       const FlightPoint p = describe_state(m, ph.time_s[j], x);
       std::snprintf(buf, sizeof buf,
                     "%.6f,%zu,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f\n",
@@ -564,21 +579,34 @@ opt::AscentGuess read_optimize_guess(const std::string& dir, const EarthModel& e
   const auto row = [](const CsvColumns& c, std::size_t i) {
     return "row " + std::to_string(i + 1) + " (line " + std::to_string(c.lines[i]) + ")";
   };
-  if (pc.values.at("t_s").size() != n)
-    throw InputError(pitch_path, "rows", "expected one row per row of " + states_path + " (" + std::to_string(n) +
-                                             "), got " + std::to_string(pc.values.at("t_s").size()));
+  const std::vector<double>& pt = pc.values.at("t_s");
+  const std::vector<double>& pb = pc.values.at("burn");
+  const std::size_t np = pt.size();
   opt::AscentGuess g;
   g.phases.resize(burn_phases);
+  // Both files print the time with 6 decimals at the same points, with one exception:
+  // where the program cuts a burn at an event-triggered drop, states.csv starts the next
+  // program phase at the joint and pitch_program.csv (numbered by the vehicle's phases,
+  // as the simulator flies it) does not repeat that row; the joint's direction is the
+  // row before it (the thrust direction is continuous there).
+  std::size_t ip = 0, joints = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double b = burn[i];
     if (!(b >= 1.0 && b <= static_cast<double>(burn_phases) && b == std::floor(b)))
       throw InputError(states_path, row(st, i) + ", column burn",
                        "must be a burn phase number 1.." + std::to_string(burn_phases) + " of this vehicle, got " +
                            number_text(b));
-    // Both files print the time with 6 decimals at the same points.
-    if (pc.values.at("burn")[i] != b || std::fabs(pc.values.at("t_s")[i] - t[i]) > 1e-6)
-      throw InputError(pitch_path, row(pc, i) + ", columns t_s and burn",
+    const bool joint = i > 0 && ip > 0 && b == burn[i - 1] + 1 && std::fabs(t[i] - t[i - 1]) <= 1e-6 &&
+                       (ip == np || !(std::fabs(pt[ip] - t[i]) <= 1e-6 && pb[ip] == pb[ip - 1] + 1));
+    if (joint) ++joints;
+    const std::size_t k = joint ? ip - 1 : ip;
+    if (k >= np)
+      throw InputError(pitch_path, "rows", "ends before " + states_path + " " + row(st, i) +
+                                               ": the two files must list the same points");
+    if (pb[k] + static_cast<double>(joints) != b || std::fabs(pt[k] - t[i]) > 1e-6)
+      throw InputError(pitch_path, row(pc, k) + ", columns t_s and burn",
                        "differ from " + states_path + " " + row(st, i) + ": the two files must list the same points");
+    if (!joint) ++ip;
     opt::PhaseGuess& ph = g.phases[static_cast<std::size_t>(b) - 1];
     if (!ph.time_s.empty() && !(t[i] >= ph.time_s.back()))
       throw InputError(states_path, row(st, i) + ", column t_s", "times must not decrease within a burn");
@@ -593,12 +621,16 @@ opt::AscentGuess read_optimize_guess(const std::string& dir, const EarthModel& e
       throw InputError(states_path, row(st, i) + ", columns x_m, y_m, z_m", "the position lies far below the surface");
     Vec3<double> up, east, north;
     local_axes_eci(earth, r, up, east, north);
-    const double p = deg_to_rad(pc.values.at("pitch_deg")[i]), y = deg_to_rad(pc.values.at("yaw_deg")[i]);
+    const double p = deg_to_rad(pc.values.at("pitch_deg")[k]), y = deg_to_rad(pc.values.at("yaw_deg")[k]);
     const Vec3<double> d = std::cos(p) * up + std::sin(p) * (std::cos(y) * north + std::sin(y) * east);
     ph.time_s.push_back(t[i]);
     ph.state.push_back(x);
     ph.control.push_back(Eigen::VectorXd(d));
   }
+  if (ip != np)
+    throw InputError(pitch_path, "rows", "expected one row per row of " + states_path + " (" + std::to_string(n) +
+                                             ", less " + std::to_string(joints) + " joints at event drops), got " +
+                                             std::to_string(np));
   for (std::size_t k = 0; k < burn_phases; ++k)
     if (g.phases[k].time_s.size() < 2)
       throw InputError(states_path, "column burn",

@@ -331,4 +331,12 @@ if(TARGET ascendo_cli)
     FAIL_REGULAR_EXPRESSION "error:")
   set_tests_properties(cli_fairing_altitude_from_guess PROPERTIES FIXTURES_REQUIRED fairing_guess
     PASS_REGULAR_EXPRESSION "status: solved.*guess: file.*jettison fairing at its trigger: t = 148\\.[0-9]+ s")
+  # Its pitch_program.csv numbers the vehicle's burn phases (the two pieces around the
+  # drop joined): simulate --pitch-table flies it to the 400 km orbit within 2 km.
+  add_test(NAME cli_fairing_altitude_pitch_table
+    COMMAND ascendo_cli simulate ${PROJECT_SOURCE_DIR}/data/cases/liquid_kourou_fairing_altitude.toml
+      --pitch-table ${_fairing_guess}/pitch_program.csv)
+  set_tests_properties(cli_fairing_altitude_pitch_table PROPERTIES FIXTURES_REQUIRED fairing_guess
+    FAIL_REGULAR_EXPRESSION "error:"
+    PASS_REGULAR_EXPRESSION "perigee (39[89]|40[01])\\.[0-9] km, apogee (39[89]|40[01])\\.[0-9] km")
 endif()
