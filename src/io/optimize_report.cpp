@@ -82,8 +82,7 @@ double max_turn_rate_dps(const opt::SolveResult& r) {
   double m = 0.0;
   const opt::PhaseTrajectory* prev = nullptr;
   const auto rate = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double dt) {
-    const Vec3<double> ua = a.head<3>(), ub = b.head<3>();
-    return dt > 0.0 ? std::atan2(ua.cross(ub).norm(), ua.dot(ub)) / dt * kDegPerRad : 0.0;
+    return opt::turn_rate_dps(Vec3<double>(a.head<3>()), Vec3<double>(b.head<3>()), dt);
   };
   for (const opt::PhaseTrajectory& ph : r.phases) {
     if (ph.is_coast()) {

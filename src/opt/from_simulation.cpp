@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "ascendo/core/angles.hpp"
@@ -116,39 +117,28 @@ std::string gravity_turn_guess(const Mission& mission, const SimulationResult& g
       if (p.t_s > first_t + eps && p.t_s < last.t_s - eps) push(p.t_s, p.x_eci);
     push(last.t_s, last.x_eci);
     guess.phases.push_back(std::move(pg));
-    // A coast before this burn (StagingPlan::coast_before_s of its stage): from the
-    // previous separation to this ignition, without control.
+    // An unpowered coast before this burn, without control: after a staging
+    // (StagingPlan::coast_before_s of its stage) from the previous separation, before a
+    // restart (BurnPhase::coast_before_s) from the cut-off that ended the previous phase.
+    const FlightPoint* coast_from = nullptr;
     const int sn = br.stage;
     const bool starts_stage = k > 0 && gt.burns[k - 1].stage != sn;
     if (starts_stage && mission.staging.coast_before(static_cast<std::size_t>(sn - 1)) > 0.0) {
       const FlightEvent* sep = gt.find(EventKind::kSeparation, 0, sn - 1);
       ASCENDO_CHECK(sep, "a simulated coast without the separation before it");
-      PhaseGuess cg;
-      auto push_coast = [&](const FlightPoint& p) {
-        cg.time_s.push_back(p.t_s);
-        cg.state.push_back(p.x_eci);
-        cg.control.push_back(Eigen::VectorXd(0));
-      };
-      push_coast(sep->at);
-      for (const FlightPoint& p : samples)
-        if (p.t_s > sep->at.t_s + eps && p.t_s < first_t - eps) push_coast(p);
-      push_coast(br.begin);
-      guess.coasts.resize(nb);
-      guess.coasts[k] = std::move(cg);
+      coast_from = &sep->at;
     }
-    // The coast of a restart (BurnPhase::coast_before_s): from the cut-off that ended
-    // the previous burn phase to this re-ignition.
-    if (k > 0 && phases[k].coast_before_s > 0.0) {
+    if (k > 0 && phases[k].coast_before_s > 0.0) coast_from = &gt.burns[k - 1].end;
+    if (coast_from) {
       PhaseGuess cg;
-      const FlightPoint& cut = gt.burns[k - 1].end;
       auto push_coast = [&](const FlightPoint& p) {
         cg.time_s.push_back(p.t_s);
         cg.state.push_back(p.x_eci);
         cg.control.push_back(Eigen::VectorXd(0));
       };
-      push_coast(cut);
+      push_coast(*coast_from);
       for (const FlightPoint& p : samples)
-        if (p.t_s > cut.t_s + eps && p.t_s < br.begin.t_s - eps) push_coast(p);
+        if (p.t_s > coast_from->t_s + eps && p.t_s < br.begin.t_s - eps) push_coast(p);
       push_coast(br.begin);
       guess.coasts.resize(nb);
       guess.coasts[k] = std::move(cg);
@@ -162,11 +152,17 @@ bool has_event_jettisons(const Vehicle& v) {
                      [](const Jettison& j) { return j.trigger != Jettison::Trigger::kTime; });
 }
 
-// Where the flight `r` of `mission` met each altitude- or pressure-triggered jettison
-// (the simulator's own events); empty `why` when it met all, else which one it missed.
-std::vector<JettisonTiming> event_jettison_timings(const Mission& mission, const SimulationResult& r, std::string& why) {
+// A trigger the flight did not meet: its case key and why.
+struct MissedTrigger {
+  std::string key, problem;
+};
+
+// Where the flight `r` of `mission` met each altitude-, pressure- or heat-flux-triggered
+// jettison (the simulator's own events); `missed` set when it did not meet one.
+std::vector<JettisonTiming> event_jettison_timings(const Mission& mission, const SimulationResult& r,
+                                                   std::optional<MissedTrigger>& missed) {
   std::vector<JettisonTiming> out;
-  why.clear();
+  missed.reset();
   const Vehicle& veh = mission.vehicle;
   for (std::size_t e = 0; e < veh.jettisons.size(); ++e) {
     const Jettison& j = veh.jettisons[e];
@@ -184,7 +180,7 @@ std::vector<JettisonTiming> event_jettison_timings(const Mission& mission, const
                     "the gravity turn the optimiser starts from never %s (%s): the optimiser drops the mass where "
                     "that flight meets the trigger",
                     what, r.termination.empty() ? "it reaches injection without" : r.termination.c_str());
-      why = "vehicle.jettison[" + std::to_string(e) + "]." + Jettison::key_of(j.trigger) + "|" + buf;
+      missed = MissedTrigger{"vehicle.jettison[" + std::to_string(e) + "]." + Jettison::key_of(j.trigger), buf};
       return {};
     }
     double ignition_s = 0.0;  // stage 1: lift-off
@@ -200,12 +196,9 @@ std::vector<JettisonTiming> event_jettison_timings(const Mission& mission, const
 
 // event_jettison_timings, throwing InputError (file, key, what) when a trigger is missed.
 std::vector<JettisonTiming> met_event_jettisons(const Mission& mission, const SimulationResult& r) {
-  std::string why;
-  std::vector<JettisonTiming> t = event_jettison_timings(mission, r, why);
-  if (!why.empty()) {
-    const std::size_t bar = why.find('|');
-    throw InputError(mission.source, why.substr(0, bar), why.substr(bar + 1));
-  }
+  std::optional<MissedTrigger> missed;
+  std::vector<JettisonTiming> t = event_jettison_timings(mission, r, missed);
+  if (missed) throw InputError(mission.source, missed->key, missed->problem);
   return t;
 }
 
@@ -215,9 +208,9 @@ std::string event_cut_guess(const Mission& mission, const SimOptions& sim, doubl
                             SimulatedStart& out) {
   if (!has_event_jettisons(mission.vehicle))
     return gravity_turn_guess(mission, gt, out.start, out.guess, out.guess_injection);
-  std::string why;
-  out.start.event_jettisons = event_jettison_timings(mission, gt, why);
-  if (!why.empty()) return why.substr(why.find('|') + 1);
+  std::optional<MissedTrigger> missed;
+  out.start.event_jettisons = event_jettison_timings(mission, gt, missed);
+  if (missed) return missed->problem;
   Mission timed = mission;
   timed.vehicle = with_timed_jettisons(mission.vehicle, out.start.event_jettisons);
   return gravity_turn_guess(timed, fly_gravity_turn(timed, sim, step_s), out.start, out.guess, out.guess_injection);

@@ -109,6 +109,10 @@ std::string PathLimitCheck::failures() const {
   return s;
 }
 
+double turn_rate_dps(const Vec3<double>& a, const Vec3<double>& b, double dt_s) {
+  return dt_s > 0.0 ? std::atan2(a.cross(b).norm(), a.dot(b)) / dt_s * kDegPerRad : 0.0;
+}
+
 TurnRate reflown_turn_rate(const Resimulation& reflight) {
   TurnRate out;
   const ReflownAttitude* last = nullptr;  // the last sample measured from
@@ -119,8 +123,7 @@ TurnRate reflown_turn_rate(const Resimulation& reflight) {
     }
     const double dt = a.t_s - last->t_s;
     if (!(dt >= 1e-3)) continue;
-    const Vec3<double>& u = last->thrust_dir_eci;
-    const double rate = std::atan2(u.cross(a.thrust_dir_eci).norm(), u.dot(a.thrust_dir_eci)) / dt * kDegPerRad;
+    const double rate = turn_rate_dps(last->thrust_dir_eci, a.thrust_dir_eci, dt);
     if (rate > out.max_dps) out = {rate, a.t_s, a.burn};
     last = &a;
   }

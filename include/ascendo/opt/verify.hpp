@@ -128,6 +128,10 @@ struct TurnRate {
 };
 TurnRate reflown_turn_rate(const Resimulation& reflight);
 
+/// The mean turn rate (deg/s) from direction `a` to direction `b` (any lengths) over
+/// `dt_s` > 0: the angle between them over the time; 0 for dt_s <= 0.
+double turn_rate_dps(const Vec3<double>& a, const Vec3<double>& b, double dt_s);
+
 /// The re-flight against the requested limits, with the tolerances
 /// ReflightTolerances::angle_of_attack_deg, path_relative and turn_rate_dps: q over
 /// every recorded sample of the burns and coasts, q·α and α over the steered samples
