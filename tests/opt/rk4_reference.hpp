@@ -34,7 +34,7 @@ ascendo::opt::BurnDynamics<Atmosphere, DragCoefficient> burn_dynamics(const asce
                                                                       const ascendo::opt::ProgramBurn& burn) {
   const ascendo::opt::SmoothAero<DragCoefficient> aero{cd, mission.vehicle.aero.cl,
                                                        mission.vehicle.aero.reference_area_m2};
-  return {mission.earth, atm, aero, burn.thrust_N, burn.mass_flow_kgps};
+  return {mission.earth, atm, aero, burn.thrust_N, burn.mass_flow_kgps, {}};
 }
 
 /// ECI state at the end of the mission's pitch program, flown on the first burn

@@ -33,10 +33,10 @@ struct Models {
     mission.vehicle.aero.cl = 0.1;
   }
   opt::BurnDynamics<ExponentialAtmosphere, SmoothCd> burn(double thrust, double mdot) const {
-    return {mission.earth, atm, {cd, mission.vehicle.aero.cl, mission.vehicle.aero.reference_area_m2}, thrust, mdot};
+    return {mission.earth, atm, {cd, mission.vehicle.aero.cl, mission.vehicle.aero.reference_area_m2}, thrust, mdot, {}};
   }
   opt::CoastDynamics<ExponentialAtmosphere, SmoothCd> coast() const {
-    return {mission.earth, atm, {cd, mission.vehicle.aero.cl, mission.vehicle.aero.reference_area_m2}};
+    return {mission.earth, atm, {cd, mission.vehicle.aero.cl, mission.vehicle.aero.reference_area_m2}, {}};
   }
 };
 

@@ -44,7 +44,7 @@ Vec7<double> reflight_rk4(const PaperProgram& program, const SmoothCd& cd, const
   Vec7<double> x = result.phases.front().state.front().head<7>();
   for (std::size_t k = 0; k < burns.size(); ++k) {
     const PhaseTrajectory& ph = result.phases[k];
-    const PaperProgram::Burn dyn{m.earth, program.atmosphere(), aero, burns[k].thrust_N, burns[k].mass_flow_kgps};
+    const PaperProgram::Burn dyn{m.earth, program.atmosphere(), aero, burns[k].thrust_N, burns[k].mass_flow_kgps, {}};
     const auto f = [&](double t, const Vec7<double>& y) {
       const Eigen::VectorXd u = ph.control_at(t);
       Vec7<double> d;

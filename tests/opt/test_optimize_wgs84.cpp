@@ -61,8 +61,8 @@ TEST(OptimizeWgs84, CollocationDynamicsUseTheGeodeticAltitude) {
   m.vehicle.aero.cd_model = cd;
   m.vehicle.aero.cl = 0.0;
   const double area = m.vehicle.aero.reference_area_m2;
-  const opt::BurnDynamics<ExponentialAtmosphere, SmoothCd> burn{m.earth, atm, {cd, 0.0, area}, 8.3e5, 386.0};
-  const opt::CoastDynamics<ExponentialAtmosphere, SmoothCd> coast{m.earth, atm, {cd, 0.0, area}};
+  const opt::BurnDynamics<ExponentialAtmosphere, SmoothCd> burn{m.earth, atm, {cd, 0.0, area}, 8.3e5, 386.0, {}};
+  const opt::CoastDynamics<ExponentialAtmosphere, SmoothCd> coast{m.earth, atm, {cd, 0.0, area}, {}};
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> h(0.0, 120e3), V(50.0, 7800.0), lat(-85.0, 85.0), lon(-180.0, 180.0),
       mass(300.0, 60000.0), c(-1.0, 1.0);

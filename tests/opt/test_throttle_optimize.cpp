@@ -46,9 +46,11 @@ TEST(ThrottleOptimize, BoundsPinnedAtAConstantScheduleReproduceTheFixedSolution)
   EXPECT_NEAR(chosen.solution.stage_burn_s[0], fixed.solution.stage_burn_s[0], 1e-3);
   EXPECT_NEAR(chosen.resimulated->orbit.a_m, fixed.resimulated->orbit.a_m, 50.0);
   // The throttled program's controls carry the throttle, at its pinned value.
-  for (const PhaseTrajectory& ph : chosen.result.phases)
-    if (!ph.is_coast() && ph.control.front().size() == 4)
+  for (const PhaseTrajectory& ph : chosen.result.phases) {
+    if (!ph.is_coast() && ph.control.front().size() == 4) {
       for (const auto& u : ph.control) EXPECT_NEAR(u(3), 0.9, 1e-9);
+    }
+  }
 }
 
 }  // namespace
