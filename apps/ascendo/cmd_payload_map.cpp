@@ -25,7 +25,7 @@ struct PayloadMapArgs {
   std::string case_path, altitudes, inclinations, csv_dir, fits_dir, steer_from = "kick", hessian = "exact";
   int segments = 20, max_iterations = 500;
   double max_q_kpa = 0.0, max_aoa_deg = 0.0;
-  bool json = false, cold = false;
+  bool json = false, cold = false, no_secant = false;
   ProgressChoice progress;
 };
 
@@ -56,6 +56,7 @@ opt::PayloadMapRequest make_request(const PayloadMapArgs& a, const CaseFile& c) 
   rq.altitudes_km = altitudes_of(a.altitudes);
   if (!a.inclinations.empty()) rq.inclinations_deg = number_list(a.inclinations, "--inclinations-deg");
   rq.warm_start = !a.cold;
+  rq.secant_predictor = !a.no_secant;
   opt::OptimizeRequest& b = rq.base;
   if (a.hessian == "lbfgs") b.solver.hessian = opt::HessianMode::kLimitedMemory;
   else if (a.hessian != "exact") throw InputError("command line", "--hessian", "expected exact or lbfgs, got '" + a.hessian + "'");
@@ -134,6 +135,8 @@ void add_payload_map_command(CLI::App& app) {
   cmd->add_option("--csv", a->csv_dir, "Write payload_map.csv into this directory");
   cmd->add_flag("--cold", a->cold, "Solve every point from the simulated guess, as a lone `ascendo optimize` would "
                 "(no warm start from the neighbouring point)");
+  cmd->add_flag("--no-secant", a->no_secant, "Start each warm point from its neighbour's solution alone, not from the "
+                "last two solutions extrapolated to its altitude");
   cmd->add_option("--segments", a->segments, "Collocation segments per burn (default 20)")->check(integer_in(-1000000000, 1000000000));
   cmd->add_option("--hessian", a->hessian, "exact | lbfgs (default exact)");
   cmd->add_option("--steer-from", a->steer_from, "kick | liftoff (default kick)");

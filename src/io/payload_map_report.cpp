@@ -54,6 +54,7 @@ nlohmann::json payload_map_json(const std::string& case_name, const opt::Payload
   }
   return {{"case", case_name},
           {"warm_start", request.warm_start},
+          {"secant_predictor", request.warm_start && request.secant_predictor},
           {"inclination_targets", !request.inclinations_deg.empty()},
           {"total_wall_s", map.total_wall_s},
           {"points", std::move(points)}};

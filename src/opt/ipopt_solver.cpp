@@ -256,6 +256,26 @@ WarmStart WarmStart::from(const SolveResult& r) {
   return {r.z, r.bound_multipliers_lower, r.bound_multipliers_upper, r.constraint_multipliers};
 }
 
+WarmStart WarmStart::extrapolated(const WarmStart& a, double sa, const WarmStart& b, double sb, double s) {
+  if (!(sa != sb) || !std::isfinite(s) || a.z.size() != b.z.size() ||
+      a.constraint_multipliers.size() != b.constraint_multipliers.size() ||
+      a.bound_multipliers_lower.size() != b.bound_multipliers_lower.size() ||
+      a.bound_multipliers_upper.size() != b.bound_multipliers_upper.size())
+    return b;
+  const double f = (s - sb) / (sb - sa);
+  const auto line = [f](const std::vector<double>& va, const std::vector<double>& vb, bool non_negative) {
+    std::vector<double> v(vb.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      v[i] = vb[i] + f * (vb[i] - va[i]);
+      if (non_negative) v[i] = std::max(v[i], 0.0);
+    }
+    return v;
+  };
+  return {line(a.z, b.z, false), line(a.bound_multipliers_lower, b.bound_multipliers_lower, true),
+          line(a.bound_multipliers_upper, b.bound_multipliers_upper, true),
+          line(a.constraint_multipliers, b.constraint_multipliers, false)};
+}
+
 bool WarmStart::fits(const Problem& problem) const {
   const std::size_t n = static_cast<std::size_t>(problem.num_variables());
   std::size_t m = 0;

@@ -97,13 +97,18 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
     std::optional<WarmStart> neighbour = first_of_previous;
     std::optional<WarmStart> first_here;
     std::vector<std::pair<double, double>> curve;  // (altitude km, payload kg), verified points
+    std::vector<std::pair<double, WarmStart>> solved;  // (altitude km, solution), verified points
     for (double h : rq.altitudes_km) {
       const auto t0 = Clock::now();
       const int reused0 = session ? session->reused_solves() : 0;
       OptimizeRequest p = point_request(rq, h, incl);
       Mission m = mission;
       if (rq.warm_start) {
+        // From the third verified point of a curve on: the secant through the last two.
         p.warm_start = neighbour;
+        if (rq.secant_predictor && solved.size() == 2)
+          p.warm_start = WarmStart::extrapolated(solved[0].second, solved[0].first, solved[1].second,
+                                                 solved[1].first, h);
         p.dual_warm_start = true;
         m.vehicle.payload_kg = predicted_payload(curve, h, mission.vehicle.payload_kg);
       }
@@ -136,6 +141,8 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
         curve.emplace_back(h, *pt.payload_kg);
         neighbour = WarmStart::from(rep.result);
         if (!first_here) first_here = neighbour;
+        if (solved.size() == 2) solved.erase(solved.begin());
+        solved.emplace_back(h, *neighbour);
       }
       map.points.push_back(pt);
       if (on_point) on_point(map.points.back());

@@ -6,6 +6,9 @@ if(TARGET ascendo_cli)
   add_test(NAME cli_payload_map_json
     COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/payload_map_check.py $<TARGET_FILE:ascendo_cli>
       ${_out}/payload_map_json --altitudes-km 300:400:100 --steer-from liftoff)
+  add_test(NAME cli_payload_map_no_secant
+    COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/payload_map_check.py $<TARGET_FILE:ascendo_cli>
+      ${_out}/payload_map_no_secant --altitudes-km 300:400:50 --steer-from liftoff --no-secant)
   function(ascendo_payload_map_refusal name regex)
     add_test(NAME cli_payload_map_refuses_${name}
       COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;payload-map;${ARGN};--csv;${_out}/payload_map_${name}"

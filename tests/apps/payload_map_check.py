@@ -22,9 +22,12 @@ def main():
     if run.returncode != 0:
         sys.exit(f"exit status {run.returncode}")
     doc = json.loads(run.stdout)
-    for key, kind in (("case", str), ("warm_start", bool), ("total_wall_s", float), ("points", list)):
+    for key, kind in (("case", str), ("warm_start", bool), ("secant_predictor", bool), ("total_wall_s", float),
+                      ("points", list)):
         if not isinstance(doc.get(key), kind):
             sys.exit(f"'{key}' missing or not a {kind.__name__}")
+    if doc["secant_predictor"] != (doc["warm_start"] and "--no-secant" not in args):
+        sys.exit(f"secant_predictor {doc['secant_predictor']} for the arguments {args}")
     points = doc["points"]
     if not points:
         sys.exit("no points")

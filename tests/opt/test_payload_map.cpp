@@ -240,6 +240,82 @@ TEST(PayloadMap, WarmAndColdPointsAgreeAfterTheKick) {
   EXPECT_GE(warm.points[0].reused_solves, 1);  // its own payload iterations after the first
 }
 
+// The secant predictor is exact on data linear in the parameter, also backwards and
+// beyond the two points; the bound multipliers it extrapolates stay non-negative; two
+// solutions of different layouts give the later one.
+TEST(WarmStart, ExtrapolatedIsTheSecantThroughTwoSolutions) {
+  const WarmStart a{{1.0, -2.0}, {0.5, 0.0}, {0.2, 0.1}, {3.0}};
+  const WarmStart b{{2.0, -1.0}, {0.1, 0.0}, {0.3, 0.1}, {1.0}};
+  const WarmStart c = WarmStart::extrapolated(a, 300.0, b, 350.0, 450.0);  // two steps beyond b
+  ASSERT_EQ(c.z.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.z[0], 4.0);
+  EXPECT_DOUBLE_EQ(c.z[1], 1.0);
+  EXPECT_DOUBLE_EQ(c.constraint_multipliers[0], -3.0);  // a sign change is kept
+  EXPECT_DOUBLE_EQ(c.bound_multipliers_lower[0], 0.0);  // 0.1 - 2 * 0.4 < 0: clamped
+  EXPECT_DOUBLE_EQ(c.bound_multipliers_upper[0], 0.5);
+  const WarmStart back = WarmStart::extrapolated(a, 300.0, b, 350.0, 325.0);  // between them
+  EXPECT_DOUBLE_EQ(back.z[0], 1.5);
+  EXPECT_DOUBLE_EQ(back.bound_multipliers_lower[0], 0.3);
+  const WarmStart other{{1.0}, {0.0}, {0.0}, {}};
+  EXPECT_EQ(WarmStart::extrapolated(other, 300.0, b, 350.0, 400.0).z, b.z);
+  EXPECT_EQ(WarmStart::extrapolated(a, 350.0, b, 350.0, 400.0).z, b.z);
+}
+
+// Along a curve of the map the optimum moves smoothly with the altitude, so the secant
+// through the 300 and 325 km solutions lands nearer the 350 km solution than the 325 km
+// solution does, and a map with the predictor reaches the same payloads as one without
+// it in fewer iterations at the points it predicts (from lift-off: one solve per point).
+TEST(PayloadMap, SecantPredictorStartsNearerAndSavesIterations) {
+  const CaseFile c = load_default_case();
+  const OptimizeReport p300 = optimize(c.mission, circular(c, 300.0));
+  ASSERT_EQ(p300.status, "solved");
+  OptimizeRequest rq325 = circular(c, 325.0);
+  rq325.warm_start = WarmStart::from(p300.result);
+  const OptimizeReport p325 = optimize(c.mission, rq325);
+  OptimizeRequest rq350 = circular(c, 350.0);
+  rq350.warm_start = WarmStart::from(p325.result);
+  const OptimizeReport p350 = optimize(c.mission, rq350);
+  ASSERT_EQ(p325.status, "solved");
+  ASSERT_EQ(p350.status, "solved");
+  const WarmStart predicted =
+      WarmStart::extrapolated(WarmStart::from(p300.result), 300.0, WarmStart::from(p325.result), 325.0, 350.0);
+  // Distances with each variable relative to its size at 350 km (SI values span 1 to 1e7).
+  const std::vector<double>& z = p350.result.z;
+  ASSERT_EQ(predicted.z.size(), z.size());
+  double miss_predicted = 0.0, miss_neighbour = 0.0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    const double w = 1.0 + std::fabs(z[i]);
+    miss_predicted = std::hypot(miss_predicted, (predicted.z[i] - z[i]) / w);
+    miss_neighbour = std::hypot(miss_neighbour, (p325.result.z[i] - z[i]) / w);
+  }
+  std::printf("distance to the 350 km solution: secant %.3e, neighbour %.3e\n", miss_predicted, miss_neighbour);
+  EXPECT_LT(miss_predicted, 0.3 * miss_neighbour);
+
+  PayloadMapRequest map_rq;
+  map_rq.base = circular(c, 300.0);
+  map_rq.altitudes_km = {300.0, 325.0, 350.0, 375.0};
+  const PayloadMap with = payload_map(c.mission, map_rq);
+  map_rq.secant_predictor = false;
+  const PayloadMap without = payload_map(c.mission, map_rq);
+  ASSERT_EQ(with.points.size(), 4u);
+  ASSERT_EQ(without.points.size(), 4u);
+  int it_with = 0, it_without = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const PayloadMapPoint &w = with.points[k], &o = without.points[k];
+    std::printf("%g km: secant %s kg, %d iterations; neighbour %s kg, %d iterations\n", w.altitude_km,
+                w.payload_kg ? std::to_string(*w.payload_kg).c_str() : "-", w.iterations,
+                o.payload_kg ? std::to_string(*o.payload_kg).c_str() : "-", o.iterations);
+    ASSERT_TRUE(w.payload_kg);
+    ASSERT_TRUE(o.payload_kg);
+    EXPECT_NEAR(*w.payload_kg, *o.payload_kg, 1e-3);
+    if (k >= 2) {
+      it_with += w.iterations;
+      it_without += o.iterations;
+    }
+  }
+  EXPECT_LT(it_with, it_without);
+}
+
 TEST(PayloadMap, RefusesBadGrids) {
   const CaseFile c = load_default_case();
   EXPECT_THROW(altitude_range(500, 300, 100, "f", "k"), InputError);

@@ -13,7 +13,7 @@
 
 namespace ascendo {
 
-/// {"case", "warm_start", "total_wall_s", "points": [{"altitude_km", "inclination_deg",
+/// {"case", "warm_start", "secant_predictor", "total_wall_s", "points": [{"altitude_km", "inclination_deg",
 /// "payload_kg", "status", "iterations", "solves", "warm_started", "solve_s", "wall_s",
 /// "reflown": {"perigee_alt_km", "apogee_alt_km", "inclination_deg"} | null}]}.
 /// inclination_deg is the target's, or without an inclination list the re-flown one

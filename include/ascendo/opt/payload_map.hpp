@@ -9,9 +9,10 @@
 /// exactly as `optimize` verifies it; a point whose re-flight misses the target has its
 /// status and no payload. The points are solved along each inclination's altitudes in
 /// increasing order and each one starts from its neighbour's primal-dual solution
-/// (WarmStart, opt/solver.hpp): the previous altitude's, or for the first altitude the
-/// previous inclination's first point, with the payload extrapolated from the last two
-/// answers. A warm start from which Ipopt does not converge falls back to the simulated
+/// (WarmStart, opt/solver.hpp): the previous altitude's (from the third verified point
+/// of a curve on, the last two solutions extrapolated to this altitude), or for the
+/// first altitude the previous inclination's first point, with the payload extrapolated
+/// from the last two answers. A warm start from which Ipopt does not converge falls back to the simulated
 /// guess inside the pipeline. The warm points share one Ipopt application
 /// (SolverSession, opt/solver.hpp; PayloadMapRequest::base.solver.session, made when
 /// none is given): a solve of the same layout re-optimises it with its spaces and MUMPS's
@@ -37,6 +38,11 @@ struct PayloadMapRequest {
   /// plane the launch azimuth gives, one curve.
   std::vector<double> inclinations_deg;
   bool warm_start = true;
+  /// With `warm_start`: a point after the second verified point of its curve starts
+  /// from the last two solutions extrapolated linearly in the altitude (primal and
+  /// multipliers, the bound multipliers kept non-negative), a secant predictor of the
+  /// continuation along the curve; false: from the last solution alone.
+  bool secant_predictor = true;
   /// The most points one map may ask for (altitudes × inclinations).
   static constexpr std::size_t kMaxPoints = 2000;
 

@@ -149,6 +149,11 @@ struct WarmStart {
 
   /// The last iterate and multipliers of `r`.
   static WarmStart from(const SolveResult& r);
+  /// The secant predictor of a continuation in a parameter s: the solutions `a` at s = sa
+  /// and `b` at s = sb (sa != sb, one layout) extrapolated linearly to s, primal and
+  /// multipliers, the bound multipliers kept non-negative. Returns `b` when the two are
+  /// not of one layout or sa == sb.
+  static WarmStart extrapolated(const WarmStart& a, double sa, const WarmStart& b, double sb, double s);
   /// Primal and multipliers sized for `problem` (else the solve starts cold).
   bool fits(const Problem& problem) const;
 };
