@@ -363,10 +363,12 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
   std::optional<OptimizeReport> before;  // the answer before a back-off solve
   rep.backoff.imposed = {rq.limits};
   for (;;) {
-    // The request's warm start (primal and multipliers) seeds the first solve only; a
-    // back-off solve starts from the previous answer's primal point.
-    const Mission solved = solve_program(m, atm, models, imposed, warm,
-                                         rep.backoff.solves == 0 ? rq.warm_start : std::nullopt, rep);
+    // The request's warm start (primal and multipliers) seeds the first solve; a back-off
+    // solve starts from the previous answer's primal point, and with dual_warm_start from
+    // its multipliers too (the program's layout is the same, only the limits' bounds move).
+    std::optional<WarmStart> dual = rq.warm_start;
+    if (rep.backoff.solves > 0) dual = rq.dual_warm_start ? std::optional<WarmStart>(WarmStart::from(rep.result)) : std::nullopt;
+    const Mission solved = solve_program(m, atm, models, imposed, warm, dual, rep);
     const bool flown = rep.result.solved() && fly_back(solved, imposed, rep);
     if (!flown && before) {  // a failed back-off solve leaves the previous answer reported
       const std::string why = "the back-off solve " + std::to_string(rep.backoff.solves) + " (" +

@@ -117,8 +117,9 @@ struct OptimizeRequest {
   /// solve starts from it (the guess still builds the program); a start that does not fit
   /// the program, or from which Ipopt does not converge, falls back to the guess.
   std::optional<WarmStart> warm_start;
-  /// Payload iterations start from the previous solve's multipliers as well as its primal
-  /// point (false, the default: the primal point alone, the multipliers Ipopt's own). Off
+  /// Payload iterations and path-limit back-off solves start from the previous solve's
+  /// multipliers as well as its primal point (false, the default: the primal point
+  /// alone, the multipliers Ipopt's own). Off
   /// by default because the problem is not convex: on the paper case at 400 km the dual
   /// start ends at another local optimum (195.62 kg against 195.46 kg) than the documented
   /// runs; payload_map turns it on for its warm mode.
