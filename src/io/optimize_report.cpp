@@ -127,7 +127,8 @@ json path_check_json(const opt::OptimizeReport& rep) {
   return {{"what", "CVODE re-flight samples against the requested limits"},
           {"passed", rep.path_check ? rep.path_check->passed() : false},
           {"checks", checks},
-          {"backoff", {{"solves", rep.backoff.solves}, {"imposed", imposed}, {"stopped_by", rep.backoff.stopped_by}}}};
+          {"backoff", {{"solves", rep.backoff.solves}, {"imposed", imposed}, {"iterations", rep.backoff.iterations},
+                       {"stopped_by", rep.backoff.stopped_by}}}};
 }
 
 std::string line(const char* format, ...) __attribute__((format(printf, 1, 2)));

@@ -368,7 +368,9 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
     // its multipliers too (the program's layout is the same, only the limits' bounds move).
     std::optional<WarmStart> dual = rq.warm_start;
     if (rep.backoff.solves > 0) dual = rq.dual_warm_start ? std::optional<WarmStart>(WarmStart::from(rep.result)) : std::nullopt;
+    const int iterations_before = rep.iterations_total;
     const Mission solved = solve_program(m, atm, models, imposed, warm, dual, rep);
+    rep.backoff.iterations.push_back(rep.iterations_total - iterations_before);
     const bool flown = rep.result.solved() && fly_back(solved, imposed, rep);
     if (!flown && before) {  // a failed back-off solve leaves the previous answer reported
       const std::string why = "the back-off solve " + std::to_string(rep.backoff.solves) + " (" +

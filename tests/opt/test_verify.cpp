@@ -422,3 +422,37 @@ TEST(Verify, BackOffHoldsTheLimitOnTheReflight) {
 }
 
 }  // namespace
+
+namespace {
+
+// With dual_warm_start the back-off re-solves (and the payload iterations) start from the
+// previous solve's multipliers as well as its primal point: the same answer, verified on
+// the re-flight, in fewer Ipopt iterations than from the primal point alone.
+TEST(Verify, BackOffFromThePreviousMultipliersReachesTheSameAnswer) {
+  const CaseFile c = kourou();
+  OptimizeRequest rq = kourou_request(c);
+  const OptimizeReport primal = optimize(c.mission, rq);
+  rq.dual_warm_start = true;
+  const OptimizeReport dual = optimize(c.mission, rq);
+  std::printf("primal only: %.4f kg, %d back-off solves, %d iterations; with multipliers: %.4f kg, %d, %d\n",
+              primal.solution.payload_kg, primal.backoff.solves, primal.iterations_total, dual.solution.payload_kg,
+              dual.backoff.solves, dual.iterations_total);
+  ASSERT_EQ(primal.status, "solved");
+  ASSERT_EQ(dual.status, "solved");
+  ASSERT_GE(dual.backoff.solves, 1);
+  ASSERT_EQ(dual.backoff.solves, primal.backoff.solves);
+  EXPECT_NEAR(dual.solution.payload_kg, primal.solution.payload_kg, 0.02);
+  // One count per run of the pipeline, summing to the total.
+  ASSERT_EQ(dual.backoff.iterations.size(), dual.backoff.imposed.size());
+  int sum = 0, back_primal = 0, back_dual = 0;
+  for (std::size_t k = 0; k < dual.backoff.iterations.size(); ++k) {
+    sum += dual.backoff.iterations[k];
+    std::printf("run %zu: %d iterations from the primal point, %d with the multipliers\n", k,
+                primal.backoff.iterations.at(k), dual.backoff.iterations[k]);
+    if (k > 0) back_primal += primal.backoff.iterations.at(k), back_dual += dual.backoff.iterations[k];
+  }
+  EXPECT_EQ(sum, dual.iterations_total);
+  EXPECT_LT(back_dual, back_primal);  // the back-off re-solves themselves
+}
+
+}  // namespace
