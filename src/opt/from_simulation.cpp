@@ -285,10 +285,23 @@ struct Profile {
   std::vector<double> r, theta, speed, angle;
 };
 
+// A start tilted further than this from the vertical has had its pitch kick.
+constexpr double kTiltedStartRad = 0.1 * kRadPerDeg;
+
+// The flight angle's share of its change a0 -> a1 after the fraction f of the Δv. From
+// the pad, f^q (q < 1 turns early, q > 1 late). After the kick, 1 − (1 − f)^q: its slope
+// at f = 0 is finite, so the angle leaves the kick's value as slowly as a zero-lift
+// turn does (q > 1 turns early); on the paper case's optimum the angle against the Δv
+// spent follows it with q ≈ 2.3 (6.1° against 6.5° at 30 s, 54.5° against 52.4° at
+// the end of stage 1), where f^q, fitted to the same radius, is at 25° 5 s after the kick.
+double angle_share(double f, double q, bool after_kick) {
+  return after_kick ? 1.0 - std::pow(1.0 - f, q) : std::pow(f, q);
+}
+
 // The speed follows the thrust less gravity along the profile's angle (the losses
 // of the climb), and the difference to the target speed is spread over the Δv.
 Profile integrate_profile(const std::vector<ProfileSample>& s, double dv_total, double mu, double r0, double v0,
-                          double a0, double v1, double a1, double q) {
+                          double a0, double v1, double a1, double q, bool after_kick) {
   Profile p;
   const std::size_t n = s.size();
   p.r.resize(n);
@@ -298,7 +311,7 @@ Profile integrate_profile(const std::vector<ProfileSample>& s, double dv_total, 
   std::vector<double> frac(n);
   for (std::size_t i = 0; i < n; ++i) {
     frac[i] = dv_total > 0.0 ? std::clamp(s[i].dv_mps / dv_total, 0.0, 1.0) : 1.0;
-    p.angle[i] = a0 + (a1 - a0) * std::pow(frac[i], q);
+    p.angle[i] = a0 + (a1 - a0) * angle_share(frac[i], q, after_kick);
   }
   // The climb's speed with the radius of the previous pass (a first pass on r0).
   const auto speeds = [&](const std::vector<double>& r) {
@@ -450,6 +463,7 @@ AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& pro
     v1 = std::hypot(lam, vr);
     a1 = std::atan2(lam, vr);
   };
+  const bool after_kick = a0 > kTiltedStartRad;
   // The shape exponent that ends the profile on the target radius (bisection on log q).
   Profile prof;
   double v1 = 0.0, a1 = 0.0;
@@ -457,11 +471,12 @@ AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& pro
   for (int pass = 0; pass < 2; ++pass) {
     relative_target(theta_end, v1, a1);
     const auto end_gap = [&](double q) {
-      return integrate_profile(samples, dv_total, E.mu_m3ps2, r0, v0, a0, v1, a1, q).r.back() - target.radius_m;
+      return integrate_profile(samples, dv_total, E.mu_m3ps2, r0, v0, a0, v1, a1, q, after_kick).r.back() - target.radius_m;
     };
     double lo = std::log(1e-2), hi = std::log(1e2);
-    const bool rising = a1 > a0;  // a larger q keeps the profile steeper for longer
+    const bool rising = a1 > a0;  // a larger q keeps f^q steeper for longer, 1 − (1 − f)^q shallower
     double q = 1.0;
+    if (after_kick) std::swap(lo, hi);  // from the steepest shape to the shallowest
     if (!rising) {
       q = 1.0;
     } else if (end_gap(std::exp(lo)) >= 0.0) {
@@ -475,7 +490,7 @@ AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& pro
       }
       q = std::exp(0.5 * (lo + hi));
     }
-    prof = integrate_profile(samples, dv_total, E.mu_m3ps2, r0, v0, a0, v1, a1, q);
+    prof = integrate_profile(samples, dv_total, E.mu_m3ps2, r0, v0, a0, v1, a1, q, after_kick);
     theta_end = prof.theta.back();
   }
   // Onto the target radius where no exponent reaches it exactly.
@@ -505,12 +520,14 @@ AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& pro
 
   // The thrust along the acceleration the samples need beyond gravity (central
   // differences within a span), where that is defined; else along the relative velocity.
+  // After the kick the first burn flies along the relative velocity, at zero angle of
+  // attack like the flight it continues (the profile's slow departure from the kick).
   const auto thrust_direction = [&](std::size_t i) -> Eigen::VectorXd {
     const std::size_t k = samples[i].span;
     const std::size_t lo = i > 0 && samples[i - 1].span == k ? i - 1 : i;
     const std::size_t hi = i + 1 < samples.size() && samples[i + 1].span == k ? i + 1 : i;
     const double dt = samples[hi].t_s - samples[lo].t_s;
-    if (hi == lo || !(dt > 0.0)) return relative_direction(E, x[i]);
+    if (hi == lo || !(dt > 0.0) || (after_kick && k == first_burn)) return relative_direction(E, x[i]);
     const Vec3<double> r = x[i].head<3>();
     const Vec3<double> a = (x[hi].segment<3>(3) - x[lo].segment<3>(3)) / dt + E.mu_m3ps2 / std::pow(r.norm(), 3) * r;
     return a.norm() > 0.0 ? Eigen::VectorXd(a.normalized()) : relative_direction(E, x[i]);

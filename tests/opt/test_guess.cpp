@@ -82,6 +82,52 @@ TEST(OptGuess, InterpolatedGuessStartsOnTheLaunchStateAndEndsOnTheTargetRadius) 
   }
 }
 
+// The angle of the Earth-relative velocity from the local vertical of a sampled state,
+// and the angle between a thrust direction and that velocity (degrees).
+double flight_angle_deg(const EarthModel& e, const Eigen::VectorXd& x) {
+  const Eigen::Vector3d r = x.head<3>(), w = x.segment<3>(3) - e.omega_radps * Eigen::Vector3d::UnitZ().cross(r);
+  return std::acos(std::clamp(w.dot(r) / (w.norm() * r.norm()), -1.0, 1.0)) * 180.0 / M_PI;
+}
+double attack_deg(const EarthModel& e, const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+  const Eigen::Vector3d r = x.head<3>(), w = x.segment<3>(3) - e.omega_radps * Eigen::Vector3d::UnitZ().cross(r);
+  const Eigen::Vector3d d = u.head<3>();
+  return std::atan2(w.cross(d).norm(), w.dot(d)) * 180.0 / M_PI;
+}
+// The sample of `g` nearest to time t.
+std::size_t nearest(const PhaseGuess& g, double t) {
+  const auto it = std::min_element(g.time_s.begin(), g.time_s.end(),
+                                   [t](double a, double b) { return std::fabs(a - t) < std::fabs(b - t); });
+  return static_cast<std::size_t>(std::distance(g.time_s.begin(), it));
+}
+
+// After the kick the interpolated flight leaves the kick's state as the simulated
+// zero-lift turn does (the simulator's gravity turn of the case, an independent
+// formulation): its flight angle within 1 deg of the turn's 5 and 15 s after the kick
+// and within 5 deg after 30 s, where a profile that turns at once is 20-30 deg off, and its
+// first-stage thrust along the Earth-relative velocity.
+TEST(OptGuess, InterpolatedGuessAfterTheKickLeavesItAsTheTurnDoes) {
+  const CaseFile c = load_default_case();
+  ProgramOptions program;
+  program.steer_from = SteerFrom::kKick;
+  GuessSettings settings;
+  settings.from = GuessFrom::kInterpolate;
+  const GuessTarget target = guess_target(c.mission.earth, table3(c), OrbitTarget{});
+  const SimulatedStart s = start_with_guess(c.mission, c.sim, program, target, settings);
+  const SimulatedStart turn = start_from_simulation(c.mission, c.sim, SteerFrom::kKick);
+  const PhaseGuess &g = s.guess.phases.front(), &t = turn.guess.phases.front();
+  const EarthModel& e = c.mission.earth;
+  // (time, tolerance): the kinematic profile does not follow the turn's drag and lift-off
+  // thrust losses, so it drifts from it as the turn steepens.
+  for (const auto& [at, tol] : {std::pair{20.0, 1.0}, {30.0, 1.0}, {45.0, 5.0}}) {
+    const double a_guess = flight_angle_deg(e, g.state[nearest(g, at)]);
+    const double a_turn = flight_angle_deg(e, t.state[nearest(t, at)]);
+    std::printf("t = %.0f s: interpolated %.2f deg, simulated turn %.2f deg from the vertical\n", at, a_guess, a_turn);
+    EXPECT_NEAR(a_guess, a_turn, tol) << "at " << at << " s";
+  }
+  for (std::size_t i = 0; i < g.time_s.size(); ++i)
+    EXPECT_LT(attack_deg(e, g.state[i], g.control[i]), 1e-6) << "at " << g.time_s[i] << " s";
+}
+
 TEST(OptGuess, GravityTurnThatHitsTheGroundGivesWayToTheInterpolation) {
   const CaseFile c = load_default_case();
   // The simulator itself: with this kick the gravity turn does not reach the end of
