@@ -29,7 +29,7 @@ struct OptimizeArgs {
   std::string steer_from = "kick";
   int segments = 20, max_iterations = 500, aoa_stages = 0, mesh_max_passes = 6, limit_backoff = 3;
   double mesh_tol = 0.0;
-  bool json = false, allow_yaw = false;
+  bool json = false, allow_yaw = false, mesh_cold = false;
   ProgressChoice progress;
   std::vector<std::string> targets, cutoffs, reflight_tols, throttles;  // KEY=VALUE items
   std::string epoch;  // --epoch: the UTC instant of lift-off
@@ -110,6 +110,7 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
   }
   rq.mesh.tolerance = a.mesh_tol;
   rq.mesh.max_passes = a.mesh_max_passes;
+  rq.mesh.warm_passes = !a.mesh_cold;
   rq.sim = c.sim;
   // Validated here so that the errors name the command line's keys: "--target
   // apogee_km and e" for the target's "apogee_altitude and eccentricity".
@@ -228,6 +229,8 @@ void add_optimize_command(CLI::App& app) {
                   "(docs/optimizer.md); default 0: no refinement")->check(decimal_number());
   cmd->add_option("--mesh-max-passes", a->mesh_max_passes, "Refinement solves at most (default 6); the status is "
                   "mesh_tolerance_unmet (exit 3) when they do not reach --mesh-tol")->check(integer_in(0, 50));
+  cmd->add_flag("--mesh-cold", a->mesh_cold, "Start each refinement pass from the previous solution alone (default: "
+                "with its multipliers carried onto the new mesh; docs/optimizer.md)");
   cmd->add_option("--guess", a->guess_dir, "Start from the states.csv and pitch_program.csv that --csv wrote into this "
                   "directory (any mesh: interpolated onto this one)");
   cmd->add_option("--guess-from", a->guess_from, "gravity-turn | interpolate | auto: what makes the initial guess "

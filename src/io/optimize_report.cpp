@@ -193,7 +193,10 @@ json mesh_json(const opt::OptimizeReport& rep) {
             {"tolerance", m.tolerance},
             {"tolerance_met", m.tolerance_met},
             {"pass_iterations", m.pass_iterations},
-            {"pass_max_error", m.pass_max_error}};
+            {"pass_max_error", m.pass_max_error},
+            {"pass_warm", m.pass_warm},
+            {"pass_wall_s", m.pass_wall_s},
+            {"cold_retries", m.cold_retries}};
   if (!m.stopped_by.empty()) j["stopped_by"] = m.stopped_by;
   if (rep.collocation_injection && rep.resimulated) {
     const auto [dr, dv] = injection_gap(rep);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "ascendo/core/error.hpp"
 
@@ -13,6 +14,82 @@ namespace {
 double point_fraction(const std::vector<double>& nodes, std::size_t j) {
   const std::size_t k = j / 2;
   return j % 2 == 0 ? nodes[k] : 0.5 * (nodes[k] + nodes[k + 1]);
+}
+
+// The Simpson weight of point j on the mesh `nodes`: 4h/6 at a midpoint, h/6 per
+// segment that meets at a node (the weights of Problem::add_lagrange_cost).
+double simpson_weight(const std::vector<double>& nodes, std::size_t j) {
+  const std::size_t k = j / 2, segments = nodes.size() - 1;
+  if (j % 2 == 1) return 4.0 * (nodes[k + 1] - nodes[k]) / 6.0;
+  return (k > 0 ? (nodes[k] - nodes[k - 1]) / 6.0 : 0.0) + (k < segments ? (nodes[k + 1] - nodes[k]) / 6.0 : 0.0);
+}
+
+// y(at) linear between the samples (x increasing), the end values outside them.
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  if (at <= x.front()) return y.front();
+  if (at >= x.back()) return y.back();
+  const std::size_t b = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), at) - x.begin());
+  const double f = (at - x[b - 1]) / (x[b] - x[b - 1]);
+  return y[b - 1] + f * (y[b] - y[b - 1]);
+}
+
+// How the defect rows of segment k scale with its length h: the Hermite rows' multipliers
+// like h, the Simpson rows' not at all (docs/optimizer.md, "Mesh refinement").
+constexpr double kHermiteLengthPower = 1.0;
+
+// The point sites of a constraint set (MeshPlacement::Kind::kPointSites), when each of its
+// rows reads the variables of exactly one point (phase_of/point_of per variable, -1 for
+// the others), K rows per point, the points increasing along one phase.
+bool place_point_sites(const ConstraintSet& c, const std::vector<int>& phase_of, const std::vector<int>& point_of,
+                       const std::vector<PhaseLayout>& layouts, MeshPlacement::Rows& r) {
+  if (r.size == 0) return false;
+  std::vector<Entry> entries;
+  c.jacobian_structure(entries);
+  constexpr int kNone = -1, kMany = -2;
+  std::vector<std::pair<int, int>> at(static_cast<std::size_t>(r.size), {kNone, kNone});
+  for (const auto& [row, var] : entries) {
+    if (row < 0 || row >= r.size || var < 0 || var >= static_cast<int>(phase_of.size())) return false;
+    const std::pair<int, int> p{phase_of[static_cast<std::size_t>(var)], point_of[static_cast<std::size_t>(var)]};
+    if (p.first < 0) continue;
+    auto& a = at[static_cast<std::size_t>(row)];
+    if (a.first == kNone) a = p;
+    else if (a != p) a.first = kMany;
+  }
+  if (at.front().first < 0) return false;
+  const int phase = at.front().first;
+  std::vector<int> points;
+  int per_site = 0, run = 0;
+  for (std::size_t row = 0; row < at.size(); ++row) {
+    if (at[row].first != phase) return false;
+    if (row > 0 && at[row] == at[row - 1]) {
+      ++run;
+    } else {
+      if (!points.empty() && (at[row].second <= points.back() || (per_site > 0 && run != per_site))) return false;
+      if (!points.empty()) per_site = run;
+      points.push_back(at[row].second);
+      run = 1;
+    }
+  }
+  if (per_site > 0 && run != per_site) return false;
+  per_site = run;
+  const PhaseLayout& L = layouts[static_cast<std::size_t>(phase)];
+  const std::vector<double> nodes = L.mesh.empty() ? uniform_mesh(L.segments) : L.mesh;
+  r.kind = MeshPlacement::Kind::kPointSites;
+  r.phase = phase;
+  r.per_site = per_site;
+  const bool every_point = static_cast<int>(points.size()) == L.points();
+  for (int j : points) r.site_tau.push_back(L.tau(j));
+  for (std::size_t s = 0; s < points.size(); ++s) {
+    if (every_point) {
+      r.site_weight.push_back(simpson_weight(nodes, static_cast<std::size_t>(points[s])));
+    } else if (points.size() == 1) {
+      r.site_weight.push_back(1.0);
+    } else {  // trapezoid weights of the sites' fractions
+      const double a = r.site_tau[s > 0 ? s - 1 : s], b = r.site_tau[s + 1 < points.size() ? s + 1 : s];
+      r.site_weight.push_back(0.5 * (b - a));
+    }
+  }
+  return true;
 }
 }  // namespace
 
@@ -113,6 +190,144 @@ PhaseGuess resample(const PhaseTrajectory& ph, const std::vector<double>& nodes,
     g.control.push_back(u);
   }
   return g;
+}
+
+MeshPlacement place_on_mesh(const Problem& problem) {
+  MeshPlacement out;
+  out.num_variables = problem.num_variables();
+  const std::size_t n = static_cast<std::size_t>(problem.num_variables());
+  std::vector<int> phase_of(n, -1), point_of(n, -1);
+  const std::vector<PhaseLayout>& layouts = problem.phases();
+  for (std::size_t p = 0; p < layouts.size(); ++p) {
+    const PhaseLayout& L = layouts[p];
+    out.phases.push_back({L.name, L.nx, L.nu, L.first_point, L.mesh.empty() ? uniform_mesh(L.segments) : L.mesh});
+    for (int j = 0; j < L.points(); ++j)
+      for (int a = 0; a < L.stride(); ++a) {
+        const std::size_t v = static_cast<std::size_t>(L.state(j).offset + a);
+        phase_of[v] = static_cast<int>(p);
+        point_of[v] = j;
+      }
+  }
+  for (std::size_t v = 0; v < n; ++v)
+    if (phase_of[v] < 0) {
+      out.other_variables.push_back(static_cast<int>(v));
+      out.other_names.push_back(problem.block_names()[v]);
+    }
+  for (const std::unique_ptr<ConstraintSet>& c : problem.constraints()) {
+    MeshPlacement::Rows r;
+    r.name = c->name();
+    r.size = c->size();
+    for (std::size_t p = 0; p < layouts.size() && r.kind == MeshPlacement::Kind::kOther; ++p)
+      if (r.name == "collocation defects (" + layouts[p].name + ")" && r.size == 2 * layouts[p].nx * layouts[p].segments) {
+        r.kind = MeshPlacement::Kind::kDefects;
+        r.phase = static_cast<int>(p);
+      }
+    if (r.kind == MeshPlacement::Kind::kOther && !place_point_sites(*c, phase_of, point_of, layouts, r)) {
+      r.site_tau.clear();
+      r.site_weight.clear();
+    }
+    out.sets.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const SolveResult& sol, const Problem& next) {
+  const MeshPlacement to = place_on_mesh(next);
+  const std::size_t n_old = static_cast<std::size_t>(from.num_variables);
+  std::size_t m_old = 0;
+  for (const MeshPlacement::Rows& r : from.sets) m_old += static_cast<std::size_t>(r.size);
+  if (sol.z.size() != n_old || sol.bound_multipliers_lower.size() != n_old ||
+      sol.bound_multipliers_upper.size() != n_old || sol.constraint_multipliers.size() != m_old)
+    return std::nullopt;
+  if (from.phases.size() != to.phases.size() || from.sets.size() != to.sets.size() ||
+      from.other_names != to.other_names)
+    return std::nullopt;
+  for (std::size_t p = 0; p < from.phases.size(); ++p)
+    if (from.phases[p].name != to.phases[p].name || from.phases[p].nx != to.phases[p].nx ||
+        from.phases[p].nu != to.phases[p].nu)
+      return std::nullopt;
+  for (std::size_t c = 0; c < from.sets.size(); ++c)
+    if (from.sets[c].name != to.sets[c].name) return std::nullopt;
+
+  MeshWarmStart out;
+  WarmStart& w = out.start;
+  const std::size_t n_new = static_cast<std::size_t>(to.num_variables);
+  w.z = next.guess();
+  w.bound_multipliers_lower.assign(n_new, 0.0);
+  w.bound_multipliers_upper.assign(n_new, 0.0);
+  const std::vector<double>* old_bounds[] = {&sol.bound_multipliers_lower, &sol.bound_multipliers_upper};
+  std::vector<double>* new_bounds[] = {&w.bound_multipliers_lower, &w.bound_multipliers_upper};
+  for (std::size_t m = 0; m < from.other_variables.size(); ++m) {
+    const std::size_t a = static_cast<std::size_t>(from.other_variables[m]);
+    const std::size_t b = static_cast<std::size_t>(to.other_variables[m]);
+    w.z[b] = sol.z[a];
+    for (int s = 0; s < 2; ++s) (*new_bounds[s])[b] = (*old_bounds[s])[a];
+  }
+  // Bound multipliers of the point variables: densities over the interior points.
+  for (std::size_t p = 0; p < from.phases.size(); ++p) {
+    const MeshPlacement::Phase& A = from.phases[p];
+    const MeshPlacement::Phase& B = to.phases[p];
+    const std::size_t stride = static_cast<std::size_t>(A.nx + A.nu);
+    const std::size_t pa = 2 * (A.nodes.size() - 1) + 1, pb = 2 * (B.nodes.size() - 1) + 1;
+    const auto var = [stride](const MeshPlacement::Phase& P, std::size_t j, std::size_t c) {
+      return static_cast<std::size_t>(P.first_point) + j * stride + c;
+    };
+    std::vector<double> tau, density(pa - 2);
+    for (std::size_t j = 1; j + 1 < pa; ++j) tau.push_back(point_fraction(A.nodes, j));
+    for (int s = 0; s < 2; ++s)
+      for (std::size_t c = 0; c < stride; ++c) {
+        const std::vector<double>& old = *old_bounds[s];
+        std::vector<double>& now = *new_bounds[s];
+        for (std::size_t j = 1; j + 1 < pa; ++j) density[j - 1] = old[var(A, j, c)] / simpson_weight(A.nodes, j);
+        now[var(B, 0, c)] = old[var(A, 0, c)];
+        now[var(B, pb - 1, c)] = old[var(A, pa - 1, c)];
+        for (std::size_t j = 1; j + 1 < pb; ++j)
+          now[var(B, j, c)] = simpson_weight(B.nodes, j) * interpolate(tau, density, point_fraction(B.nodes, j));
+      }
+  }
+  // Constraint multipliers, set by set.
+  std::size_t row_old = 0;
+  for (std::size_t c = 0; c < from.sets.size(); ++c) {
+    const MeshPlacement::Rows& A = from.sets[c];
+    const MeshPlacement::Rows& B = to.sets[c];
+    const double* old = sol.constraint_multipliers.data() + row_old;
+    row_old += static_cast<std::size_t>(A.size);
+    const std::size_t row_new = w.constraint_multipliers.size();
+    w.constraint_multipliers.resize(row_new + static_cast<std::size_t>(B.size), 0.0);
+    double* now = w.constraint_multipliers.data() + row_new;
+    if (A.size == B.size) {
+      std::copy(old, old + A.size, now);
+      out.copied_rows += B.size;
+    } else if (A.kind == MeshPlacement::Kind::kDefects && B.kind == MeshPlacement::Kind::kDefects &&
+               A.phase == B.phase) {
+      const std::vector<double>& sa = from.phases[static_cast<std::size_t>(A.phase)].nodes;
+      const std::vector<double>& sb = to.phases[static_cast<std::size_t>(B.phase)].nodes;
+      const std::size_t rows = 2 * static_cast<std::size_t>(from.phases[static_cast<std::size_t>(A.phase)].nx);
+      const std::size_t ka = sa.size() - 1, kb = sb.size() - 1;
+      std::vector<double> centre(ka), y(ka);
+      for (std::size_t k = 0; k < ka; ++k) centre[k] = 0.5 * (sa[k] + sa[k + 1]);
+      for (std::size_t i = 0; i < rows; ++i) {
+        const double power = i < rows / 2 ? kHermiteLengthPower : 0.0;
+        for (std::size_t k = 0; k < ka; ++k) y[k] = old[rows * k + i] / std::pow(sa[k + 1] - sa[k], power);
+        for (std::size_t k = 0; k < kb; ++k)
+          now[rows * k + i] = std::pow(sb[k + 1] - sb[k], power) * interpolate(centre, y, 0.5 * (sb[k] + sb[k + 1]));
+      }
+      out.interpolated_rows += B.size;
+    } else if (A.kind == MeshPlacement::Kind::kPointSites && B.kind == MeshPlacement::Kind::kPointSites &&
+               A.phase == B.phase && A.per_site == B.per_site) {
+      const std::size_t K = static_cast<std::size_t>(A.per_site);
+      std::vector<double> y(A.site_tau.size());
+      for (std::size_t o = 0; o < K; ++o) {
+        for (std::size_t s = 0; s < y.size(); ++s) y[s] = old[K * s + o] / A.site_weight[s];
+        for (std::size_t s = 0; s < B.site_tau.size(); ++s)
+          now[K * s + o] = B.site_weight[s] * interpolate(A.site_tau, y, B.site_tau[s]);
+      }
+      out.interpolated_rows += B.size;
+    } else {
+      out.zero_rows += B.size;
+    }
+  }
+  return out;
 }
 
 }  // namespace ascendo::opt

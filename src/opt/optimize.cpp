@@ -54,6 +54,16 @@ MeshReport mesh_of(const Problem& problem, const SolveResult& r, const MeshRefin
   return m;
 }
 
+// The history of the refinement passes so far, from the report of an earlier solve.
+void keep_pass_history(const MeshReport& from, MeshReport& to) {
+  to.passes = from.passes;
+  to.pass_iterations = from.pass_iterations;
+  to.pass_max_error = from.pass_max_error;
+  to.pass_warm = from.pass_warm;
+  to.pass_wall_s = from.pass_wall_s;
+  to.cold_retries = from.cold_retries;
+}
+
 // A solution interpolated onto other meshes (one per phase, in the problem's order)
 // as the guess of the next solve.
 AscentGuess resampled_guess(const SolveResult& r, const std::vector<std::vector<double>>& meshes, std::size_t burns) {
@@ -105,7 +115,8 @@ template <class Atmosphere>
 bool solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserModels& models,
                 const OptimizeRequest& rq, const ProgramStart& start, const AscentGuess& guess, OptimizeReport& rep,
                 const std::vector<std::vector<double>>& phase_mesh = {}, const WarmStart* warm = nullptr,
-                bool guess_only_holds_the_start = false) {
+                bool guess_only_holds_the_start = false,
+                const std::function<std::optional<WarmStart>(const Problem&)>& carry = {}) {
   const std::clock_t cpu0 = std::clock();
   const auto wall0 = Clock::now();
   ProgramOptions options = program_options(rq);
@@ -124,6 +135,9 @@ bool solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
   }
   // A placeholder guess is no start: without a fitting warm start the caller makes the guess.
   if (guess_only_holds_the_start && !(warm && warm->fits(program.problem()))) return false;
+  // A start carried from another mesh of this program (a refinement pass) replaces `warm`.
+  const std::optional<WarmStart> carried = carry ? carry(program.problem()) : std::nullopt;
+  if (carried) warm = &*carried;
   rep.result = warm ? solve(program.problem(), rq.solver, *warm) : solve(program.problem(), rq.solver);
   rep.build_and_solve_cpu_s += static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   rep.build_and_solve_wall_s += seconds_since(wall0);
@@ -136,25 +150,27 @@ bool solve_once(const Mission& mission, const Atmosphere& atm, const OptimiserMo
   rep.solve_wall_s += rep.result.wall_time_s;
   if (rq.mesh.tolerance > 0.0) {
     MeshReport m = mesh_of(program.problem(), rep.result, rq.mesh);
-    if (rep.mesh) {  // the history of the passes so far
-      m.passes = rep.mesh->passes;
-      m.pass_iterations = rep.mesh->pass_iterations;
-      m.pass_max_error = rep.mesh->pass_max_error;
-    }
+    if (rep.mesh) keep_pass_history(*rep.mesh, m);
+    if (rq.mesh.warm_passes) m.placement = std::make_shared<const MeshPlacement>(place_on_mesh(program.problem()));
     rep.mesh = std::move(m);
   }
   return true;
 }
 
 // Splits the segments above the mesh tolerance and solves again from the previous
-// solution, until every segment error is below it or a limit stops it. A pass whose
-// solve fails leaves the previous (solved) answer in place.
+// solution, until every segment error is below it or a limit stops it. With
+// MeshRefinement::warm_passes a pass starts from the previous solution's primal-dual
+// point carried onto the new mesh (refined_warm_start); a warm pass that fails is solved
+// again from the primal point alone. A pass whose solve fails leaves the previous
+// (solved) answer in place.
 template <class Atmosphere>
 void refine(const Mission& mission, const Atmosphere& atm, const OptimiserModels& models, const OptimizeRequest& rq,
             OptimizeReport& rep) {
   const MeshRefinement& mr = rq.mesh;
   rep.mesh->pass_iterations = {rep.result.iterations};
   rep.mesh->pass_max_error = {rep.mesh->max_error};
+  rep.mesh->pass_warm = {false};
+  rep.mesh->pass_wall_s = {rep.result.wall_time_s};
   while (true) {
     MeshReport& m = *rep.mesh;
     if (m.max_error <= mr.tolerance) {
@@ -177,9 +193,28 @@ void refine(const Mission& mission, const Atmosphere& atm, const OptimiserModels
     const AscentGuess guess = resampled_guess(rep.result, next, rep.burn_stage.size());
     OptimizeReport before = rep;
     m.passes += 1;
-    solve_once(mission, atm, models, rq, rep.start, guess, rep, next);
-    rep.mesh->pass_iterations.push_back(rep.result.iterations);
+    const std::shared_ptr<const MeshPlacement> placed = m.placement;
+    const auto carry = [&](const Problem& problem) -> std::optional<WarmStart> {
+      std::optional<MeshWarmStart> w = refined_warm_start(*placed, before.result, problem);
+      if (!w) return std::nullopt;
+      return std::move(w->start);
+    };
+    solve_once(mission, atm, models, rq, rep.start, guess, rep, next, nullptr, false,
+               mr.warm_passes && placed ? carry : std::function<std::optional<WarmStart>(const Problem&)>{});
+    int iterations = rep.result.iterations;
+    double wall_s = rep.result.wall_time_s;
+    bool warm = rep.result.warm_started;
+    if (warm && !rep.result.solved()) {  // the primal start alone, as without warm passes
+      solve_once(mission, atm, models, rq, rep.start, guess, rep, next);
+      iterations += rep.result.iterations;
+      wall_s += rep.result.wall_time_s;
+      warm = false;
+      rep.mesh->cold_retries += 1;
+    }
+    rep.mesh->pass_iterations.push_back(iterations);
     rep.mesh->pass_max_error.push_back(rep.mesh->max_error);
+    rep.mesh->pass_warm.push_back(warm);
+    rep.mesh->pass_wall_s.push_back(wall_s);
     if (!rep.result.solved()) {
       const std::string why = "the solve of pass " + std::to_string(rep.mesh->passes) + " (" +
                               to_string(rep.result.status) + ")";
@@ -187,9 +222,7 @@ void refine(const Mission& mission, const Atmosphere& atm, const OptimiserModels
       rep.result = std::move(before.result);
       rep.solution = std::move(before.solution);
       rep.mesh = std::move(before.mesh);
-      rep.mesh->passes = history.passes;
-      rep.mesh->pass_iterations = history.pass_iterations;
-      rep.mesh->pass_max_error = history.pass_max_error;
+      keep_pass_history(history, *rep.mesh);
       rep.mesh->stopped_by = why;
       return;
     }

@@ -13,12 +13,15 @@
 //    converges to the same objective, also on another mesh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -366,6 +369,140 @@ TEST(GuessFromCsv, BadFilesNameTheFileAndColumn) {
   dir.write("pitch_program.csv", "t_s,burn,pitch_deg,yaw_deg\n2,1,0,90\n");
   m = message([&] { read_optimize_guess(dir.path.string(), e, burns); });
   EXPECT_NE(m.find("pitch_program.csv"), std::string::npos) << m;
+}
+
+// ---- multipliers carried from one mesh to another (refined_warm_start) ------------
+
+// The rows of a problem's sets of one kind (defects: the Hermite or the Simpson rows).
+enum class RowGroup { kHermite, kSimpson, kPointSites };
+std::vector<std::size_t> rows_of(const MeshPlacement& P, RowGroup g) {
+  std::vector<std::size_t> rows;
+  std::size_t offset = 0;
+  for (const MeshPlacement::Rows& r : P.sets) {
+    if (r.kind == MeshPlacement::Kind::kDefects && g != RowGroup::kPointSites) {
+      const int nx = P.phases[static_cast<std::size_t>(r.phase)].nx;
+      for (int row = 0; row < r.size; ++row)
+        if ((row % (2 * nx) < nx) == (g == RowGroup::kHermite)) rows.push_back(offset + static_cast<std::size_t>(row));
+    } else if (r.kind == MeshPlacement::Kind::kPointSites && g == RowGroup::kPointSites) {
+      for (int row = 0; row < r.size; ++row) rows.push_back(offset + static_cast<std::size_t>(row));
+    }
+    offset += static_cast<std::size_t>(r.size);
+  }
+  return rows;
+}
+
+// The median over the rows of |a − b| / |b|, the rows with |b| above 1e-8 of the
+// largest |b| among them: smaller multipliers are at the level of Ipopt's barrier term
+// (an inactive inequality, the unit-thrust rows at 1e-12) and carry no information. The
+// median, not a norm: the first segment of the first burn (right after the pitch kick)
+// holds a multiplier peak that 20 segments do not resolve (0.56 on its Hermite row of
+// the horizontal speed against −0.001 and 0.34 on the two halves of 40 segments), and
+// it would dominate any norm.
+double median_relative_difference(const std::vector<double>& a, const std::vector<double>& b,
+                                  const std::vector<std::size_t>& rows) {
+  double largest = 0.0;
+  for (std::size_t r : rows) largest = std::max(largest, std::fabs(b[r]));
+  std::vector<double> d;
+  for (std::size_t r : rows)
+    if (std::fabs(b[r]) > 1e-8 * largest) d.push_back(std::fabs(a[r] - b[r]) / std::fabs(b[r]));
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
+// The paper's problem solved on `segments` per burn, where its rows sit, and the
+// solution of `coarser` carried onto it.
+struct PlacedSolve {
+  OptimizeReport report;
+  MeshPlacement placement;
+  std::optional<MeshWarmStart> carried;
+};
+PlacedSolve placed_solve(const CaseFile& c, int segments, const PlacedSolve* coarser = nullptr) {
+  OptimizeRequest rq = paper_request(c);
+  rq.program.segments_per_burn = segments;
+  PlacedSolve out;
+  rq.extend = [&out, coarser](ProgramPieces& pieces) {
+    out.placement = place_on_mesh(pieces.problem);
+    if (coarser) out.carried = refined_warm_start(coarser->placement, coarser->report.result, pieces.problem);
+  };
+  out.report = optimize(c.mission, rq);
+  return out;
+}
+
+// The KKT conditions of the transcription make the Simpson rows' multipliers approximate
+// the costate and the Hermite rows' scale with the segment length: carried from 20 to 40
+// uniform segments per burn they must agree with the 40-segment solve's own multipliers
+// to the discretisation error, and closer from 40 to 80. Carrying the Hermite rows
+// unscaled is a factor 2 off, which this notices.
+TEST(MeshWarmStart, CarriedMultipliersAgreeWithTheFinerSolve) {
+  const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
+  std::vector<PlacedSolve> solves;
+  solves.reserve(3);
+  for (int segments : {20, 40, 80}) {
+    solves.push_back(placed_solve(c, segments, solves.empty() ? nullptr : &solves.back()));
+    ASSERT_EQ(solves.back().report.status, "solved") << segments;
+  }
+  std::array<std::array<double, 3>, 2> diff{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const PlacedSolve& fine = solves[k + 1];
+    ASSERT_TRUE(fine.carried);
+    EXPECT_EQ(fine.carried->zero_rows, 0);
+    EXPECT_GT(fine.carried->interpolated_rows, 0);
+    const std::vector<double>& lam = fine.report.result.constraint_multipliers;
+    ASSERT_EQ(fine.carried->start.constraint_multipliers.size(), lam.size());
+    for (RowGroup g : {RowGroup::kHermite, RowGroup::kSimpson, RowGroup::kPointSites}) {
+      const std::vector<std::size_t> rows = rows_of(fine.placement, g);
+      ASSERT_FALSE(rows.empty());
+      diff[k][static_cast<std::size_t>(g)] = median_relative_difference(fine.carried->start.constraint_multipliers, lam, rows);
+    }
+    std::printf("%d -> %d segments per burn: multipliers carried against solved, median relative difference: Hermite %.3g, "
+                "Simpson %.3g, point-site rows %.3g\n",
+                20 << k, 20 << (k + 1), diff[k][0], diff[k][1], diff[k][2]);
+  }
+  for (std::size_t g = 0; g < 3; ++g) {
+    EXPECT_LT(diff[0][g], 0.1) << "row group " << g;
+    EXPECT_LT(diff[1][g], 0.5 * diff[0][g]) << "row group " << g << ": not converging with h";
+  }
+}
+
+// A refined solve whose passes start warm reaches the answer of the cold passes (the
+// same meshes, objective and segment errors: both converge to Ipopt's tolerance 1e-8 on
+// the same program) in fewer iterations.
+TEST(MeshWarmStart, WarmPassesReachTheColdAnswerInFewerIterations) {
+  const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
+  OptimizeRequest rq = paper_request(c);
+  rq.mesh.tolerance = 1e-8;
+  rq.mesh.warm_passes = false;
+  const OptimizeReport cold = optimize(c.mission, rq);
+  rq.mesh.warm_passes = true;
+  const OptimizeReport warm = optimize(c.mission, rq);
+  ASSERT_EQ(cold.status, "solved");
+  ASSERT_EQ(warm.status, "solved");
+  ASSERT_TRUE(cold.mesh && warm.mesh);
+  ASSERT_GE(warm.mesh->passes, 2);
+  EXPECT_EQ(warm.mesh->passes, cold.mesh->passes);
+  EXPECT_EQ(warm.mesh->cold_retries, 0);
+  ASSERT_EQ(warm.mesh->pass_warm.size(), warm.mesh->pass_iterations.size());
+  EXPECT_FALSE(warm.mesh->pass_warm.front());
+  for (std::size_t k = 0; k < cold.mesh->pass_warm.size(); ++k) EXPECT_FALSE(cold.mesh->pass_warm[k]);
+  int warm_passes = 0, cold_passes = 0;
+  for (std::size_t k = 1; k < warm.mesh->pass_iterations.size(); ++k) {
+    EXPECT_TRUE(warm.mesh->pass_warm[k]) << "pass " << k;
+    warm_passes += warm.mesh->pass_iterations[k];
+    cold_passes += cold.mesh->pass_iterations.at(k);
+  }
+  std::printf("iterations per solve, cold:");
+  for (int i : cold.mesh->pass_iterations) std::printf(" %d", i);
+  std::printf("; warm:");
+  for (int i : warm.mesh->pass_iterations) std::printf(" %d", i);
+  std::printf("; objective %.12g vs %.12g\n", warm.result.objective, cold.result.objective);
+  EXPECT_LT(warm_passes, cold_passes);
+  EXPECT_EQ(warm.mesh->segments, cold.mesh->segments);
+  EXPECT_NEAR(warm.result.objective, cold.result.objective, 1e-8 * std::fabs(cold.result.objective));
+  ASSERT_EQ(warm.mesh->errors.size(), cold.mesh->errors.size());
+  for (std::size_t p = 0; p < cold.mesh->errors.size(); ++p)
+    for (std::size_t k = 0; k < cold.mesh->errors[p].size(); ++k)
+      EXPECT_NEAR(warm.mesh->errors[p][k], cold.mesh->errors[p][k], 0.01 * rq.mesh.tolerance) << p << " " << k;
+  EXPECT_TRUE(warm.verified());
 }
 
 }  // namespace

@@ -20,6 +20,8 @@
 /// refine_mesh splits each segment whose error exceeds the tolerance into
 /// ceil((e_k / tol)^(1/4)) equal parts (at least 2, at most `max_split`).
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "ascendo/opt/problem.hpp"
@@ -51,5 +53,72 @@ std::vector<double> uniform_mesh(int segments);
 /// (node fractions `nodes`): the Hermite state and the quadratic control, the
 /// control normalised to unit length when `unit_control` (a thrust direction).
 PhaseGuess resample(const PhaseTrajectory& phase, const std::vector<double>& nodes, bool unit_control);
+
+/// Where the variables and constraint rows of a problem sit on its phases' meshes: what
+/// carries a solution's multipliers onto another mesh of the same program
+/// (refined_warm_start). It depends on the problem's layout only (not on a solution).
+///
+/// A constraint set is one of
+///  - the Hermite–Simpson defects of a phase (named as Problem::add_phase names them,
+///    2 nx rows per segment);
+///  - point sites: each row reads the variables of one point of one phase, K rows per
+///    point, the points in increasing order (Problem::add_path_constraint);
+///  - anything else (boundary conditions, linkage, events, rows over several points),
+///    carried only to a problem where its size is the same.
+struct MeshPlacement {
+  enum class Kind { kDefects, kPointSites, kOther };
+  struct Rows {
+    std::string name;
+    int size = 0;
+    Kind kind = Kind::kOther;
+    int phase = -1;                  ///< kDefects, kPointSites
+    int per_site = 0;                ///< kPointSites: rows per point (K)
+    std::vector<double> site_tau;    ///< kPointSites: the phase fraction of each site
+    std::vector<double> site_weight; ///< kPointSites: its quadrature weight
+  };
+  struct Phase {
+    std::string name;
+    int nx = 0, nu = 0;
+    int first_point = -1;
+    std::vector<double> nodes;  ///< node fractions (uniform when the layout has none)
+  };
+  std::vector<Phase> phases;
+  std::vector<Rows> sets;  ///< one per constraint set, in the problem's order
+  /// The variables that are not point variables of a phase (t0, D, parameters,
+  /// payload, event times), in index order, and their names (Problem::block_names).
+  std::vector<int> other_variables;
+  std::vector<std::string> other_names;
+  int num_variables = 0;
+};
+
+MeshPlacement place_on_mesh(const Problem& problem);
+
+/// A primal-dual start carried from one mesh to another, and how its rows were made.
+struct MeshWarmStart {
+  WarmStart start;
+  int interpolated_rows = 0;  ///< defect and point-site rows interpolated onto the new mesh
+  int copied_rows = 0;        ///< rows of a set of unchanged size
+  int zero_rows = 0;          ///< rows that could not be carried (multiplier 0)
+};
+
+/// The start of `next` (the same program on other meshes, e.g. refine_mesh's) from
+/// `solution`, a solve of the problem placed as `from`:
+///  - primal: next.guess() at the points (the solution resampled onto the new mesh,
+///    which the caller built `next` from), the solution's own values elsewhere;
+///  - bound multipliers of a point variable: z_j = w_j ρ(τ_j), the density ρ = z / w
+///    of the solution's interior points interpolated linearly in τ, w_j the Simpson
+///    weight of point j (h/6 at a node per adjacent segment, 4h/6 at a midpoint); at the
+///    two end points, where a bound acts as a boundary condition, the value itself;
+///  - defect multipliers, per segment at its centre: the Simpson rows' interpolated as
+///    they are (they approximate the costate), the Hermite rows' as ν/h (they scale
+///    with the segment length h), see docs/optimizer.md ("Mesh refinement");
+///  - point-site multipliers: per output, w ρ(τ) as for the bounds, w the Simpson
+///    weight of the point when the sites are every point of the phase, else the
+///    trapezoid weight of the sites' fractions;
+///  - a set of the same size in both problems: copied; any other: 0.
+/// Returns nothing when the problems do not correspond (other phases, other constraint
+/// sets or other non-point variables) or `solution` has no multipliers.
+std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const SolveResult& solution,
+                                                const Problem& next);
 
 }  // namespace ascendo::opt

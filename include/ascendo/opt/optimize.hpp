@@ -33,6 +33,7 @@
 /// The report says "solved" only when the re-flight meets the target and the limits.
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,6 +67,11 @@ struct MeshRefinement {
   int max_passes = 6;              ///< refinement solves after the first solve, at most
   int max_segments_per_phase = 400;  ///< a phase is not split beyond this
   MeshErrorOptions error;
+  /// Each pass starts from the previous pass's primal-dual point carried onto the new
+  /// mesh (refined_warm_start, opt/mesh.hpp); a warm pass that does not converge is
+  /// solved again from the primal point alone. false: every pass from the primal point
+  /// alone (the previous solution resampled), Ipopt's own multipliers.
+  bool warm_passes = true;
 
   /// Throws InputError (file "mesh refinement", key the field).
   void validate() const;
@@ -83,6 +89,14 @@ struct MeshReport {
   std::string stopped_by;                    ///< why refinement stopped short ("" when met)
   std::vector<int> pass_iterations;          ///< Ipopt iterations of the first solve and each pass
   std::vector<double> pass_max_error;        ///< the largest error after each of them
+  /// Per solve as pass_iterations: it started from the previous pass's multipliers
+  /// (MeshRefinement::warm_passes; false for the first solve and for a pass solved cold).
+  std::vector<bool> pass_warm;
+  std::vector<double> pass_wall_s;           ///< Ipopt's wall time of each, s
+  int cold_retries = 0;                      ///< warm passes that failed and were solved cold
+  /// Where the solved problem's rows sit on its mesh (with warm_passes): the start of
+  /// the next pass is carried from it.
+  std::shared_ptr<const MeshPlacement> placement;
 };
 
 /// What to optimise and how. Exactly one target: `injection` or a non-empty `orbit`.
