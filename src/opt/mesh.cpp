@@ -263,26 +263,32 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
     w.z[b] = sol.z[a];
     for (int s = 0; s < 2; ++s) (*new_bounds[s])[b] = (*old_bounds[s])[a];
   }
-  // Bound multipliers of the point variables: densities over the interior points.
+  // Bound multipliers of the point variables: densities, over every point for a control,
+  // over the interior points for a state (whose end values are copied).
   for (std::size_t p = 0; p < from.phases.size(); ++p) {
     const MeshPlacement::Phase& A = from.phases[p];
     const MeshPlacement::Phase& B = to.phases[p];
-    const std::size_t stride = static_cast<std::size_t>(A.nx + A.nu);
+    const std::size_t nx = static_cast<std::size_t>(A.nx), stride = nx + static_cast<std::size_t>(A.nu);
     const std::size_t pa = 2 * (A.nodes.size() - 1) + 1, pb = 2 * (B.nodes.size() - 1) + 1;
     const auto var = [stride](const MeshPlacement::Phase& P, std::size_t j, std::size_t c) {
       return static_cast<std::size_t>(P.first_point) + j * stride + c;
     };
-    std::vector<double> tau, density(pa - 2);
-    for (std::size_t j = 1; j + 1 < pa; ++j) tau.push_back(point_fraction(A.nodes, j));
     for (int s = 0; s < 2; ++s)
       for (std::size_t c = 0; c < stride; ++c) {
         const std::vector<double>& old = *old_bounds[s];
         std::vector<double>& now = *new_bounds[s];
-        for (std::size_t j = 1; j + 1 < pa; ++j) density[j - 1] = old[var(A, j, c)] / simpson_weight(A.nodes, j);
-        now[var(B, 0, c)] = old[var(A, 0, c)];
-        now[var(B, pb - 1, c)] = old[var(A, pa - 1, c)];
-        for (std::size_t j = 1; j + 1 < pb; ++j)
+        const std::size_t end = c < nx ? 1 : 0;  // end points left out of the densities
+        std::vector<double> tau, density;
+        for (std::size_t j = end; j + end < pa; ++j) {
+          tau.push_back(point_fraction(A.nodes, j));
+          density.push_back(old[var(A, j, c)] / simpson_weight(A.nodes, j));
+        }
+        for (std::size_t j = end; j + end < pb; ++j)
           now[var(B, j, c)] = simpson_weight(B.nodes, j) * interpolate(tau, density, point_fraction(B.nodes, j));
+        if (end > 0) {
+          now[var(B, 0, c)] = old[var(A, 0, c)];
+          now[var(B, pb - 1, c)] = old[var(A, pa - 1, c)];
+        }
       }
   }
   // Constraint multipliers, set by set.

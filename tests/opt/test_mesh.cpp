@@ -464,6 +464,70 @@ TEST(MeshWarmStart, CarriedMultipliersAgreeWithTheFinerSolve) {
   }
 }
 
+/// x' = u0; u1 does not enter the dynamics (a control whose bound is active throughout).
+struct DriftDynamics {
+  static constexpr int kStates = 1, kControls = 2, kParams = 0;
+  template <class T>
+  void operator()(const T&, const T*, const T* u, const T*, T* dx) const {
+    dx[0] = u[0];
+  }
+};
+
+// min ∫ (u0 − 1)² + (u1 − 2)² dt over D = 1 s, x(0) = 0, x(D) <= 0.5, u1 <= 1: u0 = 0.5,
+// u1 = 1; the bound of x(D) holds multiplier 1 on any mesh (d cost / d x(D) = 2(1 − u0) D),
+// the bound of u1 at point j the quadrature weight × the density 2 (u1 − 2) = 2 w_j D.
+std::pair<Problem, SolveResult> drift_solve(const std::vector<double>& mesh) {
+  Problem p;
+  PhaseSpec s;
+  s.segments = static_cast<int>(mesh.size()) - 1;
+  s.mesh = mesh;
+  s.start_time_lower_s = s.start_time_upper_s = 0.0;
+  s.duration_lower_s = s.duration_upper_s = 1.0;
+  s.state_lower = {-1e3};
+  s.state_upper = {1e3};
+  s.state_scale = {1.0};
+  s.control_lower = {-10.0, -10.0};
+  s.control_upper = {10.0, 1.0};
+  s.control_scale = {1.0, 1.0};
+  const auto h = p.add_phase(s, DriftDynamics{});
+  p.add_lagrange_cost(h, "effort", [](const auto&, const auto*, const auto* u, const auto*) {
+    return (u[0] - 1.0) * (u[0] - 1.0) + (u[1] - 2.0) * (u[1] - 2.0);
+  });
+  p.fix(p.phase(h).initial_state(), {0.0});
+  p.set_bounds(p.phase(h).final_state(), {-1e3}, {0.5});
+  SolveResult r = solve(p);
+  return {std::move(p), std::move(r)};
+}
+
+// Bound and defect multipliers carried from 4 uniform segments onto a non-uniform mesh of
+// 7 agree with that mesh's own solve and with the closed form above.
+TEST(MeshWarmStart, CarriedBoundMultipliersAreWeightTimesDensity) {
+  const auto [coarse, rc] = drift_solve(uniform_mesh(4));
+  const auto [fine, rf] = drift_solve({0.0, 0.1, 0.25, 0.5, 0.6, 0.75, 0.875, 1.0});
+  ASSERT_TRUE(rc.solved() && rf.solved());
+  const std::optional<MeshWarmStart> w = refined_warm_start(place_on_mesh(coarse), rc, fine);
+  ASSERT_TRUE(w);
+  EXPECT_EQ(w->zero_rows, 0);
+  const PhaseLayout& L = fine.phases().front();
+  const std::vector<double>& nodes = L.mesh;
+  for (int j = 0; j < L.points(); ++j) {
+    const std::size_t k = static_cast<std::size_t>(j / 2);
+    const double weight = j % 2 == 1 ? 4.0 * (nodes[k + 1] - nodes[k]) / 6.0
+                                     : (k > 0 ? (nodes[k] - nodes[k - 1]) / 6.0 : 0.0) +
+                                           (k + 1 < nodes.size() ? (nodes[k + 1] - nodes[k]) / 6.0 : 0.0);
+    const std::size_t u1 = static_cast<std::size_t>(L.control(j)[1]);
+    EXPECT_NEAR(rf.bound_multipliers_upper[u1], 2.0 * weight, 1e-6) << "solved, point " << j;
+    EXPECT_NEAR(w->start.bound_multipliers_upper[u1], 2.0 * weight, 1e-6) << "carried, point " << j;
+  }
+  const std::size_t xf = static_cast<std::size_t>(L.final_state()[0]);
+  EXPECT_NEAR(rf.bound_multipliers_upper[xf], 1.0, 1e-6);
+  EXPECT_NEAR(w->start.bound_multipliers_upper[xf], 1.0, 1e-6);
+  ASSERT_EQ(w->start.constraint_multipliers.size(), rf.constraint_multipliers.size());
+  for (std::size_t r = 0; r < rf.constraint_multipliers.size(); ++r)
+    EXPECT_NEAR(w->start.constraint_multipliers[r], rf.constraint_multipliers[r], 1e-6) << "row " << r;
+  EXPECT_EQ(w->start.z.size(), rf.z.size());
+}
+
 // A refined solve whose passes start warm reaches the answer of the cold passes (the
 // same meshes, objective and segment errors: both converge to Ipopt's tolerance 1e-8 on
 // the same program) in fewer iterations.

@@ -106,9 +106,10 @@ struct MeshWarmStart {
 ///  - primal: next.guess() at the points (the solution resampled onto the new mesh,
 ///    which the caller built `next` from), the solution's own values elsewhere;
 ///  - bound multipliers of a point variable: z_j = w_j ρ(τ_j), the density ρ = z / w
-///    of the solution's interior points interpolated linearly in τ, w_j the Simpson
-///    weight of point j (h/6 at a node per adjacent segment, 4h/6 at a midpoint); at the
-///    two end points, where a bound acts as a boundary condition, the value itself;
+///    of the solution's points interpolated linearly in τ, w_j the Simpson weight of
+///    point j (h/6 at a node per adjacent segment, 4h/6 at a midpoint); a state's at the
+///    two end points, where a bound acts as a boundary condition, the value itself (and
+///    its density from the interior points only);
 ///  - defect multipliers, per segment at its centre: the Simpson rows' interpolated as
 ///    they are (they approximate the costate), the Hermite rows' as ν/h (they scale
 ///    with the segment length h), see docs/optimizer.md ("Mesh refinement");
