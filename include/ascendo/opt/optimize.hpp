@@ -18,9 +18,9 @@
 ///    depend on the payload and is solved once);
 /// 6. with a mesh tolerance (MeshRefinement), the error of every segment is estimated
 ///    (opt/mesh.hpp); segments above the tolerance are split and the program solved
-///    again, warm-started from the previous solution interpolated onto the new mesh,
-///    until every error is below the tolerance or the pass limit stops it (status
-///    "mesh_tolerance_unmet");
+///    again, warm-started from the previous solution interpolated onto the new mesh and
+///    its multipliers carried there (MeshRefinement::warm_passes), until every error is
+///    below the tolerance or the pass limit stops it (status "mesh_tolerance_unmet");
 /// 7. the solution is re-flown open loop with the CVODE simulator and the mission's
 ///    own models, and the re-flight is judged against the target (opt/verify.hpp);
 /// 8. with path limits, the re-flight is judged against them too (verify_path_limits).
@@ -87,12 +87,12 @@ struct MeshReport {
   double tolerance = 0.0;
   bool tolerance_met = false;
   std::string stopped_by;                    ///< why refinement stopped short ("" when met)
-  std::vector<int> pass_iterations;          ///< Ipopt iterations of the first solve and each pass
+  std::vector<int> pass_iterations;          ///< Ipopt iterations of the first solve and each pass (a retried pass: both solves)
   std::vector<double> pass_max_error;        ///< the largest error after each of them
   /// Per solve as pass_iterations: it started from the previous pass's multipliers
   /// (MeshRefinement::warm_passes; false for the first solve and for a pass solved cold).
   std::vector<bool> pass_warm;
-  std::vector<double> pass_wall_s;           ///< Ipopt's wall time of each, s
+  std::vector<double> pass_wall_s;           ///< Ipopt's wall time of each (a retried pass: both solves), s
   int cold_retries = 0;                      ///< warm passes that failed and were solved cold
   /// Where the solved problem's rows sit on its mesh (with warm_passes): the start of
   /// the next pass is carried from it.
