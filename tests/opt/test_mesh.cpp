@@ -11,6 +11,10 @@
 //    the tolerance and the CVODE re-flight closer to the collocation than the uniform
 //    20 segments do (both measured here); a guess read back from the --csv files
 //    converges to the same objective, also on another mesh.
+//  - Warm passes (refined_warm_start): multipliers carried from 20 to 40 and from 40 to
+//    80 segments agree with the finer solve's own, closer on the finer mesh; carried
+//    bound multipliers match a closed form; warm refinement reaches the cold answer in
+//    fewer iterations; a failed warm pass is retried cold.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -567,6 +571,29 @@ TEST(MeshWarmStart, WarmPassesReachTheColdAnswerInFewerIterations) {
     for (std::size_t k = 0; k < cold.mesh->errors[p].size(); ++k)
       EXPECT_NEAR(warm.mesh->errors[p][k], cold.mesh->errors[p][k], 0.01 * rq.mesh.tolerance) << p << " " << k;
   EXPECT_TRUE(warm.verified());
+}
+
+// A warm pass that does not converge is solved again cold; when that fails too the
+// previous answer stays, and the report counts both solves. With 20 iterations at most
+// the first solve converges (15) and the first pass of 1e-8 does not, warm (35) or
+// cold (32).
+TEST(MeshWarmStart, FailedWarmPassIsRetriedColdAndCounted) {
+  const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
+  OptimizeRequest rq = paper_request(c);
+  rq.mesh.tolerance = 1e-8;
+  rq.solver.max_iterations = 20;
+  const OptimizeReport r = optimize(c.mission, rq);
+  ASSERT_TRUE(r.mesh);
+  EXPECT_EQ(r.status, "mesh_tolerance_unmet");
+  EXPECT_EQ(r.mesh->passes, 1);
+  EXPECT_EQ(r.mesh->cold_retries, 1);
+  ASSERT_EQ(r.mesh->pass_iterations.size(), 2u);
+  EXPECT_EQ(r.mesh->pass_iterations[1], 2 * rq.solver.max_iterations);
+  EXPECT_FALSE(r.mesh->pass_warm[1]);
+  EXPECT_NE(r.mesh->stopped_by.find("pass 1"), std::string::npos) << r.mesh->stopped_by;
+  EXPECT_EQ(r.mesh->segments, (std::vector<int>{20, 20, 20}));  // the first solve's answer kept
+  EXPECT_TRUE(r.converged());
+  EXPECT_EQ(r.solves, 3);
 }
 
 }  // namespace
