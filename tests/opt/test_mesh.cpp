@@ -240,6 +240,12 @@ OptimizeRequest paper_request(const CaseFile& c) {
   return rq;
 }
 
+OptimizeRequest paper_request(const CaseFile& c, double mesh_tolerance) {
+  OptimizeRequest rq = paper_request(c);
+  rq.mesh.tolerance = mesh_tolerance;
+  return rq;
+}
+
 // ECI position [m] and velocity [m/s] between the re-flown and the collocation injection.
 std::pair<double, double> gap(const OptimizeReport& r) {
   const Vec7<double>& a = r.collocation_injection->x_eci;
@@ -284,8 +290,7 @@ TEST(MeshRefinement, PaperCaseRefinedBelowToleranceAndCloserToTheReflight) {
 
 TEST(MeshRefinement, PassLimitIsReportedNotSolved) {
   const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
-  OptimizeRequest rq = paper_request(c);
-  rq.mesh.tolerance = 1e-9;
+  OptimizeRequest rq = paper_request(c, 1e-9);
   rq.mesh.max_passes = 0;
   const OptimizeReport r = optimize(c.mission, rq);
   ASSERT_TRUE(r.mesh);
@@ -537,8 +542,7 @@ TEST(MeshWarmStart, CarriedBoundMultipliersAreWeightTimesDensity) {
 // the same program) in fewer iterations.
 TEST(MeshWarmStart, WarmPassesReachTheColdAnswerInFewerIterations) {
   const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
-  OptimizeRequest rq = paper_request(c);
-  rq.mesh.tolerance = 1e-8;
+  OptimizeRequest rq = paper_request(c, 1e-8);
   rq.mesh.warm_passes = false;
   const OptimizeReport cold = optimize(c.mission, rq);
   rq.mesh.warm_passes = true;
@@ -579,8 +583,7 @@ TEST(MeshWarmStart, WarmPassesReachTheColdAnswerInFewerIterations) {
 // cold (32).
 TEST(MeshWarmStart, FailedWarmPassIsRetriedColdAndCounted) {
   const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
-  OptimizeRequest rq = paper_request(c);
-  rq.mesh.tolerance = 1e-8;
+  OptimizeRequest rq = paper_request(c, 1e-8);
   rq.solver.max_iterations = 20;
   const OptimizeReport r = optimize(c.mission, rq);
   ASSERT_TRUE(r.mesh);
