@@ -11,14 +11,21 @@
 //    the tolerance and the CVODE re-flight closer to the collocation than the uniform
 //    20 segments do (both measured here); a guess read back from the --csv files
 //    converges to the same objective, also on another mesh.
+//  - Warm passes (refined_warm_start): multipliers carried from 20 to 40 and from 40 to
+//    80 segments agree with the finer solve's own, closer on the finer mesh; carried
+//    bound multipliers match a closed form; warm refinement reaches the cold answer in
+//    fewer iterations; a failed warm pass is retried cold.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -233,6 +240,12 @@ OptimizeRequest paper_request(const CaseFile& c) {
   return rq;
 }
 
+OptimizeRequest paper_request(const CaseFile& c, double mesh_tolerance) {
+  OptimizeRequest rq = paper_request(c);
+  rq.mesh.tolerance = mesh_tolerance;
+  return rq;
+}
+
 // ECI position [m] and velocity [m/s] between the re-flown and the collocation injection.
 std::pair<double, double> gap(const OptimizeReport& r) {
   const Vec7<double>& a = r.collocation_injection->x_eci;
@@ -277,8 +290,7 @@ TEST(MeshRefinement, PaperCaseRefinedBelowToleranceAndCloserToTheReflight) {
 
 TEST(MeshRefinement, PassLimitIsReportedNotSolved) {
   const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
-  OptimizeRequest rq = paper_request(c);
-  rq.mesh.tolerance = 1e-9;
+  OptimizeRequest rq = paper_request(c, 1e-9);
   rq.mesh.max_passes = 0;
   const OptimizeReport r = optimize(c.mission, rq);
   ASSERT_TRUE(r.mesh);
@@ -366,6 +378,225 @@ TEST(GuessFromCsv, BadFilesNameTheFileAndColumn) {
   dir.write("pitch_program.csv", "t_s,burn,pitch_deg,yaw_deg\n2,1,0,90\n");
   m = message([&] { read_optimize_guess(dir.path.string(), e, burns); });
   EXPECT_NE(m.find("pitch_program.csv"), std::string::npos) << m;
+}
+
+// ---- multipliers carried from one mesh to another (refined_warm_start) ------------
+
+// The rows of a problem's sets of one kind (defects: the Hermite or the Simpson rows).
+enum class RowGroup { kHermite, kSimpson, kPointSites };
+std::vector<std::size_t> rows_of(const MeshPlacement& P, RowGroup g) {
+  std::vector<std::size_t> rows;
+  std::size_t offset = 0;
+  for (const MeshPlacement::Rows& r : P.sets) {
+    if (r.kind == MeshPlacement::Kind::kDefects && g != RowGroup::kPointSites) {
+      const int nx = P.phases[static_cast<std::size_t>(r.phase)].nx;
+      for (int row = 0; row < r.size; ++row)
+        if ((row % (2 * nx) < nx) == (g == RowGroup::kHermite)) rows.push_back(offset + static_cast<std::size_t>(row));
+    } else if (r.kind == MeshPlacement::Kind::kPointSites && g == RowGroup::kPointSites) {
+      for (int row = 0; row < r.size; ++row) rows.push_back(offset + static_cast<std::size_t>(row));
+    }
+    offset += static_cast<std::size_t>(r.size);
+  }
+  return rows;
+}
+
+// The median over the rows of |a − b| / |b|, the rows with |b| above 1e-8 of the
+// largest |b| among them: smaller multipliers are at the level of Ipopt's barrier term
+// (an inactive inequality, the unit-thrust rows at 1e-12) and carry no information. The
+// median, not a norm: the first segment of the first burn (right after the pitch kick)
+// holds a multiplier peak that 20 segments do not resolve (0.56 on its Hermite row of
+// the horizontal speed against −0.001 and 0.34 on the two halves of 40 segments), and
+// it would dominate any norm.
+double median_relative_difference(const std::vector<double>& a, const std::vector<double>& b,
+                                  const std::vector<std::size_t>& rows) {
+  double largest = 0.0;
+  for (std::size_t r : rows) largest = std::max(largest, std::fabs(b[r]));
+  std::vector<double> d;
+  for (std::size_t r : rows)
+    if (std::fabs(b[r]) > 1e-8 * largest) d.push_back(std::fabs(a[r] - b[r]) / std::fabs(b[r]));
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
+// The paper's problem solved on `segments` per burn, where its rows sit, and the
+// solution of `coarser` carried onto it.
+struct PlacedSolve {
+  OptimizeReport report;
+  MeshPlacement placement;
+  std::optional<MeshWarmStart> carried;
+};
+PlacedSolve placed_solve(const CaseFile& c, int segments, const PlacedSolve* coarser = nullptr) {
+  OptimizeRequest rq = paper_request(c);
+  rq.program.segments_per_burn = segments;
+  PlacedSolve out;
+  rq.extend = [&out, coarser](ProgramPieces& pieces) {
+    out.placement = place_on_mesh(pieces.problem);
+    if (coarser) out.carried = refined_warm_start(coarser->placement, coarser->report.result, pieces.problem);
+  };
+  out.report = optimize(c.mission, rq);
+  return out;
+}
+
+// The KKT conditions of the transcription make the Simpson rows' multipliers approximate
+// the costate and the Hermite rows' scale with the segment length: carried from 20 to 40
+// uniform segments per burn they must agree with the 40-segment solve's own multipliers
+// to the discretisation error, and closer from 40 to 80. Carrying the Hermite rows
+// unscaled is a factor 2 off, which this notices.
+TEST(MeshWarmStart, CarriedMultipliersAgreeWithTheFinerSolve) {
+  const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
+  std::vector<PlacedSolve> solves;
+  solves.reserve(3);
+  for (int segments : {20, 40, 80}) {
+    solves.push_back(placed_solve(c, segments, solves.empty() ? nullptr : &solves.back()));
+    ASSERT_EQ(solves.back().report.status, "solved") << segments;
+  }
+  std::array<std::array<double, 3>, 2> diff{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const PlacedSolve& fine = solves[k + 1];
+    ASSERT_TRUE(fine.carried);
+    EXPECT_EQ(fine.carried->zero_rows, 0);
+    EXPECT_GT(fine.carried->interpolated_rows, 0);
+    const std::vector<double>& lam = fine.report.result.constraint_multipliers;
+    ASSERT_EQ(fine.carried->start.constraint_multipliers.size(), lam.size());
+    for (RowGroup g : {RowGroup::kHermite, RowGroup::kSimpson, RowGroup::kPointSites}) {
+      const std::vector<std::size_t> rows = rows_of(fine.placement, g);
+      ASSERT_FALSE(rows.empty());
+      diff[k][static_cast<std::size_t>(g)] = median_relative_difference(fine.carried->start.constraint_multipliers, lam, rows);
+    }
+    std::printf("%d -> %d segments per burn: multipliers carried against solved, median relative difference: Hermite %.3g, "
+                "Simpson %.3g, point-site rows %.3g\n",
+                20 << k, 20 << (k + 1), diff[k][0], diff[k][1], diff[k][2]);
+  }
+  for (std::size_t g = 0; g < 3; ++g) {
+    EXPECT_LT(diff[0][g], 0.1) << "row group " << g;
+    EXPECT_LT(diff[1][g], 0.5 * diff[0][g]) << "row group " << g << ": not converging with h";
+  }
+}
+
+/// x' = u0; u1 does not enter the dynamics (a control whose bound is active throughout).
+struct DriftDynamics {
+  static constexpr int kStates = 1, kControls = 2, kParams = 0;
+  template <class T>
+  void operator()(const T&, const T*, const T* u, const T*, T* dx) const {
+    dx[0] = u[0];
+  }
+};
+
+// min ∫ (u0 − 1)² + (u1 − 2)² dt over D = 1 s, x(0) = 0, x(D) <= 0.5, u1 <= 1: u0 = 0.5,
+// u1 = 1; the bound of x(D) holds multiplier 1 on any mesh (d cost / d x(D) = 2(1 − u0) D),
+// the bound of u1 at point j the quadrature weight × the density 2 (u1 − 2) = 2 w_j D.
+std::pair<Problem, SolveResult> drift_solve(const std::vector<double>& mesh) {
+  Problem p;
+  PhaseSpec s;
+  s.segments = static_cast<int>(mesh.size()) - 1;
+  s.mesh = mesh;
+  s.start_time_lower_s = s.start_time_upper_s = 0.0;
+  s.duration_lower_s = s.duration_upper_s = 1.0;
+  s.state_lower = {-1e3};
+  s.state_upper = {1e3};
+  s.state_scale = {1.0};
+  s.control_lower = {-10.0, -10.0};
+  s.control_upper = {10.0, 1.0};
+  s.control_scale = {1.0, 1.0};
+  const auto h = p.add_phase(s, DriftDynamics{});
+  p.add_lagrange_cost(h, "effort", [](const auto&, const auto*, const auto* u, const auto*) {
+    return (u[0] - 1.0) * (u[0] - 1.0) + (u[1] - 2.0) * (u[1] - 2.0);
+  });
+  p.fix(p.phase(h).initial_state(), {0.0});
+  p.set_bounds(p.phase(h).final_state(), {-1e3}, {0.5});
+  SolveResult r = solve(p);
+  return {std::move(p), std::move(r)};
+}
+
+// Bound and defect multipliers carried from 4 uniform segments onto a non-uniform mesh of
+// 7 agree with that mesh's own solve and with the closed form above.
+TEST(MeshWarmStart, CarriedBoundMultipliersAreWeightTimesDensity) {
+  const auto [coarse, rc] = drift_solve(uniform_mesh(4));
+  const auto [fine, rf] = drift_solve({0.0, 0.1, 0.25, 0.5, 0.6, 0.75, 0.875, 1.0});
+  ASSERT_TRUE(rc.solved() && rf.solved());
+  const std::optional<MeshWarmStart> w = refined_warm_start(place_on_mesh(coarse), rc, fine);
+  ASSERT_TRUE(w);
+  EXPECT_EQ(w->zero_rows, 0);
+  const PhaseLayout& L = fine.phases().front();
+  const std::vector<double>& nodes = L.mesh;
+  for (int j = 0; j < L.points(); ++j) {
+    const std::size_t k = static_cast<std::size_t>(j / 2);
+    const double weight = j % 2 == 1 ? 4.0 * (nodes[k + 1] - nodes[k]) / 6.0
+                                     : (k > 0 ? (nodes[k] - nodes[k - 1]) / 6.0 : 0.0) +
+                                           (k + 1 < nodes.size() ? (nodes[k + 1] - nodes[k]) / 6.0 : 0.0);
+    const std::size_t u1 = static_cast<std::size_t>(L.control(j)[1]);
+    EXPECT_NEAR(rf.bound_multipliers_upper[u1], 2.0 * weight, 1e-6) << "solved, point " << j;
+    EXPECT_NEAR(w->start.bound_multipliers_upper[u1], 2.0 * weight, 1e-6) << "carried, point " << j;
+  }
+  const std::size_t xf = static_cast<std::size_t>(L.final_state()[0]);
+  EXPECT_NEAR(rf.bound_multipliers_upper[xf], 1.0, 1e-6);
+  EXPECT_NEAR(w->start.bound_multipliers_upper[xf], 1.0, 1e-6);
+  ASSERT_EQ(w->start.constraint_multipliers.size(), rf.constraint_multipliers.size());
+  for (std::size_t r = 0; r < rf.constraint_multipliers.size(); ++r)
+    EXPECT_NEAR(w->start.constraint_multipliers[r], rf.constraint_multipliers[r], 1e-6) << "row " << r;
+  EXPECT_EQ(w->start.z.size(), rf.z.size());
+}
+
+// A refined solve whose passes start warm reaches the answer of the cold passes (the
+// same meshes, objective and segment errors: both converge to Ipopt's tolerance 1e-8 on
+// the same program) in fewer iterations.
+TEST(MeshWarmStart, WarmPassesReachTheColdAnswerInFewerIterations) {
+  const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
+  OptimizeRequest rq = paper_request(c, 1e-8);
+  rq.mesh.warm_passes = false;
+  const OptimizeReport cold = optimize(c.mission, rq);
+  rq.mesh.warm_passes = true;
+  const OptimizeReport warm = optimize(c.mission, rq);
+  ASSERT_EQ(cold.status, "solved");
+  ASSERT_EQ(warm.status, "solved");
+  ASSERT_TRUE(cold.mesh && warm.mesh);
+  ASSERT_GE(warm.mesh->passes, 2);
+  EXPECT_EQ(warm.mesh->passes, cold.mesh->passes);
+  EXPECT_EQ(warm.mesh->cold_retries, 0);
+  ASSERT_EQ(warm.mesh->pass_warm.size(), warm.mesh->pass_iterations.size());
+  EXPECT_FALSE(warm.mesh->pass_warm.front());
+  for (std::size_t k = 0; k < cold.mesh->pass_warm.size(); ++k) EXPECT_FALSE(cold.mesh->pass_warm[k]);
+  int warm_passes = 0, cold_passes = 0;
+  for (std::size_t k = 1; k < warm.mesh->pass_iterations.size(); ++k) {
+    EXPECT_TRUE(warm.mesh->pass_warm[k]) << "pass " << k;
+    warm_passes += warm.mesh->pass_iterations[k];
+    cold_passes += cold.mesh->pass_iterations.at(k);
+  }
+  std::printf("iterations per solve, cold:");
+  for (int i : cold.mesh->pass_iterations) std::printf(" %d", i);
+  std::printf("; warm:");
+  for (int i : warm.mesh->pass_iterations) std::printf(" %d", i);
+  std::printf("; objective %.12g vs %.12g\n", warm.result.objective, cold.result.objective);
+  EXPECT_LT(warm_passes, cold_passes);
+  EXPECT_EQ(warm.mesh->segments, cold.mesh->segments);
+  EXPECT_NEAR(warm.result.objective, cold.result.objective, 1e-8 * std::fabs(cold.result.objective));
+  ASSERT_EQ(warm.mesh->errors.size(), cold.mesh->errors.size());
+  for (std::size_t p = 0; p < cold.mesh->errors.size(); ++p)
+    for (std::size_t k = 0; k < cold.mesh->errors[p].size(); ++k)
+      EXPECT_NEAR(warm.mesh->errors[p][k], cold.mesh->errors[p][k], 0.01 * rq.mesh.tolerance) << p << " " << k;
+  EXPECT_TRUE(warm.verified());
+}
+
+// A warm pass that does not converge is solved again cold; when that fails too the
+// previous answer stays, and the report counts both solves. With 20 iterations at most
+// the first solve converges (15) and the first pass of 1e-8 does not, warm (35) or
+// cold (32).
+TEST(MeshWarmStart, FailedWarmPassIsRetriedColdAndCounted) {
+  const CaseFile c = load_case_file(source("data/cases/paper_guajira.toml"));
+  OptimizeRequest rq = paper_request(c, 1e-8);
+  rq.solver.max_iterations = 20;
+  const OptimizeReport r = optimize(c.mission, rq);
+  ASSERT_TRUE(r.mesh);
+  EXPECT_EQ(r.status, "mesh_tolerance_unmet");
+  EXPECT_EQ(r.mesh->passes, 1);
+  EXPECT_EQ(r.mesh->cold_retries, 1);
+  ASSERT_EQ(r.mesh->pass_iterations.size(), 2u);
+  EXPECT_EQ(r.mesh->pass_iterations[1], 2 * rq.solver.max_iterations);
+  EXPECT_FALSE(r.mesh->pass_warm[1]);
+  EXPECT_NE(r.mesh->stopped_by.find("pass 1"), std::string::npos) << r.mesh->stopped_by;
+  EXPECT_EQ(r.mesh->segments, (std::vector<int>{20, 20, 20}));  // the first solve's answer kept
+  EXPECT_TRUE(r.converged());
+  EXPECT_EQ(r.solves, 3);
 }
 
 }  // namespace
