@@ -285,8 +285,8 @@ struct Profile {
   std::vector<double> r, theta, speed, angle;
 };
 
-// A start tilted further than this from the vertical has had its pitch kick.
-constexpr double kTiltedStartRad = 0.1 * kRadPerDeg;
+// A start slower than this relative to the Earth is on the pad.
+constexpr double kPadSpeedMps = 1e-6;
 
 // The flight angle's share of its change a0 -> a1 after the fraction f of the Δv. From
 // the pad, f^q (q < 1 turns early, q > 1 late). After the kick, 1 − (1 − f)^q: its slope
@@ -444,7 +444,9 @@ AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& pro
   }
   const Vec3<double> track0 = std::cos(az) * north0 + std::sin(az) * east0;
   const double v0 = pv0.v_mps.norm();
-  const double a0 = v0 > 0.0 ? std::atan2(pv0.v_mps.cross(up0).norm(), pv0.v_mps.dot(up0)) : 0.0;
+  // On the pad the ECEF velocity is the rounding of the ECI round trip (1e-13 m/s in
+  // any direction): no angle to leave.
+  const double a0 = v0 > kPadSpeedMps ? std::atan2(pv0.v_mps.cross(up0).norm(), pv0.v_mps.dot(up0)) : 0.0;
 
   // The target's speed and angle relative to the Earth where the profile ends.
   const auto relative_target = [&](double theta_end, double& v1, double& a1) {
@@ -463,7 +465,7 @@ AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& pro
     v1 = std::hypot(lam, vr);
     a1 = std::atan2(lam, vr);
   };
-  const bool after_kick = a0 > kTiltedStartRad;
+  const bool after_kick = program.steer_from == SteerFrom::kKick;
   // The shape exponent that ends the profile on the target radius (bisection on log q).
   Profile prof;
   double v1 = 0.0, a1 = 0.0;
@@ -476,7 +478,7 @@ AscentGuess interpolated_guess(const Mission& mission, const ProgramOptions& pro
     double lo = std::log(1e-2), hi = std::log(1e2);
     const bool rising = a1 > a0;  // a larger q keeps f^q steeper for longer, 1 − (1 − f)^q shallower
     double q = 1.0;
-    if (after_kick) std::swap(lo, hi);  // from the steepest shape to the shallowest
+    if (after_kick) std::swap(lo, hi);  // lo the shallowest shape (q = 100 for 1 − (1 − f)^q), hi the steepest
     if (!rising) {
       q = 1.0;
     } else if (end_gap(std::exp(lo)) >= 0.0) {

@@ -285,7 +285,8 @@ Mission solve_program(Mission m, const Atmosphere& atm, const OptimiserModels& m
       rep.guess_generator = rq.guess ? "file" : rep.result.warm_started ? "warm start" : to_string(s.generator);
       rep.guess_note = rq.guess || !simulated_guess ? "" : s.gravity_turn_failure;
     }
-    if (k == 0 && dual_given) rep.first_solve_warm_started = rep.result.warm_started;
+    // The request's warm start seeds the first run only; a back-off run's multipliers are its own.
+    if (k == 0 && dual_given && rep.backoff.solves == 0) rep.first_solve_warm_started = rep.result.warm_started;
     // The previous payload's solution usually starts the next solve close to its answer;
     // where Ipopt does not converge from it, the simulated gravity turn of this payload
     // is the independent second start.
@@ -409,10 +410,17 @@ void run(const Mission& input, const Atmosphere& atm, const OptimiserModels& mod
       const std::string why = "the back-off solve " + std::to_string(rep.backoff.solves) + " (" +
                               (rep.result.solved() ? std::string("its re-flight failed") : to_string(rep.result.status)) +
                               ")";
-      const int solves = rep.solves;
+      // The previous answer, with the counts and times of every solve made, the failed ones too.
+      const int solves = rep.solves, iterations = rep.iterations_total;
+      const double solve_wall = rep.solve_wall_s, build_wall = rep.build_and_solve_wall_s,
+                   build_cpu = rep.build_and_solve_cpu_s;
       PathLimitBackoff b = rep.backoff;
       rep = std::move(*before);
       rep.solves = solves;
+      rep.iterations_total = iterations;
+      rep.solve_wall_s = solve_wall;
+      rep.build_and_solve_wall_s = build_wall;
+      rep.build_and_solve_cpu_s = build_cpu;
       rep.backoff = std::move(b);
       rep.backoff.stopped_by = why;
       return;

@@ -289,7 +289,7 @@ TEST(PayloadMap, SecantPredictorStartsNearerAndSavesIterations) {
     miss_neighbour = std::hypot(miss_neighbour, (p325.result.z[i] - z[i]) / w);
   }
   std::printf("distance to the 350 km solution: secant %.3e, neighbour %.3e\n", miss_predicted, miss_neighbour);
-  EXPECT_LT(miss_predicted, 0.3 * miss_neighbour);
+  EXPECT_LT(miss_predicted, 0.05 * miss_neighbour);  // about 0.01 measured
 
   PayloadMapRequest map_rq;
   map_rq.base = circular(c, 300.0);

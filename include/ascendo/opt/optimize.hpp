@@ -161,8 +161,8 @@ struct PathLimitBackoff {
   /// The limits imposed in each solve of the pipeline, the requested ones first; the
   /// report's solution was solved with the last.
   std::vector<AscentPathLimits> imposed;
-  /// Ipopt iterations of each of those runs (summed over its payload iterations and
-  /// fallback solves), one per entry of `imposed` that was solved.
+  /// Ipopt iterations of each of those runs (summed over its payload iterations, fallback
+  /// solves and mesh-refinement passes), one per entry of `imposed` that was solved.
   std::vector<int> iterations;
   std::string stopped_by;  ///< why it stopped with a limit still exceeded ("" otherwise)
 };
