@@ -97,7 +97,7 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
     std::optional<WarmStart> neighbour = first_of_previous;
     std::optional<WarmStart> first_here;
     std::vector<std::pair<double, double>> curve;  // (altitude km, payload kg), verified points
-    std::vector<std::pair<double, WarmStart>> solved;  // (altitude km, solution), verified points
+    std::optional<WarmStart> older;  // the solution of the verified point before `neighbour` on this curve
     for (double h : rq.altitudes_km) {
       const auto t0 = Clock::now();
       const int reused0 = session ? session->reused_solves() : 0;
@@ -106,9 +106,9 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
       if (rq.warm_start) {
         // From the third verified point of a curve on: the secant through the last two.
         p.warm_start = neighbour;
-        if (rq.secant_predictor && solved.size() == 2)
-          p.warm_start = WarmStart::extrapolated(solved[0].second, solved[0].first, solved[1].second,
-                                                 solved[1].first, h);
+        const std::size_t n = curve.size();
+        if (rq.secant_predictor && n >= 2)
+          p.warm_start = WarmStart::extrapolated(*older, curve[n - 2].first, *neighbour, curve[n - 1].first, h);
         p.dual_warm_start = true;
         m.vehicle.payload_kg = predicted_payload(curve, h, mission.vehicle.payload_kg);
       }
@@ -138,11 +138,10 @@ PayloadMap payload_map(const Mission& mission, const PayloadMapRequest& request,
       pt.reused_solves = session ? session->reused_solves() - reused0 : 0;
       pt.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
       if (pt.payload_kg) {
+        if (!curve.empty()) older = std::move(neighbour);  // this curve's previous solution
         curve.emplace_back(h, *pt.payload_kg);
         neighbour = WarmStart::from(rep.result);
         if (!first_here) first_here = neighbour;
-        if (solved.size() == 2) solved.erase(solved.begin());
-        solved.emplace_back(h, *neighbour);
       }
       map.points.push_back(pt);
       if (on_point) on_point(map.points.back());
