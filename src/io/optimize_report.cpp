@@ -243,6 +243,7 @@ json optimize_json(const std::string& case_name, const opt::OptimizeRequest& rq,
             {"status", rep.status},
             {"ipopt_status", r.ipopt_status},
             {"solver", r.solver},
+            {"transcription", r.transcription},
             {"iterations", r.iterations},
             {"objective", r.objective},
             {"max_constraint_violation", r.max_constraint_violation}};
@@ -419,7 +420,8 @@ std::string optimize_summary(const std::string& case_name, const opt::OptimizeRe
   std::string out = line("ascendo optimize: %s, %s, target %s\n", case_name.c_str(), opt::to_string(rq.objective),
                          target_json(rq).dump().c_str());
   out += line("  models: %s, %s\n", rep.atmosphere_model.c_str(), rep.cd_model.c_str());
-  out += line("  %d segments per burn, %s Hessian, steering from t = %.3f s (%s)\n", rq.program.segments_per_burn,
+  out += line("  %d segments per burn, %s transcription, %s Hessian, steering from t = %.3f s (%s)\n",
+              rq.program.segments_per_burn, r.transcription.c_str(),
               rq.solver.hessian == opt::HessianMode::kExact ? "exact" : "lbfgs", rep.start.time_s,
               rq.program.steer_from == opt::SteerFrom::kLiftoff ? "lift-off" : "end of the pitch kick");
   out += line("  status: %s (%s), %d iterations in the last of %d solves, %.3f s Ipopt wall\n", rep.status.c_str(),

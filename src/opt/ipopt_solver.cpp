@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 // The include directory is Ipopt's own (pkg-config's -I.../coin, or ASCENDO_IPOPT_DIR).
@@ -16,6 +17,7 @@
 #include <IpTNLP.hpp>
 #include <IpoptConfig.h>
 
+#include "ascendo/opt/condensed.hpp"
 #include "ascendo/opt/nlp.hpp"
 #include "ascendo/opt/solver.hpp"
 
@@ -26,12 +28,17 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-// Bound to one Nlp per solve (bind); a SolverSession keeps the object, because Ipopt
+// A starting primal-dual point in the solver's scaled values of the program it solves.
+struct ScaledStart {
+  std::vector<double> x, z_lower, z_upper, lambda;
+};
+
+// Bound to one program per solve (bind); a SolverSession keeps the object, because Ipopt
 // re-optimises only the TNLP it solved last.
 class AscendoTnlp final : public Ipopt::TNLP {
  public:
-  void bind(Nlp& nlp, bool exact_hessian, const SolverOptions& options, double objective_scale,
-            const WarmStart* warm) {
+  void bind(ScaledProgram& nlp, bool exact_hessian, const SolverOptions& options, double objective_scale,
+            const ScaledStart* warm) {
     nlp_ = &nlp;
     exact_ = exact_hessian;
     progress_ = &options.progress;
@@ -49,16 +56,10 @@ class AscendoTnlp final : public Ipopt::TNLP {
     warm_zl_.clear();
     warm_zu_.clear();
     if (warm != nullptr) {
-      // The solver's scaled values: z̄ = z / s, λ̄ = λ s_g, z̄_L = z_L s (the inverse of solve()'s reading).
-      const std::vector<double>& s = nlp.problem().scale();
-      nlp.to_scaled(warm->z.data(), last_zbar_.data());
-      warm_zl_.resize(n);
-      warm_zu_.resize(n);
-      for (int i = 0; i < n; ++i) {
-        warm_zl_[i] = warm->bound_multipliers_lower[i] * s[i];
-        warm_zu_[i] = warm->bound_multipliers_upper[i] * s[i];
-      }
-      for (int r = 0; r < m; ++r) last_lambda_[r] = warm->constraint_multipliers[r] * nlp.constraint_scale()[r];
+      last_zbar_ = warm->x;
+      warm_zl_ = warm->z_lower;
+      warm_zu_ = warm->z_upper;
+      last_lambda_ = warm->lambda;
     }
     last_zl_.assign(n, 0.0);
     last_zu_.assign(n, 0.0);
@@ -178,7 +179,7 @@ class AscendoTnlp final : public Ipopt::TNLP {
       return false;
     }
   }
-  Nlp* nlp_ = nullptr;
+  ScaledProgram* nlp_ = nullptr;
   bool exact_ = true;
   const std::function<void(const IterationProgress&)>* progress_ = nullptr;
   double objective_scale_ = 1.0;
@@ -335,7 +336,7 @@ std::vector<unsigned char> bound_kinds(const std::vector<double>& lo, const std:
   return k;
 }
 
-Layout layout_of(const Nlp& nlp, bool exact_hessian) {
+Layout layout_of(const ScaledProgram& nlp, bool exact_hessian) {
   Layout L;
   L.jac_row = nlp.jacobian_rows();
   L.jac_col = nlp.jacobian_cols();
@@ -358,6 +359,7 @@ bool same_setup(const SolverOptions& a, const SolverOptions& b) {
          a.max_iterations == b.max_iterations && a.max_cpu_time_s == b.max_cpu_time_s &&
          a.print_level == b.print_level && a.lbfgs_memory == b.lbfgs_memory && a.linear_solver == b.linear_solver &&
          a.adaptive_barrier == b.adaptive_barrier && a.structural_sparsity == b.structural_sparsity &&
+         a.transcription == b.transcription &&
          a.warm_start_bound_push == b.warm_start_bound_push &&
          a.warm_start_mult_bound_push == b.warm_start_mult_bound_push && a.warm_start_mu_init == b.warm_start_mu_init;
 }
@@ -397,15 +399,46 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
   const auto start = std::chrono::steady_clock::now();
   SolveResult res;
   Nlp nlp(problem, options.structural_sparsity);
+  std::unique_ptr<CondensedNlp> condensed;
+  if (options.transcription == Transcription::kCompressed) {
+    condensed = std::make_unique<CondensedNlp>(nlp);
+    if (!condensed->eliminates_any()) condensed.reset();
+  }
+  ScaledProgram& program = condensed ? static_cast<ScaledProgram&>(*condensed) : nlp;
+  res.transcription = condensed ? "compressed" : "separated";
+  const int n_full = nlp.num_variables(), m_full = nlp.num_constraints();
   const bool warm = warm_start.fits(problem);
+  ScaledStart start_point;
+  if (warm) {
+    // The solver's scaled values: z̄ = z / s, λ̄ = λ s_g, z̄_L = z_L s (the inverse of the reading below).
+    const std::vector<double>& s = problem.scale();
+    ScaledStart full{std::vector<double>(n_full), std::vector<double>(n_full), std::vector<double>(n_full),
+                     std::vector<double>(m_full)};
+    nlp.to_scaled(warm_start.z.data(), full.x.data());
+    for (int i = 0; i < n_full; ++i) {
+      full.z_lower[i] = warm_start.bound_multipliers_lower[i] * s[i];
+      full.z_upper[i] = warm_start.bound_multipliers_upper[i] * s[i];
+    }
+    for (int r = 0; r < m_full; ++r) full.lambda[r] = warm_start.constraint_multipliers[r] * nlp.constraint_scale()[r];
+    if (condensed) {
+      const int n = condensed->num_variables(), m = condensed->num_constraints();
+      start_point = {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), std::vector<double>(m)};
+      condensed->restrict_variables(full.x.data(), start_point.x.data());
+      condensed->restrict_variables(full.z_lower.data(), start_point.z_lower.data());
+      condensed->restrict_variables(full.z_upper.data(), start_point.z_upper.data());
+      condensed->restrict_rows(full.lambda.data(), start_point.lambda.data());
+    } else {
+      start_point = std::move(full);
+    }
+  }
   const bool exact = options.hessian == HessianMode::kExact;
   SolverSession::Impl* session = options.session ? options.session->impl_.get() : nullptr;
   Layout layout;
-  if (session != nullptr) layout = layout_of(nlp, exact);
+  if (session != nullptr) layout = layout_of(program, exact);
   const bool reuse = session != nullptr && IsValid(session->app) && same_setup(session->options, options) &&
                      session->layout == layout;
   Ipopt::SmartPtr<AscendoTnlp> tnlp = reuse ? session->tnlp : Ipopt::SmartPtr<AscendoTnlp>(new AscendoTnlp);
-  tnlp->bind(nlp, exact, options, problem.objective_scale(), warm ? &warm_start : nullptr);
+  tnlp->bind(program, exact, options, problem.objective_scale(), warm ? &start_point : nullptr);
   res.warm_started = warm;
   res.reused_session = reuse;
   Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
@@ -481,11 +514,39 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
   res.solver = "Ipopt " + ipopt_version();
   if (!tnlp->finalized_) res.iterations = std::max(res.iterations, tnlp->iterations_);
 
-  // Last iterate (or the guess when Ipopt stopped before iterating).
+  // Last iterate (or the guess when Ipopt stopped before iterating) and its multipliers,
+  // in the full program: a condensed solve's defined variables from their rows, their
+  // rows' multipliers from stationarity, their bound multipliers zero (no bound was
+  // imposed on them).
+  std::vector<double> zbar(static_cast<std::size_t>(n_full)), lambda(static_cast<std::size_t>(m_full), 0.0),
+      zl(static_cast<std::size_t>(n_full), 0.0), zu(static_cast<std::size_t>(n_full), 0.0);
+  if (condensed) {
+    std::vector<char> defined(static_cast<std::size_t>(n_full), 0);
+    for (int v : condensed->eliminated_variables()) defined[v] = 1;
+    if (!condensed->expand(tnlp->last_zbar_.data(), zbar.data())) {
+      // The defining rows cannot be evaluated there: the defined variables stay at the guess.
+      nlp.starting_point(zbar.data());
+      for (int i = 0, k = 0; i < n_full; ++i)
+        if (!defined[i]) zbar[i] = tnlp->last_zbar_[k++];
+    }
+    if (!condensed->full_multipliers(tnlp->last_zbar_.data(), 1.0, tnlp->last_lambda_.data(), lambda.data()))
+      std::fill(lambda.begin(), lambda.end(), 0.0);
+    if (tnlp->finalized_)
+      for (int i = 0, k = 0; i < n_full; ++i)
+        if (!defined[i]) {
+          zl[i] = tnlp->last_zl_[k];
+          zu[i] = tnlp->last_zu_[k++];
+        }
+  } else {
+    zbar = tnlp->last_zbar_;
+    lambda = tnlp->last_lambda_;
+    zl = tnlp->last_zl_;
+    zu = tnlp->last_zu_;
+  }
   res.z.resize(nlp.num_variables());
-  nlp.to_si(tnlp->last_zbar_.data(), res.z.data());
+  nlp.to_si(zbar.data(), res.z.data());
   std::vector<double> g(nlp.num_constraints(), 0.0);
-  if (nlp.constraints(tnlp->last_zbar_.data(), g.data())) {
+  if (nlp.constraints(zbar.data(), g.data())) {
     res.max_constraint_violation = 0.0;
     int worst = -1;
     std::vector<double> lo(nlp.num_constraints()), hi(nlp.num_constraints());
@@ -503,23 +564,42 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
     res.worst_constraint = "constraints could not be evaluated at the last iterate";
   }
   double f = 0.0;
-  if (nlp.objective(tnlp->last_zbar_.data(), f)) res.objective = f * problem.objective_scale();
+  if (nlp.objective(zbar.data(), f)) res.objective = f * problem.objective_scale();
   else res.objective = std::numeric_limits<double>::infinity();
   res.constraint_multipliers.resize(nlp.num_constraints());
   for (int r = 0; r < nlp.num_constraints(); ++r)
-    res.constraint_multipliers[r] = tnlp->last_lambda_[r] / nlp.constraint_scale()[r];
+    res.constraint_multipliers[r] = lambda[r] / nlp.constraint_scale()[r];
   if (tnlp->finalized_) {
     const std::vector<double>& s = problem.scale();
     res.bound_multipliers_lower.resize(nlp.num_variables());
     res.bound_multipliers_upper.resize(nlp.num_variables());
     for (int i = 0; i < nlp.num_variables(); ++i) {
-      res.bound_multipliers_lower[i] = tnlp->last_zl_[i] / s[i];
-      res.bound_multipliers_upper[i] = tnlp->last_zu_[i] / s[i];
+      res.bound_multipliers_lower[i] = zl[i] / s[i];
+      res.bound_multipliers_upper[i] = zu[i] / s[i];
     }
   }
   res.phases = phase_trajectories(problem, res.z);
   res.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (condensed && res.solved()) {
+    // The compressed program bounds no midpoint state: an answer that leaves a bound is
+    // solved again in the separated form, from it.
+    bool outside = false;
+    for (int v : condensed->eliminated_variables()) {
+      const double lo = problem.lower()[v], hi = problem.upper()[v];
+      const double tol = options.constraint_tolerance * problem.scale()[v];
+      outside = outside || res.z[v] < lo - tol || res.z[v] > hi + tol;
+    }
+    if (outside) {
+      SolverOptions separated = options;
+      separated.transcription = Transcription::kSeparated;
+      SolveResult again = solve(problem, separated, WarmStart::from(res));
+      again.iterations += res.iterations;
+      again.wall_time_s += res.wall_time_s;
+      again.transcription = "compressed, then separated";
+      return again;
+    }
+  }
   return res;
 }
 

@@ -104,6 +104,18 @@ if(TARGET ascendo_cli)
     "objective=1.7555706534323496~2e-9"
     "injection.r_km=6649.7~1e-4"
     "injection.inertial_speed_mps=8041.57~1e-4")
+  # The compressed transcription (midpoint states eliminated) is the same program: the
+  # separated form's answer to its tolerance (1.7555706526 against ...34, 14 iterations
+  # against 15), re-flown and verified.
+  ascendo_cli_json(cli_optimize_compressed ARGS optimize --json --fits ${_fits} --transcription compressed
+    --sparsity structural EXPECT
+    "status==solved"
+    "transcription==compressed"
+    "objective=1.7555706534323496~2e-9"
+    "injection.r_km=6649.7~1e-4"
+    "injection.inertial_speed_mps=8041.57~1e-4"
+    "resimulated.injection.r_km=6649.680141~1e-4"
+    "resimulated.injection.inertial_speed_mps=8041.558448~2e-5")
   ascendo_cli_json(cli_optimize_default_json ARGS optimize --json --fits ${_fits} EXPECT
     "status==solved"
     "objective=1.75557065~2e-7"
@@ -143,6 +155,9 @@ if(TARGET ascendo_cli)
   add_test(NAME cli_optimize_bad_sparsity
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--sparsity;sparse;--fits;${_fits}" -DRC=2
       "-DREGEX=--sparsity: expected dense or structural" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_bad_transcription
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--transcription;radau;--fits;${_fits}" -DRC=2
+      "-DREGEX=--transcription: expected separated or compressed, got 'radau'" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   # Strap-on boosters to a five-element elliptic orbit from Andøya, maximum payload.
   # The argument of perigee is the rtol-1e-12 re-flight's, 119.999017 deg, within 2 x
   # the largest gap of the default rtol-1e-9 re-flight to it seen so far (2.1e-5 deg:

@@ -11,6 +11,7 @@
 #include "ascendo/opt/autodiff.hpp"
 #include "ascendo/opt/nlp.hpp"
 #include "ascendo/opt/solver.hpp"
+#include "derivative_check.hpp"
 #include "linear_tangent.hpp"
 
 namespace {
@@ -153,64 +154,14 @@ TEST(OptNlp, JacobianAndHessianMatchFiniteDifferences) {
   const PhaseLayout& L = p.phase(ph);
   p.set_bounds({L.duration, 1}, {50.0}, {150.0});
   Nlp nlp(p, true);  // the structural pattern: every entry it leaves out must be zero
-  const int n = nlp.num_variables(), m = nlp.num_constraints();
-  std::vector<double> z(n);
+  std::vector<double> z(nlp.num_variables());
   nlp.starting_point(z.data());
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-0.2, 0.2);
   for (double& v : z) v += U(rng);
-  std::vector<double> lambda(m);
+  std::vector<double> lambda(nlp.num_constraints());
   for (double& v : lambda) v = U(rng) * 5;
-  const double sigma = 0.7;
-
-  // Jacobian.
-  std::vector<double> jv(nlp.jacobian_rows().size());
-  ASSERT_TRUE(nlp.jacobian(z.data(), jv.data()));
-  std::vector<double> dense(static_cast<std::size_t>(n) * m, 0.0);
-  for (std::size_t k = 0; k < jv.size(); ++k)
-    dense[nlp.jacobian_rows()[k] * n + nlp.jacobian_cols()[k]] += jv[k];
-  std::vector<double> gp(m), gm(m);
-  const double e = 1e-6;
-  for (int c = 0; c < n; ++c) {
-    std::vector<double> zp = z, zm = z;
-    zp[c] += e;
-    zm[c] -= e;
-    ASSERT_TRUE(nlp.constraints(zp.data(), gp.data()));
-    ASSERT_TRUE(nlp.constraints(zm.data(), gm.data()));
-    for (int r = 0; r < m; ++r) {
-      const double fd = (gp[r] - gm[r]) / (2 * e);
-      ASSERT_NEAR(dense[r * n + c], fd, 1e-6 * (1.0 + std::fabs(fd))) << nlp.constraint_name(r) << " var " << c;
-    }
-  }
-  // Hessian of the Lagrangian against finite differences of its gradient.
-  const auto lagrangian_gradient = [&](const std::vector<double>& zz) {
-    std::vector<double> gr(n), jj(jv.size());
-    EXPECT_TRUE(nlp.gradient(zz.data(), gr.data()));
-    EXPECT_TRUE(nlp.jacobian(zz.data(), jj.data()));
-    for (int i = 0; i < n; ++i) gr[i] *= sigma;
-    for (std::size_t k = 0; k < jj.size(); ++k)
-      gr[nlp.jacobian_cols()[k]] += lambda[nlp.jacobian_rows()[k]] * jj[k];
-    return gr;
-  };
-  std::vector<double> hv(nlp.hessian_rows().size());
-  ASSERT_TRUE(nlp.hessian(z.data(), sigma, lambda.data(), hv.data()));
-  std::vector<double> H(static_cast<std::size_t>(n) * n, 0.0);
-  for (std::size_t k = 0; k < hv.size(); ++k) {
-    const int r = nlp.hessian_rows()[k], c = nlp.hessian_cols()[k];
-    ASSERT_GE(r, c);
-    H[r * n + c] += hv[k];
-    if (r != c) H[c * n + r] += hv[k];
-  }
-  for (int c = 0; c < n; ++c) {
-    std::vector<double> zp = z, zm = z;
-    zp[c] += e;
-    zm[c] -= e;
-    const auto a = lagrangian_gradient(zp), b = lagrangian_gradient(zm);
-    for (int r = 0; r < n; ++r) {
-      const double fd = (a[r] - b[r]) / (2 * e);
-      ASSERT_NEAR(H[r * n + c], fd, 1e-5 * (1.0 + std::fabs(fd))) << r << "," << c;
-    }
-  }
+  derivative_check::expect_matches_differences(nlp, z, lambda, 0.7, "separated");
 }
 
 /// Largest |pitch - analytic pitch| over every node and midpoint.

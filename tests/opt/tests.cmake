@@ -1,4 +1,6 @@
 ascendo_test(test_opt_collocation SOURCES opt/test_collocation.cpp LIBS ascendo::opt)
+# The compressed Hermite–Simpson program against finite differences and the separated form.
+ascendo_test(test_opt_condensed SOURCES opt/test_condensed.cpp LIBS ascendo::opt)
 ascendo_test(test_opt_ascent SOURCES opt/test_ascent.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_from_simulation SOURCES opt/test_from_simulation.cpp LIBS ascendo::opt ascendo::io)
 ascendo_test(test_opt_restart_program SOURCES opt/test_restart_program.cpp LIBS ascendo::opt ascendo::io)

@@ -71,6 +71,12 @@ class ConstraintSet {
   virtual bool evaluate(const double* z, double* g) const = 0;
   virtual bool jacobian(const double* z, double* values) const = 0;
   virtual bool hessian(const double* z, const double* lambda, double* values) const = 0;
+  /// Rows that define one variable each explicitly: appends (local row r, global
+  /// variable v) when row r is g_r(z) = z_v − h_r(z) with bounds 0 = g_r = 0, a unit
+  /// coefficient on z_v in SI, and h_r reading neither z_v nor any other variable a row
+  /// defines. A condensed transcription (CondensedNlp) eliminates such variables,
+  /// z_v = h_r(z), and their rows. Pieces without an override define none.
+  virtual void definitions(std::vector<Entry>& /*rows_vars*/) const {}
 };
 
 /// An additive term of the objective (minimised).

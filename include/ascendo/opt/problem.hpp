@@ -219,6 +219,12 @@ class HermiteSimpsonDefects final : public ConstraintSet {
     }
   }
 
+  /// The Hermite rows define the midpoint states: x_m = (x_2k + x_2k+2)/2 + h_k (F_2k − F_2k+2)/8.
+  void definitions(std::vector<Entry>& e) const override {
+    for (int k = 0; k < L_.segments; ++k)
+      for (int i = 0; i < NX; ++i) e.emplace_back(2 * NX * k + i, L_.state(2 * k + 1)[i]);
+  }
+
   void hessian_structure(std::vector<Entry>& e) const override {
     for (int j = 0; j < L_.points(); ++j) {
       const auto in = local_inputs(j);

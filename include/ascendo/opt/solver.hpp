@@ -35,6 +35,15 @@ struct IterationProgress {
 
 class SolverSession;
 
+/// The program Ipopt is given for a collocated problem (docs/optimizer.md, "Compressed
+/// Hermite–Simpson").
+enum class Transcription {
+  kSeparated,   ///< every point's state a variable, the Hermite rows constraints
+  /// Midpoint states eliminated by their Hermite rows (CondensedNlp): fewer variables
+  /// and rows, denser blocks. Their bounds are checked after the solve.
+  kCompressed,
+};
+
 struct SolverOptions {
   HessianMode hessian = HessianMode::kExact;  ///< the faster one (docs/performance.md)
   double tolerance = 1e-8;           ///< Ipopt `tol` (scaled problem)
@@ -49,6 +58,7 @@ struct SolverOptions {
   /// the pieces' dense blocks, the same values in a larger KKT matrix that Debian's
   /// MUMPS 5.5.1 factors faster (docs/performance.md, "Structural sparsity").
   bool structural_sparsity = false;
+  Transcription transcription = Transcription::kSeparated;
   /// Called after every iteration when set (a progress display); it must not throw
   /// (an exception is caught and ignored) and cannot stop the solve.
   std::function<void(const IterationProgress&)> progress;
@@ -128,6 +138,10 @@ struct SolveResult {
   std::vector<double> bound_multipliers_lower, bound_multipliers_upper;
   bool warm_started = false;       ///< the solve started from a WarmStart's primal-dual point
   bool reused_session = false;     ///< it re-optimised a SolverSession's kept application
+  /// "separated" or "compressed" (the program Ipopt solved); "compressed, then separated"
+  /// when a compressed answer put a midpoint state outside its bounds and the separated
+  /// form was solved from it (`iterations` counts both).
+  std::string transcription = "separated";
   std::vector<PhaseTrajectory> phases;
 
   bool solved() const {
