@@ -11,7 +11,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <vector>
 
+#include "ascendo/opt/condensed.hpp"
+#include "ascendo/opt/nlp.hpp"
 #include "ascent_fixture.hpp"
 #include "rk4_reference.hpp"
 
@@ -19,11 +22,14 @@ namespace {
 
 using namespace ascendo::opt;
 
-void solve_paper(benchmark::State& state, HessianMode mode) {
+void solve_paper(benchmark::State& state, HessianMode mode, Transcription tr = Transcription::kSeparated,
+                 bool structural = false) {
   const int segments = static_cast<int>(state.range(0));
   const ascent_fixture::PaperSetup setup = ascent_fixture::paper_setup(segments);
   SolverOptions o;
   o.hessian = mode;
+  o.transcription = tr;
+  o.structural_sparsity = structural;
   int iterations = 0;
   bool ok = true;
   for (auto _ : state) {
@@ -94,7 +100,46 @@ BENCHMARK(BM_RateHessianTaped);
 void BM_PaperAscentExactHessian(benchmark::State& s) { solve_paper(s, HessianMode::kExact); }
 void BM_PaperAscentLbfgs(benchmark::State& s) { solve_paper(s, HessianMode::kLimitedMemory); }
 
+void BM_PaperAscentCompressed(benchmark::State& s) { solve_paper(s, HessianMode::kExact, Transcription::kCompressed); }
+void BM_PaperAscentCompressedStructural(benchmark::State& s) {
+  solve_paper(s, HessianMode::kExact, Transcription::kCompressed, true);
+}
+
+// One evaluation round at a new point, as Ipopt asks for it per iteration: objective,
+// constraints, gradient, Jacobian and Hessian of the paper's program at its guess
+// (moved slightly each round so that no cache answers), separated or compressed.
+void evaluation_round(benchmark::State& state, bool compressed, bool structural) {
+  const ascent_fixture::PaperSetup setup = ascent_fixture::paper_setup(static_cast<int>(state.range(0)));
+  ascent_fixture::Program program = ascent_fixture::paper_program(setup);
+  Nlp nlp(program.problem(), structural);
+  CondensedNlp condensed(nlp);
+  ScaledProgram& p = compressed ? static_cast<ScaledProgram&>(condensed) : nlp;
+  std::vector<double> y(p.num_variables()), g(p.num_constraints()), lambda(p.num_constraints(), 0.1),
+      grad(p.num_variables()), jac(p.jacobian_rows().size()), hes(p.hessian_rows().size());
+  p.starting_point(y.data());
+  double f = 0.0, step = 1e-9;
+  for (auto _ : state) {
+    y[0] += step;
+    step = -step;
+    bool ok = p.objective(y.data(), f) && p.constraints(y.data(), g.data()) && p.gradient(y.data(), grad.data()) &&
+              p.jacobian(y.data(), jac.data()) && p.hessian(y.data(), 1.0, lambda.data(), hes.data());
+    benchmark::DoNotOptimize(ok);
+    benchmark::DoNotOptimize(hes.data());
+  }
+  state.counters["variables"] = p.num_variables();
+  state.counters["jacobian_nnz"] = static_cast<double>(jac.size());
+  state.counters["hessian_nnz"] = static_cast<double>(hes.size());
+}
+void BM_PaperEvaluationsSeparated(benchmark::State& s) { evaluation_round(s, false, false); }
+void BM_PaperEvaluationsCompressed(benchmark::State& s) { evaluation_round(s, true, false); }
+void BM_PaperEvaluationsCompressedStructural(benchmark::State& s) { evaluation_round(s, true, true); }
+
 BENCHMARK(BM_PaperAscentExactHessian)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperAscentCompressed)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperAscentCompressedStructural)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperEvaluationsSeparated)->Arg(20)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PaperEvaluationsCompressed)->Arg(20)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PaperEvaluationsCompressedStructural)->Arg(20)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PaperAscentLbfgs)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -2,6 +2,7 @@
 """Robustness matrix of the optimiser's initial guess.
 
     tools/bench/guess_matrix.py [--ascendo EXE] [--out DIR] [--only CASE-START ...] [--jobs N]
+                                [--extra "ARGS"]
 
 For the paper case (Table 3 injection state, minimum steering) and the boosters case
 (maximum payload into the five-element 250 x 800 km orbit of tests/golden), each
@@ -26,6 +27,7 @@ import argparse
 import itertools
 import json
 import os
+import shlex
 import statistics
 import subprocess
 import sys
@@ -69,8 +71,8 @@ def combinations():
     return out
 
 
-def run_one(exe, c):
-    args = [exe, "optimize"] + CASES[c["case"]]["args"] + [
+def run_one(exe, c, extra=()):
+    args = [exe, "optimize"] + CASES[c["case"]]["args"] + list(extra) + [
         "--json", "--fits", os.path.join(ROOT, "data/fits"), "--steer-from", c["start"], "--segments",
         str(c["segments"]), "--guess-from", c["generator"], "--no-progress"]
     if c["kick_deg"] is not None:
@@ -170,6 +172,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "build-tests/guess-matrix"))
     ap.add_argument("--only", nargs="*", help="CASE-START groups, e.g. paper-liftoff")
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--extra", default="", help='arguments added to every run, e.g. "--transcription compressed"')
     a = ap.parse_args()
     combos = combinations()
     if a.only:
@@ -177,8 +180,8 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     t0 = time.perf_counter()
     with ThreadPoolExecutor(max_workers=a.jobs) as ex:
-        runs = list(ex.map(lambda c: run_one(a.ascendo, c), combos))
-    doc = {"runs": runs, "wall_s": time.perf_counter() - t0, "load_after": os.getloadavg()[0],
+        runs = list(ex.map(lambda c: run_one(a.ascendo, c, shlex.split(a.extra)), combos))
+    doc = {"runs": runs, "extra": a.extra, "wall_s": time.perf_counter() - t0, "load_after": os.getloadavg()[0],
            "commit": subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
                                     text=True).stdout.strip()}
     with open(os.path.join(a.out, "guess_matrix.json"), "w") as f:
