@@ -182,6 +182,24 @@ void set_throttle_bounds(const std::vector<std::string>& items, Vehicle& vehicle
   }
 }
 
+void add_program_form_options(CLI::App* cmd, std::string& transcription, std::string& sparsity) {
+  cmd->add_option("--transcription", transcription,
+                  "separated | compressed: every collocation point's state a variable (default), or the midpoint "
+                  "states eliminated by their Hermite rows, a smaller and denser program (docs/optimizer.md)");
+  cmd->add_option("--sparsity", sparsity,
+                  "dense | structural: the dense per-point Jacobian and Hessian blocks (default, faster with "
+                  "Debian's MUMPS in the separated form), or only their structural non-zeros (docs/optimizer.md)");
+}
+
+void set_program_form(const std::string& transcription, const std::string& sparsity, opt::SolverOptions& solver) {
+  if (transcription == "compressed") solver.transcription = opt::Transcription::kCompressed;
+  else if (transcription == "separated") solver.transcription = opt::Transcription::kSeparated;
+  else throw InputError("command line", "--transcription", "expected separated or compressed, got '" + transcription + "'");
+  if (sparsity == "structural") solver.structural_sparsity = true;
+  else if (sparsity == "dense") solver.structural_sparsity = false;
+  else throw InputError("command line", "--sparsity", "expected dense or structural, got '" + sparsity + "'");
+}
+
 std::vector<double> stage_cutoffs(const std::vector<std::string>& items, double last_stage_min_s, std::size_t stages) {
   std::vector<double> mins;
   for (const std::string& item : items) {

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "ascendo/opt/solver.hpp"
 #include "ascendo/vehicle/vehicle.hpp"
 
 namespace ascendo::cli {
@@ -44,6 +45,13 @@ void check_azimuth(double azimuth_deg, const char* option);
 /// stage the vehicle does not have, one given twice, or bounds Vehicle refuses.
 void set_throttle_bounds(const std::vector<std::string>& items, Vehicle& vehicle);
 std::vector<double> stage_cutoffs(const std::vector<std::string>& items, double last_stage_min_s, std::size_t stages);
+
+/// Adds `--transcription separated|compressed` and `--sparsity dense|structural` (the
+/// program Ipopt is given) to `cmd`, read into the two strings.
+void add_program_form_options(CLI::App* cmd, std::string& transcription, std::string& sparsity);
+/// Sets the solver's transcription and sparsity from those options' values;
+/// InputError (command line, the option) for any other value.
+void set_program_form(const std::string& transcription, const std::string& sparsity, opt::SolverOptions& solver);
 
 /// True when `s` is well-formed UTF-8 (no overlong forms, surrogates or code
 /// points above U+10FFFF).

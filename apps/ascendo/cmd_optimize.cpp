@@ -61,11 +61,7 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
   else if (!a.maximize.empty()) throw InputError("command line", "--maximize", "expected payload or final-mass, got '" + a.maximize + "'");
   if (a.hessian == "lbfgs") rq.solver.hessian = opt::HessianMode::kLimitedMemory;
   else if (a.hessian != "exact") throw InputError("command line", "--hessian", "expected exact or lbfgs, got '" + a.hessian + "'");
-  if (a.sparsity == "structural") rq.solver.structural_sparsity = true;
-  else if (a.sparsity != "dense") throw InputError("command line", "--sparsity", "expected dense or structural, got '" + a.sparsity + "'");
-  if (a.transcription == "compressed") rq.solver.transcription = opt::Transcription::kCompressed;
-  else if (a.transcription != "separated")
-    throw InputError("command line", "--transcription", "expected separated or compressed, got '" + a.transcription + "'");
+  set_program_form(a.transcription, a.sparsity, rq.solver);
   rq.solver.max_iterations = a.max_iterations;
   rq.program.steer_from = opt::steer_from_string(a.steer_from, "command line", "--steer-from");
   rq.program.segments_per_burn = a.segments;
@@ -210,10 +206,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--segments", a->segments, "Collocation segments per burn (default 20, at least 2, at most " +
                                                  std::to_string(opt::ProgramOptions::kMaxSegmentsPerBurn) + ")")->check(integer_in(-1000000000, 1000000000));
   cmd->add_option("--hessian", a->hessian, "exact | lbfgs (default exact)");
-  cmd->add_option("--transcription", a->transcription,
-                  "separated | compressed: every collocation point's state a variable (default), or the midpoint "
-                  "states eliminated by their Hermite rows, a smaller and denser program (docs/optimizer.md)");
-  cmd->add_option("--sparsity", a->sparsity, "dense | structural: the dense per-point Jacobian and Hessian blocks (default, faster with Debian's MUMPS), or only their structural non-zeros (docs/optimizer.md)");
+  add_program_form_options(cmd, a->transcription, a->sparsity);
   cmd->add_flag("--json", a->json, "Print one JSON document on stdout");
   cmd->add_option("--csv", a->csv_dir, "Write the pitch program, the state history and the re-flown trajectory here");
   cmd->add_option("--epoch", a->epoch,

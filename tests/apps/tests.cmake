@@ -116,6 +116,17 @@ if(TARGET ascendo_cli)
     "injection.inertial_speed_mps=8041.57~1e-4"
     "resimulated.injection.r_km=6649.680141~1e-4"
     "resimulated.injection.inertial_speed_mps=8041.558448~2e-5")
+  # A payload map in the compressed form: the separated form's payloads (268.82798138 and
+  # 233.08384900 kg from lift-off at 300 and 350 km) to 1e-6 kg, every point verified.
+  ascendo_cli_json(cli_payload_map_compressed ARGS payload-map --json --fits ${_fits} --altitudes-km 300:350:50
+    --steer-from liftoff --transcription compressed --sparsity structural --no-progress EXPECT
+    "points[0].status==solved"
+    "points[1].status==solved"
+    "points[0].payload_kg=268.82798138~1e-6"
+    "points[1].payload_kg=233.08384900~1e-6")
+  add_test(NAME cli_payload_map_bad_sparsity
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;payload-map;--altitudes-km;300:400:100;--sparsity;banded;--fits;${_fits}" -DRC=2
+      "-DREGEX=--sparsity: expected dense or structural, got 'banded'" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   ascendo_cli_json(cli_optimize_default_json ARGS optimize --json --fits ${_fits} EXPECT
     "status==solved"
     "objective=1.75557065~2e-7"

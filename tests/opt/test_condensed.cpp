@@ -82,6 +82,7 @@ TEST(Condensed, ReachesTheSeparatedOptimumAndItsMultipliers) {
   const Problem p = test_problem(20);
   SolverOptions o;
   o.tolerance = 1e-11;
+  o.transcription = Transcription::kSeparated;
   const SolveResult sep = solve(p, o);
   o.transcription = Transcription::kCompressed;
   const SolveResult cmp = solve(p, o);
@@ -110,6 +111,7 @@ TEST(Condensed, WarmStartFromTheSeparatedAnswerStaysThere) {
   const Problem p = test_problem(20);
   SolverOptions o;
   o.tolerance = 1e-10;
+  o.transcription = Transcription::kSeparated;
   const SolveResult sep = solve(p, o);
   ASSERT_TRUE(sep.solved());
   o.transcription = Transcription::kCompressed;
@@ -125,6 +127,7 @@ TEST(Condensed, AMidpointStateOutsideItsBoundsIsSolvedAgainSeparated) {
   // its peak is active over an arc; the compressed form bounds the nodes only.
   SolverOptions o;
   o.tolerance = 1e-10;
+  o.transcription = Transcription::kSeparated;
   const SolveResult free_ = solve(lt::make_problem(12), o);
   ASSERT_TRUE(free_.solved());
   double peak = 0.0;
