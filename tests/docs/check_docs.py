@@ -51,6 +51,7 @@ COMMANDS = {
     "size_inferred": ["size", "--dv", "9500", "--ve", "2158.2", "--g0", "9.8", "--json"],
     "opt10": ["optimize", "--json", "--fits", FITS, "--segments", "10"],
     "opt20": ["optimize", "--json", "--fits", FITS],
+    "opt20c": ["optimize", "--json", "--fits", FITS, "--transcription", "compressed", "--sparsity", "structural"],
     "liftoff": ["optimize", "--json", "--fits", FITS, "--steer-from", "liftoff"],
     "bfm_kick": ["optimize", "data/cases/boosters_andoya.toml", "--json", "--fits", FITS, "--target", "perigee_km=250",
                  "--target", "apogee_km=800", "--maximize", "final-mass", "--cutoff-min", "30"],
