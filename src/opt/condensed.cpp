@@ -10,12 +10,13 @@
 namespace ascendo::opt {
 
 
-CondensedNlp::CondensedNlp(Nlp& nlp) : nlp_(nlp) {
+CondensedNlp::CondensedNlp(Nlp& nlp, bool exact_hessian) : nlp_(nlp), exact_hessian_(exact_hessian) {
   const Problem& p = nlp.problem();
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   const auto& cs = p.constraints();
-  // Candidate definitions (full row, variable).
+  // Candidate definitions (full row, variable), and where each sits in its set's list.
   std::vector<int> row_of_var(static_cast<std::size_t>(n), -1), var_of_row(static_cast<std::size_t>(m), -1);
+  std::vector<int> list_index(static_cast<std::size_t>(m), -1);
   std::vector<double> glo(static_cast<std::size_t>(m)), ghi(static_cast<std::size_t>(m));
   nlp.constraint_bounds(glo.data(), ghi.data());
   int row0 = 0;
@@ -23,7 +24,9 @@ CondensedNlp::CondensedNlp(Nlp& nlp) : nlp_(nlp) {
     set_row0_.push_back(row0);
     std::vector<Entry> d;
     c->definitions(d);
-    for (const Entry& e : d) {
+    set_defined_.push_back(static_cast<int>(d.size()));
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      const Entry& e = d[k];
       const int r = row0 + e.first, v = e.second;
       if (e.first < 0 || e.first >= c->size() || v < 0 || v >= n) continue;
       if (row_of_var[v] >= 0 || var_of_row[r] >= 0) continue;
@@ -31,6 +34,7 @@ CondensedNlp::CondensedNlp(Nlp& nlp) : nlp_(nlp) {
       if (p.lower()[v] == p.upper()[v]) continue;
       row_of_var[v] = r;
       var_of_row[r] = v;
+      list_index[r] = static_cast<int>(k);
     }
     row0 += c->size();
   }
@@ -40,6 +44,25 @@ CondensedNlp::CondensedNlp(Nlp& nlp) : nlp_(nlp) {
   std::vector<int> row_begin(static_cast<std::size_t>(m) + 1, 0);
   for (int r : jr) ++row_begin[r + 1];
   for (int r = 0; r < m; ++r) row_begin[r + 1] += row_begin[r];
+  // The unit SI coefficient on z_v that a definition promises, seen as s_v / s_g in the
+  // canonical Jacobian at the starting point: a row that breaks it defines nothing.
+  {
+    std::vector<double> z0(static_cast<std::size_t>(n)), j0(jr.size());
+    nlp.starting_point(z0.data());
+    if (nlp.jacobian(z0.data(), j0.data()))
+      for (int r = 0; r < m; ++r) {
+        const int v = var_of_row[r];
+        if (v < 0) continue;
+        const double a = p.scale()[v] / nlp.constraint_scale()[r];
+        double seen = 0.0;
+        for (int s = row_begin[r]; s < row_begin[r + 1]; ++s)
+          if (jc[s] == v) seen = j0[s];
+        if (!(std::fabs(seen - a) <= 1e-12 * std::fabs(a))) {
+          row_of_var[v] = -1;
+          var_of_row[r] = -1;
+        }
+      }
+  }
   // A defining row must read its variable and no other defined one; dropping a
   // definition can only make the others valid, so repeat until none is dropped.
   for (bool dropped = true; dropped;) {
@@ -78,9 +101,10 @@ CondensedNlp::CondensedNlp(Nlp& nlp) : nlp_(nlp) {
       kept_row_.push_back(r);
     }
   for (std::size_t c = 0; c < cs.size(); ++c) {
-    std::vector<int> mine;
+    std::vector<std::pair<int, int>> mine;  // (index in the set's list, eliminated variable)
     for (std::size_t e = 0; e < elim_row_.size(); ++e)
-      if (elim_row_[e] >= set_row0_[c] && elim_row_[e] < set_row0_[c] + cs[c]->size()) mine.push_back(static_cast<int>(e));
+      if (elim_row_[e] >= set_row0_[c] && elim_row_[e] < set_row0_[c] + cs[c]->size())
+        mine.emplace_back(list_index[elim_row_[e]], static_cast<int>(e));
     if (mine.empty()) continue;
     def_sets_.push_back(static_cast<int>(c));
     set_elims_.push_back(std::move(mine));
@@ -149,7 +173,7 @@ CondensedNlp::CondensedNlp(Nlp& nlp) : nlp_(nlp) {
   }
 
   // Hessian: T = H P over (full row, kept column), then the lower triangle of Pᵀ T.
-  {
+  if (exact_hessian) {
     const std::vector<int>& hr = nlp.hessian_rows();
     const std::vector<int>& hc = nlp.hessian_cols();
     // The full symmetric H by rows: (column, lower-triangle slot).
@@ -184,7 +208,7 @@ CondensedNlp::CondensedNlp(Nlp& nlp) : nlp_(nlp) {
   nlp.starting_point(zbar_.data());
   z_si_.resize(static_cast<std::size_t>(n));
   int largest = 1;
-  for (int c : def_sets_) largest = std::max(largest, cs[c]->size());
+  for (int c : def_sets_) largest = std::max(largest, set_defined_[c]);
   g_set_.resize(static_cast<std::size_t>(largest));
   jac_.resize(jr.size());
   grad_.resize(static_cast<std::size_t>(n));
@@ -200,21 +224,14 @@ bool CondensedNlp::at(const double* y) {
   have_point_ = have_jac_ = have_grad_ = false;
   std::copy(y, y + nk, y_.begin());
   for (std::size_t k = 0; k < nk; ++k) zbar_[kept_var_[k]] = y[k];
-  // The defining rows do not read the defined variables: evaluated at any value of
-  // them, z_v − g_r (SI, unit coefficient) is h_r.
+  // The defining rows' h reads no defined variable (ConstraintSet::define).
   const Problem& p = nlp_.problem();
   const auto& s = p.scale();
   for (std::size_t i = 0; i < zbar_.size(); ++i) z_si_[i] = zbar_[i] * s[i];
   const auto& cs = p.constraints();
   for (std::size_t k = 0; k < def_sets_.size(); ++k) {
-    const int c = def_sets_[k];
-    if (!cs[c]->evaluate(z_si_.data(), g_set_.data())) return false;
-    for (int e : set_elims_[k]) {
-      const int v = elim_var_[e];
-      const double hv = z_si_[v] - g_set_[elim_row_[e] - set_row0_[c]];
-      if (!std::isfinite(hv)) return false;
-      zbar_[v] = hv / s[v];
-    }
+    if (!cs[def_sets_[k]]->define(z_si_.data(), g_set_.data())) return false;
+    for (const auto& [index, e] : set_elims_[k]) zbar_[elim_var_[e]] = g_set_[index] / s[elim_var_[e]];
   }
   have_point_ = true;
   return true;
@@ -306,7 +323,7 @@ bool CondensedNlp::full_multipliers(const double* y, double sigma, const double*
 }
 
 bool CondensedNlp::hessian(const double* y, double sigma, const double* lambda, double* values) {
-  if (!at(y) || !defining_multipliers(sigma, lambda)) return false;
+  if (!exact_hessian_ || !at(y) || !defining_multipliers(sigma, lambda)) return false;
   if (!nlp_.hessian(zbar_.data(), sigma, lam_full_.data(), hes_full_.data())) return false;
   std::fill(pt_.begin(), pt_.end(), 0.0);
   for (const Term& t : pt_terms_) pt_[t.out] += t.c * hes_full_[t.ia] * (t.ib < 0 ? 1.0 : jac_[t.ib]);

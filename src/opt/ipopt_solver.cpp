@@ -401,7 +401,7 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
   Nlp nlp(problem, options.structural_sparsity);
   std::unique_ptr<CondensedNlp> condensed;
   if (options.transcription == Transcription::kCompressed) {
-    condensed = std::make_unique<CondensedNlp>(nlp);
+    condensed = std::make_unique<CondensedNlp>(nlp, options.hessian == HessianMode::kExact);
     if (!condensed->eliminates_any()) condensed.reset();
   }
   ScaledProgram& program = condensed ? static_cast<ScaledProgram&>(*condensed) : nlp;
@@ -523,14 +523,29 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
   if (condensed) {
     std::vector<char> defined(static_cast<std::size_t>(n_full), 0);
     for (int v : condensed->eliminated_variables()) defined[v] = 1;
-    if (!condensed->expand(tnlp->last_zbar_.data(), zbar.data())) {
+    // The models may throw on a non-finite input (Ipopt's callbacks catch it; here it is
+    // caught too and counts as an evaluation that failed).
+    const auto evaluates = [](auto&& f) {
+      try {
+        return f();
+      } catch (...) {
+        return false;
+      }
+    };
+    if (!evaluates([&] { return condensed->expand(tnlp->last_zbar_.data(), zbar.data()); })) {
       // The defining rows cannot be evaluated there: the defined variables stay at the guess.
       nlp.starting_point(zbar.data());
       for (int i = 0, k = 0; i < n_full; ++i)
         if (!defined[i]) zbar[i] = tnlp->last_zbar_[k++];
     }
-    if (!condensed->full_multipliers(tnlp->last_zbar_.data(), 1.0, tnlp->last_lambda_.data(), lambda.data()))
+    if (!evaluates([&] {
+          return condensed->full_multipliers(tnlp->last_zbar_.data(), 1.0, tnlp->last_lambda_.data(), lambda.data());
+        })) {
+      // The kept rows' multipliers are Ipopt's; the defining rows' stay unknown (zero).
       std::fill(lambda.begin(), lambda.end(), 0.0);
+      const std::vector<int>& kept = condensed->kept_rows();
+      for (std::size_t k = 0; k < kept.size(); ++k) lambda[kept[k]] = tnlp->last_lambda_[k];
+    }
     if (tnlp->finalized_)
       for (int i = 0, k = 0; i < n_full; ++i)
         if (!defined[i]) {
@@ -591,11 +606,24 @@ SolveResult solve(const Problem& problem, const SolverOptions& options, const Wa
       outside = outside || res.z[v] < lo - tol || res.z[v] > hi + tol;
     }
     if (outside) {
+      // Its own application (the session keeps the compressed one for the next solves of
+      // a sequence) and what is left of the time limit. Its status is the answer's: a
+      // compressed answer outside a bound is no answer.
       SolverOptions separated = options;
       separated.transcription = Transcription::kSeparated;
+      separated.session.reset();
+      separated.max_cpu_time_s = options.max_cpu_time_s - (Ipopt::CpuTime() - cpu_at_start);
+      if (!(separated.max_cpu_time_s > 0.0)) {
+        res.status = SolveStatus::kMaxTime;
+        res.ipopt_status = "Maximum_CpuTime_Exceeded";
+        res.transcription = "compressed, then out of time for the separated form";
+        return res;
+      }
       SolveResult again = solve(problem, separated, WarmStart::from(res));
       again.iterations += res.iterations;
       again.wall_time_s += res.wall_time_s;
+      again.warm_started = res.warm_started;
+      again.reused_session = res.reused_session;
       again.transcription = "compressed, then separated";
       return again;
     }

@@ -22,6 +22,7 @@
 /// The products are planned once, at construction, from the full sparsity: first
 /// H P, then Pᵀ (H P).
 
+#include <utility>
 #include <vector>
 
 #include "ascendo/opt/nlp.hpp"
@@ -31,15 +32,19 @@ namespace ascendo::opt {
 class CondensedNlp final : public ScaledProgram {
  public:
   /// `nlp` (and its Problem) must outlive this and stay unchanged. A definition whose
-  /// row is not an equality at zero, whose variable is fixed, or whose row reads
-  /// another defined variable is not used.
-  explicit CondensedNlp(Nlp& nlp);
+  /// row is not an equality at zero, whose variable is fixed, whose coefficient on its
+  /// variable at the starting point is not the unit one it promises, or whose row reads
+  /// another defined variable is not used. Without `exact_hessian` (L-BFGS) the Hessian's
+  /// products are not planned and `hessian` must not be called.
+  explicit CondensedNlp(Nlp& nlp, bool exact_hessian = true);
 
   /// Whether any variable is eliminated (else the program is the full one).
   bool eliminates_any() const { return !elim_var_.empty(); }
   /// The full program's indices of the eliminated variables, and of their rows.
   const std::vector<int>& eliminated_variables() const { return elim_var_; }
   const std::vector<int>& eliminated_rows() const { return elim_row_; }
+  /// The full program's indices of the kept rows (the condensed program's rows, in order).
+  const std::vector<int>& kept_rows() const { return kept_row_; }
 
   int num_variables() const override { return static_cast<int>(kept_var_.size()); }
   int num_constraints() const override { return static_cast<int>(kept_row_.size()); }
@@ -78,9 +83,11 @@ class CondensedNlp final : public ScaledProgram {
   bool defining_multipliers(double sigma, const double* lambda);
 
   Nlp& nlp_;
+  bool exact_hessian_ = true;
   std::vector<int> kept_var_, kept_row_, elim_var_, elim_row_;
   std::vector<int> def_sets_;              // constraint sets that declare definitions
-  std::vector<std::vector<int>> set_elims_;  // per such set, its eliminated variables
+  std::vector<std::vector<std::pair<int, int>>> set_elims_;  // per such set: (index in its list, eliminated)
+  std::vector<int> set_defined_;           // per constraint set, the length of its definitions list
   std::vector<int> set_row0_;              // first full row of each constraint set
   std::vector<double> elim_coef_;          // a_v: scaled coefficient of the row on z_v
   std::vector<int> jac_row_, jac_col_, hes_row_, hes_col_;

@@ -77,6 +77,22 @@ class ConstraintSet {
   /// defines. A condensed transcription (CondensedNlp) eliminates such variables,
   /// z_v = h_r(z), and their rows. Pieces without an override define none.
   virtual void definitions(std::vector<Entry>& /*rows_vars*/) const {}
+  /// h_r(z) of every row `definitions` lists, in its order (SI): the defined variables'
+  /// values at z, whatever z holds for them. False when they are not finite. The
+  /// default evaluates the whole set and takes z_v − g_r; a piece whose other rows read
+  /// the defined variables should override it, so that stale values of them cannot
+  /// make it fail.
+  virtual bool define(const double* z, double* h) const {
+    std::vector<Entry> d;
+    definitions(d);
+    std::vector<double> g(static_cast<std::size_t>(size()));
+    if (!evaluate(z, g.data())) return false;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      h[k] = z[d[k].second] - g[static_cast<std::size_t>(d[k].first)];
+      if (!std::isfinite(h[k])) return false;
+    }
+    return true;
+  }
 };
 
 /// An additive term of the objective (minimised).

@@ -224,6 +224,24 @@ class HermiteSimpsonDefects final : public ConstraintSet {
     for (int k = 0; k < L_.segments; ++k)
       for (int i = 0; i < NX; ++i) e.emplace_back(2 * NX * k + i, L_.state(2 * k + 1)[i]);
   }
+  /// The midpoint states from the nodes alone (f is evaluated at the nodes only).
+  bool define(const double* z, double* h) const override {
+    const double D = z[L_.duration];
+    for (int j = 0; j < L_.points(); j += 2) {
+      double t, y[NY];
+      gather(z, j, t, y);
+      dyn_(t, y, y + NX, y + NX + NU, &f_[NX * j]);
+    }
+    for (int k = 0; k < L_.segments; ++k) {
+      const double n = L_.inverse_length(k);
+      const double* x0 = z + L_.state(2 * k).offset;
+      const double* x1 = z + L_.state(2 * k + 2).offset;
+      const double* f0 = &f_[NX * 2 * k];
+      const double* f1 = &f_[NX * (2 * k + 2)];
+      for (int i = 0; i < NX; ++i) h[NX * k + i] = 0.5 * (x0[i] + x1[i]) + D * (f0[i] - f1[i]) / (8.0 * n);
+    }
+    return detail::all_finite(h, NX * L_.segments);
+  }
 
   void hessian_structure(std::vector<Entry>& e) const override {
     for (int j = 0; j < L_.points(); ++j) {

@@ -140,7 +140,8 @@ struct SolveResult {
   bool reused_session = false;     ///< it re-optimised a SolverSession's kept application
   /// "separated" or "compressed" (the program Ipopt solved); "compressed, then separated"
   /// when a compressed answer put a midpoint state outside its bounds and the separated
-  /// form was solved from it (`iterations` counts both).
+  /// form was solved from it (`iterations` counts both, the status is the second
+  /// solve's); "compressed, then out of time for the separated form" (kMaxTime).
   std::string transcription = "separated";
   std::vector<PhaseTrajectory> phases;
 
