@@ -45,11 +45,18 @@ CondensedNlp::CondensedNlp(Nlp& nlp, bool exact_hessian) : nlp_(nlp), exact_hess
   for (int r : jr) ++row_begin[r + 1];
   for (int r = 0; r < m; ++r) row_begin[r + 1] += row_begin[r];
   // The unit SI coefficient on z_v that a definition promises, seen as s_v / s_g in the
-  // canonical Jacobian at the starting point: a row that breaks it defines nothing.
+  // canonical Jacobian at the starting point: a row that breaks it defines nothing (when
+  // the Jacobian cannot be evaluated there, the promises are taken as given).
   {
     std::vector<double> z0(static_cast<std::size_t>(n)), j0(jr.size());
     nlp.starting_point(z0.data());
-    if (nlp.jacobian(z0.data(), j0.data()))
+    bool evaluated = false;
+    try {  // a model may throw where it cannot evaluate (Ipopt's callbacks catch it too)
+      evaluated = nlp.jacobian(z0.data(), j0.data());
+    } catch (...) {
+      evaluated = false;
+    }
+    if (evaluated)
       for (int r = 0; r < m; ++r) {
         const int v = var_of_row[r];
         if (v < 0) continue;
