@@ -9,6 +9,13 @@
 
 namespace ascendo::opt {
 
+namespace {
+// out[t.out] += t.c · in[t.ia] · (jac[t.ib], or 1 when t.ib < 0), over a planned product.
+template <class Term>
+void accumulate(const std::vector<Term>& terms, const double* in, const double* jac, double* out) {
+  for (const Term& t : terms) out[t.out] += t.c * in[t.ia] * (t.ib < 0 ? 1.0 : jac[t.ib]);
+}
+}  // namespace
 
 CondensedNlp::CondensedNlp(Nlp& nlp, bool exact_hessian) : nlp_(nlp), exact_hessian_(exact_hessian) {
   const Problem& p = nlp.problem();
@@ -234,7 +241,7 @@ bool CondensedNlp::at(const double* y) {
   // The defining rows' h reads no defined variable (ConstraintSet::define).
   const Problem& p = nlp_.problem();
   const auto& s = p.scale();
-  for (std::size_t i = 0; i < zbar_.size(); ++i) z_si_[i] = zbar_[i] * s[i];
+  nlp_.to_si(zbar_.data(), z_si_.data());
   const auto& cs = p.constraints();
   for (std::size_t k = 0; k < def_sets_.size(); ++k) {
     if (!cs[def_sets_[k]]->define(z_si_.data(), g_set_.data())) return false;
@@ -295,7 +302,7 @@ bool CondensedNlp::objective(const double* y, double& f) {
 bool CondensedNlp::gradient(const double* y, double* grad) {
   if (!at(y) || !need_gradient() || (grad_reads_defined_ && !need_jacobian())) return false;
   std::fill(grad, grad + kept_var_.size(), 0.0);
-  for (const Term& t : grad_terms_) grad[t.out] += t.c * grad_[t.ia] * (t.ib < 0 ? 1.0 : jac_[t.ib]);
+  accumulate(grad_terms_, grad_.data(), jac_.data(), grad);
   return true;
 }
 
@@ -308,7 +315,7 @@ bool CondensedNlp::constraints(const double* y, double* g) {
 bool CondensedNlp::jacobian(const double* y, double* values) {
   if (!at(y) || !need_jacobian()) return false;
   std::fill(values, values + jac_row_.size(), 0.0);
-  for (const Term& t : jac_terms_) values[t.out] += t.c * jac_[t.ia] * (t.ib < 0 ? 1.0 : jac_[t.ib]);
+  accumulate(jac_terms_, jac_.data(), jac_.data(), values);
   return true;
 }
 
@@ -333,9 +340,9 @@ bool CondensedNlp::hessian(const double* y, double sigma, const double* lambda, 
   if (!exact_hessian_ || !at(y) || !defining_multipliers(sigma, lambda)) return false;
   if (!nlp_.hessian(zbar_.data(), sigma, lam_full_.data(), hes_full_.data())) return false;
   std::fill(pt_.begin(), pt_.end(), 0.0);
-  for (const Term& t : pt_terms_) pt_[t.out] += t.c * hes_full_[t.ia] * (t.ib < 0 ? 1.0 : jac_[t.ib]);
+  accumulate(pt_terms_, hes_full_.data(), jac_.data(), pt_.data());
   std::fill(values, values + hes_row_.size(), 0.0);
-  for (const Term& t : ptp_terms_) values[t.out] += t.c * pt_[t.ia] * (t.ib < 0 ? 1.0 : jac_[t.ib]);
+  accumulate(ptp_terms_, pt_.data(), jac_.data(), values);
   return true;
 }
 

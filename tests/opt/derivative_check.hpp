@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,20 @@ inline void expect_matches_differences(ascendo::opt::ScaledProgram& p, const std
       ASSERT_NEAR(H[r * n + c], fd, 1e-5 * (1.0 + std::fabs(fd))) << what << ": Hessian " << r << "," << c;
     }
   }
+}
+
+/// The same at the program's starting point moved by up to ±0.2 in every canonical
+/// variable, with multipliers up to ±1 (both drawn from `seed`).
+inline void expect_matches_differences_near_start(ascendo::opt::ScaledProgram& p, unsigned seed, double sigma,
+                                                  const std::string& what) {
+  std::vector<double> y(p.num_variables());
+  p.starting_point(y.data());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-0.2, 0.2);
+  for (double& v : y) v += U(rng);
+  std::vector<double> lambda(p.num_constraints());
+  for (double& v : lambda) v = 5.0 * U(rng);
+  expect_matches_differences(p, y, lambda, sigma, what);
 }
 
 }  // namespace derivative_check

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -154,14 +153,7 @@ TEST(OptNlp, JacobianAndHessianMatchFiniteDifferences) {
   const PhaseLayout& L = p.phase(ph);
   p.set_bounds({L.duration, 1}, {50.0}, {150.0});
   Nlp nlp(p, true);  // the structural pattern: every entry it leaves out must be zero
-  std::vector<double> z(nlp.num_variables());
-  nlp.starting_point(z.data());
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> U(-0.2, 0.2);
-  for (double& v : z) v += U(rng);
-  std::vector<double> lambda(nlp.num_constraints());
-  for (double& v : lambda) v = U(rng) * 5;
-  derivative_check::expect_matches_differences(nlp, z, lambda, 0.7, "separated");
+  derivative_check::expect_matches_differences_near_start(nlp, 7, 0.7, "separated");
 }
 
 /// Largest |pitch - analytic pitch| over every node and midpoint.

@@ -186,14 +186,7 @@ TEST(Condensed, DerivativesMatchFiniteDifferences) {
     Problem p = test_problem(5);
     Nlp nlp(p, structural);
     CondensedNlp cn(nlp);
-    std::vector<double> y(cn.num_variables());
-    cn.starting_point(y.data());
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> U(-0.2, 0.2);
-    for (double& v : y) v += U(rng);
-    std::vector<double> lambda(cn.num_constraints());
-    for (double& v : lambda) v = 5.0 * U(rng);
-    derivative_check::expect_matches_differences(cn, y, lambda, 0.6, structural ? "structural" : "dense");
+    derivative_check::expect_matches_differences_near_start(cn, 11, 0.6, structural ? "structural" : "dense");
   }
 }
 
