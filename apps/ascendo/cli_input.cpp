@@ -182,22 +182,46 @@ void set_throttle_bounds(const std::vector<std::string>& items, Vehicle& vehicle
   }
 }
 
-void add_program_form_options(CLI::App* cmd, std::string& transcription, std::string& sparsity) {
-  cmd->add_option("--transcription", transcription,
+void add_program_form_options(CLI::App* cmd, ProgramForm& form) {
+  cmd->add_option("--transcription", form.transcription,
                   "separated | compressed: every collocation point's state a variable (default), or the midpoint "
                   "states eliminated by their Hermite rows, a smaller and denser program (docs/optimizer.md)");
-  cmd->add_option("--sparsity", sparsity,
+  cmd->add_option("--sparsity", form.sparsity,
                   "dense | structural: the dense per-point Jacobian and Hessian blocks (default, faster with "
                   "Debian's MUMPS in the separated form), or only their structural non-zeros (docs/optimizer.md)");
+  cmd->add_option("--collocation", form.collocation,
+                  "hermite-simpson | radau: Hermite–Simpson segments (default), or Legendre–Gauss–Radau segments of "
+                  "--radau-points collocation points each (docs/optimizer.md, \"Radau collocation\")");
+  cmd->add_option("--radau-points", form.radau_points,
+                  "K collocation points per Radau segment, 1 to " + std::to_string(opt::kMaxRadauPoints) +
+                      " (default 3; with --collocation radau)")
+      ->check(integer_in(-1000000000, 1000000000));
 }
 
-void set_program_form(const std::string& transcription, const std::string& sparsity, opt::SolverOptions& solver) {
-  if (transcription == "compressed") solver.transcription = opt::Transcription::kCompressed;
-  else if (transcription == "separated") solver.transcription = opt::Transcription::kSeparated;
-  else throw InputError("command line", "--transcription", "expected separated or compressed, got '" + transcription + "'");
-  if (sparsity == "structural") solver.structural_sparsity = true;
-  else if (sparsity == "dense") solver.structural_sparsity = false;
-  else throw InputError("command line", "--sparsity", "expected dense or structural, got '" + sparsity + "'");
+void set_program_form(const ProgramForm& form, opt::SolverOptions& solver, opt::ProgramOptions& program) {
+  if (form.transcription == "compressed") solver.transcription = opt::Transcription::kCompressed;
+  else if (form.transcription == "separated") solver.transcription = opt::Transcription::kSeparated;
+  else throw InputError("command line", "--transcription", "expected separated or compressed, got '" + form.transcription + "'");
+  if (form.sparsity == "structural") solver.structural_sparsity = true;
+  else if (form.sparsity == "dense") solver.structural_sparsity = false;
+  else throw InputError("command line", "--sparsity", "expected dense or structural, got '" + form.sparsity + "'");
+  if (form.collocation == "radau") {
+    program.collocation = opt::Collocation::kRadau;
+    if (solver.transcription == opt::Transcription::kCompressed)
+      throw InputError("command line", "--transcription",
+                       "compressed eliminates the Hermite–Simpson midpoints, which a Radau program does not have: "
+                       "use separated with --collocation radau");
+    program.radau_points = form.radau_points == 0 ? 3 : form.radau_points;
+    if (program.radau_points < 1 || program.radau_points > opt::kMaxRadauPoints)
+      throw InputError("command line", "--radau-points",
+                       "expected 1 to " + std::to_string(opt::kMaxRadauPoints) + ", got " + std::to_string(form.radau_points));
+  } else if (form.collocation == "hermite-simpson") {
+    program.collocation = opt::Collocation::kHermiteSimpson;
+    if (form.radau_points != 0)
+      throw InputError("command line", "--radau-points", "applies to --collocation radau only");
+  } else {
+    throw InputError("command line", "--collocation", "expected hermite-simpson or radau, got '" + form.collocation + "'");
+  }
 }
 
 std::vector<double> stage_cutoffs(const std::vector<std::string>& items, double last_stage_min_s, std::size_t stages) {

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "ascendo/opt/ascent_program.hpp"
 #include "ascendo/opt/solver.hpp"
 #include "ascendo/vehicle/vehicle.hpp"
 
@@ -46,12 +47,19 @@ void check_azimuth(double azimuth_deg, const char* option);
 void set_throttle_bounds(const std::vector<std::string>& items, Vehicle& vehicle);
 std::vector<double> stage_cutoffs(const std::vector<std::string>& items, double last_stage_min_s, std::size_t stages);
 
-/// Adds `--transcription separated|compressed` and `--sparsity dense|structural` (the
-/// program Ipopt is given) to `cmd`, read into the two strings.
-void add_program_form_options(CLI::App* cmd, std::string& transcription, std::string& sparsity);
-/// Sets the solver's transcription and sparsity from those options' values;
-/// InputError (command line, the option) for any other value.
-void set_program_form(const std::string& transcription, const std::string& sparsity, opt::SolverOptions& solver);
+/// The options that shape the program Ipopt is given.
+struct ProgramForm {
+  std::string transcription = "separated", sparsity = "dense", collocation = "hermite-simpson";
+  int radau_points = 0;  ///< 0: not given (3 with radau)
+};
+/// Adds `--transcription separated|compressed`, `--sparsity dense|structural`,
+/// `--collocation hermite-simpson|radau` and `--radau-points K` to `cmd`.
+void add_program_form_options(CLI::App* cmd, ProgramForm& form);
+/// Sets the solver's transcription and sparsity and the program's collocation from
+/// those options' values; InputError (command line, the option) for any other value,
+/// for compressed with radau (a Radau program has no midpoints to eliminate), and for
+/// --radau-points without radau.
+void set_program_form(const ProgramForm& form, opt::SolverOptions& solver, opt::ProgramOptions& program);
 
 /// True when `s` is well-formed UTF-8 (no overlong forms, surrogates or code
 /// points above U+10FFFF).

@@ -24,8 +24,7 @@ namespace ascendo::cli {
 namespace {
 
 struct OptimizeArgs {
-  std::string sparsity = "dense";
-  std::string transcription = "separated";
+  ProgramForm form;
   std::string case_path, hessian = "exact", csv_dir, fits_dir, export_guess, maximize, guess_dir;
   std::string steer_from = "kick";
   int segments = 20, max_iterations = 500, aoa_stages = 0, mesh_max_passes = 6, limit_backoff = 3;
@@ -61,7 +60,7 @@ opt::OptimizeRequest make_request(const OptimizeArgs& a, const CaseFile& c) {
   else if (!a.maximize.empty()) throw InputError("command line", "--maximize", "expected payload or final-mass, got '" + a.maximize + "'");
   if (a.hessian == "lbfgs") rq.solver.hessian = opt::HessianMode::kLimitedMemory;
   else if (a.hessian != "exact") throw InputError("command line", "--hessian", "expected exact or lbfgs, got '" + a.hessian + "'");
-  set_program_form(a.transcription, a.sparsity, rq.solver);
+  set_program_form(a.form, rq.solver, rq.program);
   rq.solver.max_iterations = a.max_iterations;
   rq.program.steer_from = opt::steer_from_string(a.steer_from, "command line", "--steer-from");
   rq.program.segments_per_burn = a.segments;
@@ -206,7 +205,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--segments", a->segments, "Collocation segments per burn (default 20, at least 2, at most " +
                                                  std::to_string(opt::ProgramOptions::kMaxSegmentsPerBurn) + ")")->check(integer_in(-1000000000, 1000000000));
   cmd->add_option("--hessian", a->hessian, "exact | lbfgs (default exact)");
-  add_program_form_options(cmd, a->transcription, a->sparsity);
+  add_program_form_options(cmd, a->form);
   cmd->add_flag("--json", a->json, "Print one JSON document on stdout");
   cmd->add_option("--csv", a->csv_dir, "Write the pitch program, the state history and the re-flown trajectory here");
   cmd->add_option("--epoch", a->epoch,

@@ -23,7 +23,7 @@ namespace {
 
 struct PayloadMapArgs {
   std::string case_path, altitudes, inclinations, csv_dir, fits_dir, steer_from = "kick", hessian = "exact";
-  std::string transcription = "separated", sparsity = "dense";
+  ProgramForm form;
   int segments = 20, max_iterations = 500;
   double max_q_kpa = 0.0, max_aoa_deg = 0.0;
   bool json = false, cold = false, no_secant = false;
@@ -61,7 +61,7 @@ opt::PayloadMapRequest make_request(const PayloadMapArgs& a, const CaseFile& c) 
   opt::OptimizeRequest& b = rq.base;
   if (a.hessian == "lbfgs") b.solver.hessian = opt::HessianMode::kLimitedMemory;
   else if (a.hessian != "exact") throw InputError("command line", "--hessian", "expected exact or lbfgs, got '" + a.hessian + "'");
-  set_program_form(a.transcription, a.sparsity, b.solver);
+  set_program_form(a.form, b.solver, b.program);
   b.solver.max_iterations = a.max_iterations;
   b.program.steer_from = opt::steer_from_string(a.steer_from, "command line", "--steer-from");
   b.program.segments_per_burn = a.segments;
@@ -141,7 +141,7 @@ void add_payload_map_command(CLI::App& app) {
                 "last two solutions extrapolated to its altitude");
   cmd->add_option("--segments", a->segments, "Collocation segments per burn (default 20)")->check(integer_in(-1000000000, 1000000000));
   cmd->add_option("--hessian", a->hessian, "exact | lbfgs (default exact)");
-  add_program_form_options(cmd, a->transcription, a->sparsity);
+  add_program_form_options(cmd, a->form);
   cmd->add_option("--steer-from", a->steer_from, "kick | liftoff (default kick)");
   cmd->add_option("--max-iterations", a->max_iterations, "Ipopt iteration limit per solve (default 500)")
       ->check(integer_in(0, 100000));

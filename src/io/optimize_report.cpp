@@ -259,6 +259,8 @@ json optimize_json(const std::string& case_name, const opt::OptimizeRequest& rq,
   j["build_and_solve_cpu_s"] = rep.build_and_solve_cpu_s;
   j["total_wall_s"] = rep.total_wall_s;
   j["segments_per_burn"] = rq.program.segments_per_burn;
+  j["collocation"] = opt::to_string(rq.program.collocation);
+  if (rq.program.collocation == opt::Collocation::kRadau) j["radau_points"] = rq.program.radau_points;
   j["hessian"] = rq.solver.hessian == opt::HessianMode::kExact ? "exact" : "lbfgs";
   j["allow_yaw"] = rq.program.allow_yaw;
   j["payload_kg"] = rep.solution.payload_kg;
@@ -420,8 +422,11 @@ std::string optimize_summary(const std::string& case_name, const opt::OptimizeRe
   std::string out = line("ascendo optimize: %s, %s, target %s\n", case_name.c_str(), opt::to_string(rq.objective),
                          target_json(rq).dump().c_str());
   out += line("  models: %s, %s\n", rep.atmosphere_model.c_str(), rep.cd_model.c_str());
+  const std::string form = rq.program.collocation == opt::Collocation::kRadau
+                               ? "Radau (" + std::to_string(rq.program.radau_points) + " points per segment)"
+                               : "Hermite–Simpson, " + r.transcription;
   out += line("  %d segments per burn, %s transcription, %s Hessian, steering from t = %.3f s (%s)\n",
-              rq.program.segments_per_burn, r.transcription.c_str(),
+              rq.program.segments_per_burn, form.c_str(),
               rq.solver.hessian == opt::HessianMode::kExact ? "exact" : "lbfgs", rep.start.time_s,
               rq.program.steer_from == opt::SteerFrom::kLiftoff ? "lift-off" : "end of the pitch kick");
   out += line("  status: %s (%s), %d iterations in the last of %d solves, %.3f s Ipopt wall\n", rep.status.c_str(),

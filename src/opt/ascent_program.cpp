@@ -47,6 +47,9 @@ void ProgramOptions::validate(const Mission& mission) const {
                                                  " (the NLP grows with the segments; 20 reproduce the paper), got " +
                                                  std::to_string(segments_per_burn));
   if (coast_segments < 1) throw InputError(f, "coast_segments", "at least one segment per coast");
+  if (collocation == Collocation::kRadau && (radau_points < 1 || radau_points > kMaxRadauPoints))
+    throw InputError(f, "radau_points", "must be 1 to " + std::to_string(kMaxRadauPoints) + ", got " +
+                                            std::to_string(radau_points));
   if (!(std::isfinite(payload_lower_kg) && std::isfinite(payload_upper_kg) && payload_lower_kg >= 0.0 &&
         payload_upper_kg >= payload_lower_kg))
     throw InputError(f, "payload_lower_kg", "payload bounds must be finite with 0 <= lower <= upper");

@@ -110,7 +110,10 @@ std::vector<std::vector<double>> segment_errors(const Problem& problem, const So
   for (std::size_t p = 0; p < layouts.size(); ++p) {
     const PhaseLayout& L = layouts[p];
     const PhaseTrajectory& ph = result.phases[p];
-    ASCENDO_CHECK(static_cast<int>(ph.time_s.size()) == L.points(), "segment_errors: point count");
+    const int triples = L.radau ? L.radau->points : 1;  // node-midpoint-node triples per segment
+    ASCENDO_CHECK(ph.triples_per_segment == triples &&
+                      static_cast<int>(ph.time_s.size()) == 2 * triples * L.segments + 1,
+                  "segment_errors: point count");
     const int nx = L.nx;
     Eigen::VectorXd w(nx);
     for (int i = 0; i < nx; ++i) {
@@ -141,7 +144,7 @@ std::vector<std::vector<double>> segment_errors(const Problem& problem, const So
     };
     std::vector<double> e(static_cast<std::size_t>(L.segments), 0.0);
     for (int k = 0; k < L.segments; ++k) {
-      const std::size_t j0 = static_cast<std::size_t>(2 * k), j1 = j0 + 2;
+      const std::size_t j0 = static_cast<std::size_t>(2 * triples * k), j1 = j0 + static_cast<std::size_t>(2 * triples);
       const double ta = ph.time_s[j0], tb = ph.time_s[j1];
       const int steps = std::max(o.min_steps, static_cast<int>(std::ceil((tb - ta) / o.max_step_s)));
       // n and 2n steps, extrapolated (x_2n + (x_2n − x_n)/15): the integration error
@@ -200,7 +203,8 @@ MeshPlacement place_on_mesh(const Problem& problem) {
   const std::vector<PhaseLayout>& layouts = problem.phases();
   for (std::size_t p = 0; p < layouts.size(); ++p) {
     const PhaseLayout& L = layouts[p];
-    out.phases.push_back({L.name, L.nx, L.nu, L.first_point, L.mesh.empty() ? uniform_mesh(L.segments) : L.mesh});
+    out.phases.push_back({L.name, L.nx, L.nu, L.first_point, L.mesh.empty() ? uniform_mesh(L.segments) : L.mesh,
+                          L.radau ? L.radau->points : 0});
     for (int j = 0; j < L.points(); ++j)
       for (int a = 0; a < L.stride(); ++a) {
         const std::size_t v = static_cast<std::size_t>(L.state(j).offset + a);
@@ -218,7 +222,8 @@ MeshPlacement place_on_mesh(const Problem& problem) {
     r.name = c->name();
     r.size = c->size();
     for (std::size_t p = 0; p < layouts.size() && r.kind == MeshPlacement::Kind::kOther; ++p)
-      if (r.name == "collocation defects (" + layouts[p].name + ")" && r.size == 2 * layouts[p].nx * layouts[p].segments) {
+      if (!layouts[p].radau && r.name == "collocation defects (" + layouts[p].name + ")" &&
+          r.size == 2 * layouts[p].nx * layouts[p].segments) {
         r.kind = MeshPlacement::Kind::kDefects;
         r.phase = static_cast<int>(p);
       }
@@ -244,7 +249,7 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
     return std::nullopt;
   for (std::size_t p = 0; p < from.phases.size(); ++p)
     if (from.phases[p].name != to.phases[p].name || from.phases[p].nx != to.phases[p].nx ||
-        from.phases[p].nu != to.phases[p].nu)
+        from.phases[p].nu != to.phases[p].nu || from.phases[p].radau_points > 0 || to.phases[p].radau_points > 0)
       return std::nullopt;
   for (std::size_t c = 0; c < from.sets.size(); ++c)
     if (from.sets[c].name != to.sets[c].name) return std::nullopt;

@@ -19,8 +19,15 @@ void require_size(const std::string& phase, const char* field, const std::vector
 }
 }  // namespace
 
+const char* to_string(Collocation c) {
+  return c == Collocation::kRadau ? "radau" : "hermite-simpson";
+}
+
 void PhaseSpec::validate(int nx, int nu) const {
   if (segments < 1) throw InputError("", key(name, "segments"), "must be at least 1");
+  if (collocation == Collocation::kRadau && (radau_points < 1 || radau_points > kMaxRadauPoints))
+    throw InputError("", key(name, "radau_points"),
+                     "must be 1 to " + std::to_string(kMaxRadauPoints) + ", got " + std::to_string(radau_points));
   if (!mesh.empty()) {
     if (static_cast<int>(mesh.size()) != segments + 1)
       throw InputError("", key(name, "mesh"), "expected " + std::to_string(segments + 1) +
@@ -101,6 +108,7 @@ PhaseLayout Problem::reserve_phase(const PhaseSpec& spec, int nx, int nu, int np
   L.np = np;
   L.segments = spec.segments;
   L.mesh = spec.mesh;
+  if (spec.collocation == Collocation::kRadau) L.radau = radau_rule(spec.radau_points);
   L.params = params;
   const VarBlock t = append(2);
   L.start_time = t[0];
@@ -204,5 +212,61 @@ void Problem::set_phase_guess(int phase_index, const PhaseGuess& g) {
     for (int i = 0; i < L.nu; ++i) guess_[L.control(j)[i]] = u(i);
   }
 }
+
+namespace detail {
+namespace {
+// u_end − Σ_i e_i u_i = 0 per control component (linear, constant Jacobian).
+class RadauEndControl final : public ConstraintSet {
+ public:
+  RadauEndControl(const PhaseLayout& L, std::vector<double> scale)
+      : name_("end control (" + L.name + ")"), scale_(std::move(scale)), coef_(L.radau->end_control) {
+    const int last = L.points() - 1, first = last - L.radau->points;
+    end_ = L.control(last).offset;
+    for (int i = 0; i < L.radau->points; ++i) from_.push_back(L.control(first + i).offset);
+  }
+  std::string name() const override { return name_; }
+  int size() const override { return static_cast<int>(scale_.size()); }
+  void bounds(double* lo, double* hi) const override {
+    std::fill(lo, lo + size(), 0.0);
+    std::fill(hi, hi + size(), 0.0);
+  }
+  void scales(double* s) const override { std::copy(scale_.begin(), scale_.end(), s); }
+  void jacobian_structure(std::vector<Entry>& e) const override {
+    for (int c = 0; c < size(); ++c) {
+      e.emplace_back(c, end_ + c);
+      for (int v : from_) e.emplace_back(c, v + c);
+    }
+  }
+  void hessian_structure(std::vector<Entry>&) const override {}
+  bool evaluate(const double* z, double* g) const override {
+    for (int c = 0; c < size(); ++c) {
+      double u = z[end_ + c];
+      for (std::size_t i = 0; i < from_.size(); ++i) u -= coef_[i] * z[from_[i] + c];
+      g[c] = u;
+    }
+    return all_finite(g, size());
+  }
+  bool jacobian(const double*, double* v) const override {
+    for (int c = 0; c < size(); ++c) {
+      *v++ = 1.0;
+      for (double e : coef_) *v++ = -e;
+    }
+    return true;
+  }
+  bool hessian(const double*, const double*, double*) const override { return true; }
+
+ private:
+  std::string name_;
+  std::vector<double> scale_, coef_;
+  int end_ = -1;
+  std::vector<int> from_;
+};
+}  // namespace
+
+std::unique_ptr<ConstraintSet> radau_end_control(const PhaseLayout& L, std::vector<double> control_scale) {
+  ASCENDO_CHECK(L.radau && static_cast<int>(control_scale.size()) == L.nu, "radau_end_control: a Radau phase");
+  return std::make_unique<RadauEndControl>(L, std::move(control_scale));
+}
+}  // namespace detail
 
 }  // namespace ascendo::opt

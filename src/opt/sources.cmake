@@ -3,6 +3,7 @@
 ascendo_library(ascendo_opt opt
   SOURCES
     ${PROJECT_SOURCE_DIR}/src/opt/problem.cpp
+    ${PROJECT_SOURCE_DIR}/src/opt/radau.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/condensed.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/nlp.cpp
     ${PROJECT_SOURCE_DIR}/src/opt/trajectory.cpp

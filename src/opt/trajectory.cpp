@@ -1,4 +1,5 @@
-// Solution interpolants as the Hermite–Simpson transcription defines them.
+// Solution interpolants as the Hermite–Simpson transcription defines them (a Radau
+// phase is given as node-midpoint-node triples between its points).
 #include <algorithm>
 #include <cmath>
 
@@ -58,6 +59,55 @@ Eigen::VectorXd PhaseTrajectory::control_at(double t) const {
   return l0 * control[j0] + lm * control[j0 + 1] + l1 * control[j0 + 2];
 }
 
+namespace {
+// A Radau phase as node-midpoint-node triples between its consecutive points: the
+// points themselves, and between them the segment's state polynomial (degree K) and
+// control polynomial (degree K − 1; the quadratic of control_at reproduces it for K ≤ 3).
+void radau_triples(const PhaseLayout& L, const std::vector<double>& z, PhaseTrajectory& p) {
+  const RadauRule& q = *L.radau;
+  const int K = q.points;
+  const double t0 = z[L.start_time], D = z[L.duration];
+  const auto add = [&](double tau, const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+    Eigen::VectorXd f(L.nx);
+    const double t = t0 + tau * D;
+    L.dynamics->rate(t, x.data(), u.data(), p.params.data(), f.data());
+    p.time_s.push_back(t);
+    p.state.push_back(x);
+    p.control.push_back(u);
+    p.state_rate.push_back(f);
+  };
+  const auto x_at = [&](int j) {
+    Eigen::VectorXd x(L.nx);
+    for (int i = 0; i < L.nx; ++i) x(i) = z[L.state(j)[i]];
+    return x;
+  };
+  const auto u_at = [&](int j) {
+    Eigen::VectorXd u(L.nu);
+    for (int i = 0; i < L.nu; ++i) u(i) = z[L.control(j)[i]];
+    return u;
+  };
+  p.triples_per_segment = K;
+  for (int k = 0; k < L.segments; ++k) {
+    const int first = k * K;
+    const double a = L.node(k), b = k + 1 == L.segments ? 1.0 : L.node(k + 1);
+    for (int i = 0; i < K; ++i) {
+      const int j = first + i;
+      add(L.tau(j), x_at(j), u_at(j));
+      p.mesh.push_back(L.tau(j));
+      const double rm = 0.5 * (q.root[static_cast<std::size_t>(i)] + (i + 1 < K ? q.root[static_cast<std::size_t>(i + 1)] : 1.0));
+      const std::vector<double> ls = q.state_basis(rm), lc = q.control_basis(rm);
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(L.nx), u = Eigen::VectorXd::Zero(L.nu);
+      for (int l = 0; l <= K; ++l) x += ls[static_cast<std::size_t>(l)] * x_at(first + l);
+      for (int l = 0; l < K; ++l) u += lc[static_cast<std::size_t>(l)] * u_at(first + l);
+      add(a + 0.5 * (1.0 + rm) * (b - a), x, u);
+    }
+  }
+  add(1.0, x_at(L.points() - 1), u_at(L.points() - 1));
+  p.mesh.push_back(1.0);
+  p.mesh.front() = 0.0;
+}
+}  // namespace
+
 std::vector<PhaseTrajectory> phase_trajectories(const Problem& problem,
                                                 const std::vector<double>& z) {
   ASCENDO_CHECK(static_cast<int>(z.size()) == problem.num_variables(), "decision vector size");
@@ -67,6 +117,11 @@ std::vector<PhaseTrajectory> phase_trajectories(const Problem& problem,
     p.name = L.name;
     p.params = Eigen::VectorXd::Zero(L.np);
     for (int a = 0; a < L.np; ++a) p.params(a) = z[L.params[a]];
+    if (L.radau) {
+      radau_triples(L, z, p);
+      out.push_back(std::move(p));
+      continue;
+    }
     p.mesh = L.mesh;
     for (int j = 0; j < L.points(); ++j) {
       const double t = z[L.start_time] + L.tau(j) * z[L.duration];

@@ -64,12 +64,16 @@ inline std::array<double, 2> analytic_law() {
 }
 
 /// The transcribed problem with `segments` segments and a constant-pitch guess.
-inline ascendo::opt::Problem make_problem(int segments) {
+inline ascendo::opt::Problem make_problem(int segments,
+                                          ascendo::opt::Collocation collocation = ascendo::opt::Collocation::kHermiteSimpson,
+                                          int radau_points = 3) {
   using namespace ascendo::opt;
   Problem p;
   PhaseSpec s;
   s.name = "burn";
   s.segments = segments;
+  s.collocation = collocation;
+  s.radau_points = radau_points;
   s.start_time_lower_s = s.start_time_upper_s = 0.0;
   s.duration_lower_s = s.duration_upper_s = kTf;
   s.time_scale_s = kTf;

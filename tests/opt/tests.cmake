@@ -42,3 +42,5 @@ ascendo_test(test_opt_reflight_turn_rate SOURCES opt/test_reflight_turn_rate.cpp
 # Altitude- and pressure-triggered jettisons: the program's free boundary on the trigger,
 # the re-flight dropping the mass by its own trigger (data/cases/liquid_kourou.toml variants).
 ascendo_test(test_opt_event_jettison SOURCES opt/test_event_jettison.cpp LIBS ascendo::opt ascendo::io)
+# Legendre–Gauss–Radau collocation: the rule, derivatives, quadrature, convergence.
+ascendo_test(test_opt_radau SOURCES opt/test_radau.cpp LIBS ascendo::opt)

@@ -77,8 +77,12 @@ SteerFrom steer_from_string(const std::string& s, const std::string& file, const
 /// Per-stage vectors are indexed by stage − 1 and may be empty (no such freedom).
 struct ProgramOptions {
   SteerFrom steer_from = SteerFrom::kKick;
-  int segments_per_burn = 20;     ///< Hermite–Simpson segments of each burn phase
+  int segments_per_burn = 20;     ///< collocation segments of each burn phase
   int coast_segments = 10;        ///< of each coast phase
+  /// The transcription of every phase: Hermite–Simpson, or Radau with radau_points
+  /// collocation points per segment (PhaseSpec::collocation).
+  Collocation collocation = Collocation::kHermiteSimpson;
+  int radau_points = 3;
   /// Per phase of the program, in its order (a free coast before its burn): the node
   /// fractions of a non-uniform mesh (PhaseSpec::mesh, the segments follow from it);
   /// empty, or an empty entry: the uniform mesh of segments_per_burn / coast_segments.
@@ -335,6 +339,8 @@ AscentProgram<A, C>::AscentProgram(const Mission& mission, A atmosphere, C cd, c
   // The mesh of the next phase: options_.phase_mesh when given, else uniform.
   std::size_t phase_count = 0;
   const auto set_mesh = [this, &phase_count](PhaseSpec& spec) {
+    spec.collocation = options_.collocation;
+    spec.radau_points = options_.radau_points;
     if (phase_count < options_.phase_mesh.size() && !options_.phase_mesh[phase_count].empty()) {
       spec.mesh = options_.phase_mesh[phase_count];
       spec.segments = static_cast<int>(spec.mesh.size()) - 1;
@@ -813,6 +819,10 @@ template <class A, class C>
 void AscentProgram<A, C>::add_turn_rate_limit(double R) {
   // The chord between unit thrust directions Δt apart, |u_b − u_a|² <= 4 sin²(R Δt/2),
   // Δt = D / (2N) of the phase whose spacing it is: inputs (u_a, u_b, D).
+  if (options_.collocation != Collocation::kHermiteSimpson)
+    throw InputError("program options", "collocation",
+                     "the thrust turn-rate limit is written for the Hermite–Simpson points' even spacing; "
+                     "use hermite-simpson with it");
   const double n2 = 2.0 * options_.segments_per_burn;
   const auto turn = [R, n2](const auto* in, auto* g) {
     using T = std::decay_t<decltype(in[0])>;

@@ -8,7 +8,8 @@
 /// (the quadratic through node, midpoint and node, PhaseTrajectory::control_at), by
 /// classical Runge–Kutta with n steps of at most `max_step_s` (n at least
 /// `min_steps`) and with 2n, Richardson-extrapolated, compared with the collocation
-/// state at the right node:
+/// state at the right node (of a Radau phase: across each segment's K points, with the
+/// control polynomial, to the segment's end point):
 ///
 ///     e_k = max_i |x_i(RK) − x_i(2k+2)| / w_i,   w_i = max(scale_i, max_j |x_i(j)|)
 ///
@@ -81,6 +82,7 @@ struct MeshPlacement {
     int nx = 0, nu = 0;
     int first_point = -1;
     std::vector<double> nodes;  ///< node fractions (uniform when the layout has none)
+    int radau_points = 0;       ///< K of a Radau phase (0: Hermite–Simpson)
   };
   std::vector<Phase> phases;
   std::vector<Rows> sets;  ///< one per constraint set, in the problem's order
@@ -118,7 +120,8 @@ struct MeshWarmStart {
 ///    trapezoid weight of the sites' fractions;
 ///  - a set of the same size in both problems: copied; any other: 0.
 /// Returns nothing when the problems do not correspond (other phases, other constraint
-/// sets or other non-point variables) or `solution` has no multipliers.
+/// sets or other non-point variables), a phase is a Radau phase (whose refinement starts
+/// from the resampled primal guess alone), or `solution` has no multipliers.
 std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const SolveResult& solution,
                                                 const Problem& next);
 

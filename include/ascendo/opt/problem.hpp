@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// A multi-phase optimal-control problem transcribed by Hermite–Simpson collocation
-/// (separated form), as a program the user can keep extending.
+/// (separated form) or, per phase, by Legendre–Gauss–Radau collocation, as a program
+/// the user can keep extending.
 ///
 /// Decision variables of a phase with N segments (see docs/optimizer.md):
 ///   t0, D, then for each of the 2N+1 points j = 0..2N (node, midpoint, node, ...)
@@ -26,6 +27,17 @@
 /// const T* p, T* dx) const`. It is differentiated with `Dual` (Jacobian) and `Taped` (Hessian),
 /// and its sparsity comes from `Structural`.
 ///
+/// Radau collocation (PhaseSpec::collocation = kRadau, K = radau_points, opt/radau.hpp):
+/// each segment k holds the K collocation points r_0 = −1 < ... < r_K−1 of the rule,
+/// mapped to τ = s_k + (1 + r_i) h_k / 2, so a phase has N K + 1 points (the last one is
+/// the phase's end). Per segment, the state is the polynomial of degree K through its
+/// K points and the next segment's first point; the defects are
+///   Σ_l D_il x_kK+l − (h_k / 2) F_kK+i = 0,  i = 0..K−1,
+/// and the control is the polynomial of degree K − 1 through the collocation points: the
+/// control at the last point is held to its value there (radau_end_control), and path
+/// constraints and the Lagrange cost (weights h_k w_i / 2) apply at the collocation
+/// points only.
+///
 /// After a builder has made a problem (for example AscentProgram,
 /// ascent_program.hpp), the user may add variables, constraints and costs: nothing
 /// is frozen until `solve()`.
@@ -43,6 +55,7 @@
 #include "ascendo/core/error.hpp"
 #include "ascendo/opt/autodiff.hpp"
 #include "ascendo/opt/pieces.hpp"
+#include "ascendo/opt/radau.hpp"
 
 namespace ascendo::opt {
 
@@ -54,10 +67,16 @@ struct PhaseHandle {
   int index = -1;
 };
 
+/// How a phase is transcribed (see the file comment).
+enum class Collocation { kHermiteSimpson, kRadau };
+const char* to_string(Collocation c);
+
 /// Bounds, scales and mesh of one phase (SI units).
 struct PhaseSpec {
   std::string name = "phase";
-  int segments = 20;                 ///< Hermite–Simpson segments
+  int segments = 20;                 ///< collocation segments
+  Collocation collocation = Collocation::kHermiteSimpson;
+  int radau_points = 3;              ///< K collocation points per segment (kRadau), 1..kMaxRadauPoints
   /// Node fractions of the phase duration, s_0 = 0 < s_1 < ... < s_N = 1 (N + 1 values,
   /// N = segments); empty: the uniform mesh s_k = k/N.
   std::vector<double> mesh;
@@ -87,20 +106,36 @@ struct PhaseLayout {
   int nx = 0, nu = 0, np = 0;
   int segments = 0;
   std::vector<double> mesh;  ///< node fractions (PhaseSpec::mesh); empty: uniform
+  std::shared_ptr<const RadauRule> radau;  ///< the rule of a Radau phase; null: Hermite–Simpson
   int start_time = -1;   ///< index of t0
   int duration = -1;     ///< index of D
   int first_point = -1;  ///< index of x_0(0)
   VarBlock params;       ///< static parameters the dynamics reads (may be empty)
   std::shared_ptr<const PhaseRate> dynamics;
 
-  int points() const { return 2 * segments + 1; }
+  Collocation collocation() const { return radau ? Collocation::kRadau : Collocation::kHermiteSimpson; }
+  /// Points per segment besides its right end: 2 (node, midpoint) or K.
+  int per_segment() const { return radau ? radau->points : 2; }
+  int points() const { return per_segment() * segments + 1; }
   int stride() const { return nx + nu; }
+  /// Node fraction s_k.
+  double node(int k) const { return mesh.empty() ? static_cast<double>(k) / segments : mesh[k]; }
   /// Fraction of the duration at point j.
   double tau(int j) const {
+    if (radau) {
+      if (j + 1 == points()) return 1.0;
+      const int K = radau->points, k = j / K;
+      const double a = node(k), b = k + 1 == segments ? 1.0 : node(k + 1);
+      return a + 0.5 * (1.0 + radau->root[static_cast<std::size_t>(j % K)]) * (b - a);
+    }
     if (mesh.empty()) return static_cast<double>(j) / (2.0 * segments);
     const int k = j / 2;
     return j % 2 == 0 ? mesh[k] : 0.5 * (mesh[k] + mesh[k + 1]);
   }
+  /// Whether point j is a segment boundary (a node).
+  bool at_node(int j) const { return j % per_segment() == 0; }
+  /// Whether the defects evaluate the dynamics at point j (all but a Radau phase's last).
+  bool collocated(int j) const { return !radau || j + 1 < points(); }
   /// n_k = 1 / h_k of segment k (the segment count on a uniform mesh).
   double inverse_length(int k) const {
     return mesh.empty() ? static_cast<double>(segments) : 1.0 / (mesh[k + 1] - mesh[k]);
@@ -109,7 +144,7 @@ struct PhaseLayout {
   VarBlock control(int j) const { return {first_point + j * stride() + nx, nu}; }
   VarBlock initial_state() const { return state(0); }
   VarBlock final_state() const { return state(points() - 1); }
-  /// Point indices: nodes are even, midpoints odd.
+  /// Point indices of a Hermite–Simpson phase: nodes are even, midpoints odd.
   static bool is_node(int j) { return j % 2 == 0; }
 };
 
@@ -135,34 +170,31 @@ class DynamicsRate final : public PhaseRate {
   Dyn dyn_;
 };
 
-/// Hermite–Simpson defects of one phase (2 nx rows per segment).
+/// What the collocation defects of a phase share, point by point: the rates
+/// F_j = D f(t_j, x_j, u_j, p) at its collocated points, their derivatives over
+/// (t0, D, y_j), and the Hessian block of a multiplier-weighted F_j (dense, or the
+/// structural pattern from set_structure_point).
 template <class Dyn>
-class HermiteSimpsonDefects final : public ConstraintSet {
+class PointCollocation : public ConstraintSet {
  public:
   static constexpr int NX = Dyn::kStates, NU = Dyn::kControls, NP = Dyn::kParams;
   static constexpr int NY = NX + NU + NP;  ///< per-point inputs besides time
   static constexpr int NA = 1 + NY;        ///< AD inputs: (t, x, u, p)
   static constexpr int NL = 2 + NY;        ///< local Hessian inputs: (t0, D, x, u, p)
-  static constexpr int NPp = NP > 0 ? NP : 1;
 
-  HermiteSimpsonDefects(Dyn dyn, PhaseLayout layout, std::vector<double> state_scale)
+  PointCollocation(Dyn dyn, PhaseLayout layout, std::vector<double> state_scale)
       : dyn_(std::move(dyn)), L_(std::move(layout)), xs_(std::move(state_scale)),
         f_(NX * L_.points()), jf_(NX * NA * L_.points()) {}
 
   std::string name() const override { return "collocation defects (" + L_.name + ")"; }
-  int size() const override { return 2 * NX * L_.segments; }
   void bounds(double* lo, double* hi) const override {
     std::fill(lo, lo + size(), 0.0);
     std::fill(hi, hi + size(), 0.0);
   }
-  void scales(double* s) const override {
-    for (int k = 0; k < L_.segments; ++k)
-      for (int i = 0; i < NX; ++i) s[2 * NX * k + i] = s[2 * NX * k + NX + i] = xs_[i];
-  }
 
   /// The pattern of ∂F_j/∂(t0, D, y) and of the Hessian of w·F_j, the same at every
   /// point: the union of the structural sparsity of f (Structural scalars) over the
-  /// phase's points at z.
+  /// phase's collocated points at z.
   void set_structure_point(const double* z) override {
     if (z == nullptr) {
       local_.assign(LocalSparsity<NL, NX>::dense());
@@ -171,6 +203,7 @@ class HermiteSimpsonDefects final : public ConstraintSet {
     }
     LocalSparsity<NA, NX> f;  // of f over (t, y)
     for (int j = 0; j < L_.points(); ++j) {
+      if (!L_.collocated(j)) continue;
       double ty[NA];
       gather(z, j, ty[0], ty + 1);
       add_structural_sparsity<NA, NX>(
@@ -203,80 +236,30 @@ class HermiteSimpsonDefects final : public ConstraintSet {
     local_.assign(F);
   }
 
-  void jacobian_structure(std::vector<Entry>& e) const override {
-    for (int k = 0; k < L_.segments; ++k) {
-      const int rh = 2 * NX * k, rs = rh + NX;
-      const int j0 = 2 * k, jm = j0 + 1, j1 = j0 + 2;
-      for (int i = 0; i < NX; ++i) {
-        e.emplace_back(rh + i, L_.state(jm)[i]);
-        e.emplace_back(rh + i, L_.state(j0)[i]);
-        e.emplace_back(rh + i, L_.state(j1)[i]);
-        e.emplace_back(rs + i, L_.state(j1)[i]);
-        e.emplace_back(rs + i, L_.state(j0)[i]);
-      }
-      for (int j : {j0, j1}) point_block(rh, j, e);
-      for (int j : {j0, jm, j1}) point_block(rs, j, e);
-    }
-  }
-
-  /// The Hermite rows define the midpoint states: x_m = (x_2k + x_2k+2)/2 + h_k (F_2k − F_2k+2)/8.
-  void definitions(std::vector<Entry>& e) const override {
-    for (int k = 0; k < L_.segments; ++k)
-      for (int i = 0; i < NX; ++i) e.emplace_back(2 * NX * k + i, L_.state(2 * k + 1)[i]);
-  }
-  /// The midpoint states from the nodes alone (f is evaluated at the nodes only).
-  bool define(const double* z, double* h) const override {
-    const double D = z[L_.duration];
-    for (int j = 0; j < L_.points(); j += 2) {
-      double t, y[NY];
-      gather(z, j, t, y);
-      dyn_(t, y, y + NX, y + NX + NU, &f_[NX * j]);
-    }
-    for (int k = 0; k < L_.segments; ++k) {
-      const double n = L_.inverse_length(k);
-      const double* x0 = z + L_.state(2 * k).offset;
-      const double* x1 = z + L_.state(2 * k + 2).offset;
-      const double* f0 = &f_[NX * 2 * k];
-      const double* f1 = &f_[NX * (2 * k + 2)];
-      for (int i = 0; i < NX; ++i) h[NX * k + i] = 0.5 * (x0[i] + x1[i]) + D * (f0[i] - f1[i]) / (8.0 * n);
-    }
-    return detail::all_finite(h, NX * L_.segments);
-  }
-
   void hessian_structure(std::vector<Entry>& e) const override {
     for (int j = 0; j < L_.points(); ++j) {
+      if (!L_.collocated(j)) continue;
       const auto in = local_inputs(j);
       for (const auto& [a, b] : local_.pairs()) e.emplace_back(in[a], in[b]);
     }
   }
 
-  bool evaluate(const double* z, double* g) const override {
-    const double D = z[L_.duration];
-    for (int j = 0; j < L_.points(); ++j) {
+ protected:
+  /// f at the points j = 0, step, 2 step, ... that are collocated.
+  void rates(const double* z, int step) const {
+    for (int j = 0; j < L_.points(); j += step) {
+      if (!L_.collocated(j)) continue;
       double t, y[NY];
       gather(z, j, t, y);
       dyn_(t, y, y + NX, y + NX + NU, &f_[NX * j]);
     }
-    for (int k = 0; k < L_.segments; ++k) {
-      const double n = L_.inverse_length(k);
-      const int j0 = 2 * k, jm = j0 + 1, j1 = j0 + 2;
-      const double* x0 = z + L_.state(j0).offset;
-      const double* xm = z + L_.state(jm).offset;
-      const double* x1 = z + L_.state(j1).offset;
-      const double* f0 = &f_[NX * j0];
-      const double* fm = &f_[NX * jm];
-      const double* f1 = &f_[NX * j1];
-      for (int i = 0; i < NX; ++i) {
-        g[2 * NX * k + i] = xm[i] - 0.5 * (x0[i] + x1[i]) - D * (f0[i] - f1[i]) / (8.0 * n);
-        g[2 * NX * k + NX + i] = x1[i] - x0[i] - D * (f0[i] + 4.0 * fm[i] + f1[i]) / (6.0 * n);
-      }
-    }
-    return detail::all_finite(g, size());
   }
-
-  bool jacobian(const double* z, double* values) const override {
+  /// f and ∂f/∂(t, y) at every collocated point; false when an iterate leaves the
+  /// structural pattern.
+  bool rate_jacobians(const double* z) const {
     using Dl = Dual<NA>;
     for (int j = 0; j < L_.points(); ++j) {
+      if (!L_.collocated(j)) continue;
       double t, y[NY];
       gather(z, j, t, y);
       Dl ta = Dl::variable(t, 0), ya[NY], fa[NX];
@@ -288,77 +271,33 @@ class HermiteSimpsonDefects final : public ConstraintSet {
       }
       if (!rate_covers(&jf_[NX * j * NA])) return false;
     }
-    const double D = z[L_.duration];
-    double* v = values;
-    for (int k = 0; k < L_.segments; ++k) {
-      const double n = L_.inverse_length(k);
-      const int j0 = 2 * k, jm = j0 + 1, j1 = j0 + 2;
-      for (int i = 0; i < NX; ++i) {
-        *v++ = 1.0;
-        *v++ = -0.5;
-        *v++ = -0.5;
-        *v++ = 1.0;
-        *v++ = -1.0;
-      }
-      point_values(j0, -1.0 / (8.0 * n), D, v);
-      point_values(j1, 1.0 / (8.0 * n), D, v);
-      point_values(j0, -1.0 / (6.0 * n), D, v);
-      point_values(jm, -4.0 / (6.0 * n), D, v);
-      point_values(j1, -1.0 / (6.0 * n), D, v);
-    }
-    return detail::all_finite(values, static_cast<int>(v - values));
+    return true;
   }
-
-  bool hessian(const double* z, const double* lambda, double* values) const override {
+  /// The Hessian block of w · F_j over (t0, D, y_j), in hessian_structure order.
+  bool point_hessian(const double* z, int j, const double* w, double D, double*& v) const {
     using Tp = Taped<NA>;
-    const double D = z[L_.duration];
-    double* v = values;
-    for (int j = 0; j < L_.points(); ++j) {
-      // w_j: the multiplier-weighted coefficients of F_j in every defect row.
-      double w[NX] = {};
-      const auto add = [&](int row, double c) {
-        for (int i = 0; i < NX; ++i) w[i] += c * lambda[row + i];
-      };
-      if (PhaseLayout::is_node(j)) {
-        const int k = j / 2;
-        if (k < L_.segments) {  // left node of segment k
-          const double n = L_.inverse_length(k);
-          add(2 * NX * k, -1.0 / (8.0 * n));
-          add(2 * NX * k + NX, -1.0 / (6.0 * n));
-        }
-        if (k > 0) {  // right node of segment k-1
-          const double n = L_.inverse_length(k - 1);
-          add(2 * NX * (k - 1), 1.0 / (8.0 * n));
-          add(2 * NX * (k - 1) + NX, -1.0 / (6.0 * n));
-        }
-      } else {
-        add(2 * NX * (j / 2) + NX, -4.0 / (6.0 * L_.inverse_length(j / 2)));
-      }
-      double ty[NA], grad[NA], hess[NA * (NA + 1) / 2];
-      gather(z, j, ty[0], ty + 1);
-      // phi = w · f over (t, y); psi = D phi(t0 + tau D, y) over (t0, D, y).
-      weighted_hessian<NA, NX>(
-          ty, w,
-          [this](const Tp* in, Tp* out) { dyn_(in[0], in + 1, in + 1 + NX, in + 1 + NX + NU, out); },
-          grad, hess);
-      if (!rate_hessian_covers(hess)) return false;
-      const double tau = L_.tau(j);
-      const auto H = [&](int a, int b) { return hess[a * (a + 1) / 2 + b]; };  // a >= b
-      double loc[NL * (NL + 1) / 2], *l = loc;                 // packed over (t0, D, y)
-      *l++ = D * H(0, 0);                                      // (t0, t0)
-      *l++ = grad[0] + tau * D * H(0, 0);                      // (D, t0)
-      *l++ = 2.0 * tau * grad[0] + tau * tau * D * H(0, 0);    // (D, D)
-      for (int a = 0; a < NY; ++a) {
-        *l++ = D * H(1 + a, 0);                                // (y_a, t0)
-        *l++ = grad[1 + a] + tau * D * H(1 + a, 0);            // (y_a, D)
-        for (int b = 0; b <= a; ++b) *l++ = D * H(1 + a, 1 + b);
-      }
-      for (int k : local_.packed()) *v++ = loc[k];
+    double ty[NA], grad[NA], hess[NA * (NA + 1) / 2];
+    gather(z, j, ty[0], ty + 1);
+    // phi = w · f over (t, y); psi = D phi(t0 + tau D, y) over (t0, D, y).
+    weighted_hessian<NA, NX>(
+        ty, w,
+        [this](const Tp* in, Tp* out) { dyn_(in[0], in + 1, in + 1 + NX, in + 1 + NX + NU, out); },
+        grad, hess);
+    if (!rate_hessian_covers(hess)) return false;
+    const double tau = L_.tau(j);
+    const auto H = [&](int a, int b) { return hess[a * (a + 1) / 2 + b]; };  // a >= b
+    double loc[NL * (NL + 1) / 2], *l = loc;                 // packed over (t0, D, y)
+    *l++ = D * H(0, 0);                                      // (t0, t0)
+    *l++ = grad[0] + tau * D * H(0, 0);                      // (D, t0)
+    *l++ = 2.0 * tau * grad[0] + tau * tau * D * H(0, 0);    // (D, D)
+    for (int a = 0; a < NY; ++a) {
+      *l++ = D * H(1 + a, 0);                                // (y_a, t0)
+      *l++ = grad[1 + a] + tau * D * H(1 + a, 0);            // (y_a, D)
+      for (int b = 0; b <= a; ++b) *l++ = D * H(1 + a, 1 + b);
     }
-    return detail::all_finite(values, static_cast<int>(v - values));
+    for (int k : local_.packed()) *v++ = loc[k];
+    return true;
   }
-
- private:
   /// Global variables of point j, in local Hessian order (t0, D, x, u, p).
   std::array<int, NL> local_inputs(int j) const {
     std::array<int, NL> in{};
@@ -415,6 +354,208 @@ class HermiteSimpsonDefects final : public ConstraintSet {
   LocalSparsity<NA, NX> rate_ = LocalSparsity<NA, NX>::dense();  // of f over (t, y)
   BlockSparsity<NL, NX> local_;                                   // of F over (t0, D, y)
 };
+
+/// Hermite–Simpson defects of one phase (2 nx rows per segment).
+template <class Dyn>
+class HermiteSimpsonDefects final : public PointCollocation<Dyn> {
+  using B = PointCollocation<Dyn>;
+  using B::L_, B::xs_, B::f_;
+  static constexpr int NX = B::NX, NY = B::NY;
+
+ public:
+  using B::B;
+
+  int size() const override { return 2 * NX * L_.segments; }
+  void scales(double* s) const override {
+    for (int k = 0; k < L_.segments; ++k)
+      for (int i = 0; i < NX; ++i) s[2 * NX * k + i] = s[2 * NX * k + NX + i] = xs_[i];
+  }
+
+  void jacobian_structure(std::vector<Entry>& e) const override {
+    for (int k = 0; k < L_.segments; ++k) {
+      const int rh = 2 * NX * k, rs = rh + NX;
+      const int j0 = 2 * k, jm = j0 + 1, j1 = j0 + 2;
+      for (int i = 0; i < NX; ++i) {
+        e.emplace_back(rh + i, L_.state(jm)[i]);
+        e.emplace_back(rh + i, L_.state(j0)[i]);
+        e.emplace_back(rh + i, L_.state(j1)[i]);
+        e.emplace_back(rs + i, L_.state(j1)[i]);
+        e.emplace_back(rs + i, L_.state(j0)[i]);
+      }
+      for (int j : {j0, j1}) this->point_block(rh, j, e);
+      for (int j : {j0, jm, j1}) this->point_block(rs, j, e);
+    }
+  }
+
+  /// The Hermite rows define the midpoint states: x_m = (x_2k + x_2k+2)/2 + h_k (F_2k − F_2k+2)/8.
+  void definitions(std::vector<Entry>& e) const override {
+    for (int k = 0; k < L_.segments; ++k)
+      for (int i = 0; i < NX; ++i) e.emplace_back(2 * NX * k + i, L_.state(2 * k + 1)[i]);
+  }
+  /// The midpoint states from the nodes alone (f is evaluated at the nodes only).
+  bool define(const double* z, double* h) const override {
+    const double D = z[L_.duration];
+    this->rates(z, 2);
+    for (int k = 0; k < L_.segments; ++k) {
+      const double n = L_.inverse_length(k);
+      const double* x0 = z + L_.state(2 * k).offset;
+      const double* x1 = z + L_.state(2 * k + 2).offset;
+      const double* f0 = &f_[NX * 2 * k];
+      const double* f1 = &f_[NX * (2 * k + 2)];
+      for (int i = 0; i < NX; ++i) h[NX * k + i] = 0.5 * (x0[i] + x1[i]) + D * (f0[i] - f1[i]) / (8.0 * n);
+    }
+    return detail::all_finite(h, NX * L_.segments);
+  }
+
+  bool evaluate(const double* z, double* g) const override {
+    const double D = z[L_.duration];
+    this->rates(z, 1);
+    for (int k = 0; k < L_.segments; ++k) {
+      const double n = L_.inverse_length(k);
+      const int j0 = 2 * k, jm = j0 + 1, j1 = j0 + 2;
+      const double* x0 = z + L_.state(j0).offset;
+      const double* xm = z + L_.state(jm).offset;
+      const double* x1 = z + L_.state(j1).offset;
+      const double* f0 = &f_[NX * j0];
+      const double* fm = &f_[NX * jm];
+      const double* f1 = &f_[NX * j1];
+      for (int i = 0; i < NX; ++i) {
+        g[2 * NX * k + i] = xm[i] - 0.5 * (x0[i] + x1[i]) - D * (f0[i] - f1[i]) / (8.0 * n);
+        g[2 * NX * k + NX + i] = x1[i] - x0[i] - D * (f0[i] + 4.0 * fm[i] + f1[i]) / (6.0 * n);
+      }
+    }
+    return detail::all_finite(g, size());
+  }
+
+  bool jacobian(const double* z, double* values) const override {
+    if (!this->rate_jacobians(z)) return false;
+    const double D = z[L_.duration];
+    double* v = values;
+    for (int k = 0; k < L_.segments; ++k) {
+      const double n = L_.inverse_length(k);
+      const int j0 = 2 * k, jm = j0 + 1, j1 = j0 + 2;
+      for (int i = 0; i < NX; ++i) {
+        *v++ = 1.0;
+        *v++ = -0.5;
+        *v++ = -0.5;
+        *v++ = 1.0;
+        *v++ = -1.0;
+      }
+      this->point_values(j0, -1.0 / (8.0 * n), D, v);
+      this->point_values(j1, 1.0 / (8.0 * n), D, v);
+      this->point_values(j0, -1.0 / (6.0 * n), D, v);
+      this->point_values(jm, -4.0 / (6.0 * n), D, v);
+      this->point_values(j1, -1.0 / (6.0 * n), D, v);
+    }
+    return detail::all_finite(values, static_cast<int>(v - values));
+  }
+
+  bool hessian(const double* z, const double* lambda, double* values) const override {
+    const double D = z[L_.duration];
+    double* v = values;
+    for (int j = 0; j < L_.points(); ++j) {
+      // w_j: the multiplier-weighted coefficients of F_j in every defect row.
+      double w[NX] = {};
+      const auto add = [&](int row, double c) {
+        for (int i = 0; i < NX; ++i) w[i] += c * lambda[row + i];
+      };
+      if (PhaseLayout::is_node(j)) {
+        const int k = j / 2;
+        if (k < L_.segments) {  // left node of segment k
+          const double n = L_.inverse_length(k);
+          add(2 * NX * k, -1.0 / (8.0 * n));
+          add(2 * NX * k + NX, -1.0 / (6.0 * n));
+        }
+        if (k > 0) {  // right node of segment k-1
+          const double n = L_.inverse_length(k - 1);
+          add(2 * NX * (k - 1), 1.0 / (8.0 * n));
+          add(2 * NX * (k - 1) + NX, -1.0 / (6.0 * n));
+        }
+      } else {
+        add(2 * NX * (j / 2) + NX, -4.0 / (6.0 * L_.inverse_length(j / 2)));
+      }
+      if (!this->point_hessian(z, j, w, D, v)) return false;
+    }
+    return detail::all_finite(values, static_cast<int>(v - values));
+  }
+};
+
+/// Legendre–Gauss–Radau defects of one phase (K nx rows per segment, RadauRule): at
+/// collocation point i of segment k (point j = kK + i, r_i of the rule),
+///   Σ_l D_il x_kK+l − (h_k / 2) F_j = 0,   l = 0..K (x_kK+K the next segment's first
+/// point, the phase's last point after the last segment).
+template <class Dyn>
+class RadauDefects final : public PointCollocation<Dyn> {
+  using B = PointCollocation<Dyn>;
+  using B::L_, B::xs_, B::f_;
+  static constexpr int NX = B::NX;
+
+ public:
+  using B::B;
+
+  int size() const override { return NX * (L_.points() - 1); }
+  void scales(double* s) const override {
+    for (int j = 0; j + 1 < L_.points(); ++j)
+      for (int i = 0; i < NX; ++i) s[NX * j + i] = xs_[i];
+  }
+
+  void jacobian_structure(std::vector<Entry>& e) const override {
+    const int K = L_.radau->points;
+    for (int j = 0; j + 1 < L_.points(); ++j) {
+      const int first = j - j % K;
+      for (int i = 0; i < NX; ++i)
+        for (int l = 0; l <= K; ++l) e.emplace_back(NX * j + i, L_.state(first + l)[i]);
+      this->point_block(NX * j, j, e);
+    }
+  }
+
+  bool evaluate(const double* z, double* g) const override {
+    const int K = L_.radau->points;
+    const double D = z[L_.duration];
+    this->rates(z, 1);
+    for (int j = 0; j + 1 < L_.points(); ++j) {
+      const int first = j - j % K, i = j % K;
+      const double c = D / (2.0 * L_.inverse_length(j / K));
+      for (int a = 0; a < NX; ++a) {
+        double d = 0.0;
+        for (int l = 0; l <= K; ++l) d += L_.radau->d(i, l) * z[L_.state(first + l)[a]];
+        g[NX * j + a] = d - c * f_[NX * j + a];
+      }
+    }
+    return detail::all_finite(g, size());
+  }
+
+  bool jacobian(const double* z, double* values) const override {
+    if (!this->rate_jacobians(z)) return false;
+    const int K = L_.radau->points;
+    const double D = z[L_.duration];
+    double* v = values;
+    for (int j = 0; j + 1 < L_.points(); ++j) {
+      const int i = j % K;
+      for (int a = 0; a < NX; ++a)
+        for (int l = 0; l <= K; ++l) *v++ = L_.radau->d(i, l);
+      this->point_values(j, -1.0 / (2.0 * L_.inverse_length(j / K)), D, v);
+    }
+    return detail::all_finite(values, static_cast<int>(v - values));
+  }
+
+  bool hessian(const double* z, const double* lambda, double* values) const override {
+    const int K = L_.radau->points;
+    const double D = z[L_.duration];
+    double* v = values;
+    for (int j = 0; j + 1 < L_.points(); ++j) {
+      const double c = -1.0 / (2.0 * L_.inverse_length(j / K));
+      double w[NX];
+      for (int a = 0; a < NX; ++a) w[a] = c * lambda[NX * j + a];
+      if (!this->point_hessian(z, j, w, D, v)) return false;
+    }
+    return detail::all_finite(values, static_cast<int>(v - values));
+  }
+};
+
+/// The control at a Radau phase's last point (which no defect collocates) held to
+/// the control polynomial of the last segment there: u_NK − Σ_i ℓ̂_i(1) u_(N−1)K+i = 0.
+std::unique_ptr<ConstraintSet> radau_end_control(const PhaseLayout& L, std::vector<double> control_scale);
 
 /// Adapts a point functor g(t, x, u, p) -> K outputs to a site function over
 /// (t0, D, x, u, p).
@@ -498,8 +639,13 @@ class Problem {
     PhaseLayout L = reserve_phase(spec, NX, NU, NP, params);
     L.dynamics = std::make_shared<detail::DynamicsRate<Dyn>>(dyn);
     phases_.push_back(L);
-    add_constraint(std::make_unique<detail::HermiteSimpsonDefects<Dyn>>(std::move(dyn), L,
-                                                                        spec.state_scale));
+    if (L.radau) {
+      add_constraint(std::make_unique<detail::RadauDefects<Dyn>>(std::move(dyn), L, spec.state_scale));
+      if (NU > 0) add_constraint(detail::radau_end_control(L, spec.control_scale));
+    } else {
+      add_constraint(std::make_unique<detail::HermiteSimpsonDefects<Dyn>>(std::move(dyn), L,
+                                                                          spec.state_scale));
+    }
     return {static_cast<int>(phases_.size()) - 1};
   }
 
@@ -507,7 +653,8 @@ class Problem {
   void add_constraint(std::unique_ptr<ConstraintSet> c) { constraints_.push_back(std::move(c)); }
   void add_cost(std::unique_ptr<CostTerm> c) { costs_.push_back(std::move(c)); }
 
-  /// K constraints g(t, x, u, p) at every point (or every node) of a phase.
+  /// K constraints g(t, x, u, p) at every point (or every node) of a phase; of a
+  /// Radau phase, at every collocation point (or every segment's first).
   /// F: `template<class T> void operator()(const T& t, const T* x, const T* u,
   /// const T* p, T* g) const`.
   template <int NX, int NU, int NP, int K, class F>
@@ -518,7 +665,7 @@ class Problem {
     const PhaseLayout& L = phase(h);
     std::vector<Site<2 + NX + NU + NP>> sites;
     for (int j = 0; j < L.points(); ++j) {
-      if (where == PathPoints::kNodes && !PhaseLayout::is_node(j)) continue;
+      if (!L.collocated(j) || (where == PathPoints::kNodes && !L.at_node(j))) continue;
       sites.push_back(point_site<NX, NU, NP>(L, j, 1.0));
     }
     using PF = detail::PathFunction<NX, NU, NP, K, F>;
@@ -526,7 +673,8 @@ class Problem {
         name, PF{std::move(f)}, std::move(sites), lower, upper, scale));
   }
 
-  /// Cost ∫ L(t, x, u, p) dt over a phase, by the Simpson rule of each segment.
+  /// Cost ∫ L(t, x, u, p) dt over a phase, by the Simpson rule of each segment (the
+  /// Radau quadrature of a Radau phase).
   /// F: `template<class T> T operator()(const T& t, const T* x, const T* u, const T* p) const`.
   template <int NX, int NU, int NP, class F>
   void add_lagrange_cost(PhaseHandle<NX, NU, NP> h, const std::string& name, F f) {
@@ -534,7 +682,11 @@ class Problem {
     std::vector<Site<2 + NX + NU + NP>> sites;
     for (int j = 0; j < L.points(); ++j) {
       double w;
-      if (L.mesh.empty()) {
+      if (L.radau) {
+        if (!L.collocated(j)) continue;
+        const int K = L.radau->points;
+        w = 0.5 * L.radau->weight[static_cast<std::size_t>(j % K)] / L.inverse_length(j / K);
+      } else if (L.mesh.empty()) {
         const double n = L.segments;
         w = PhaseLayout::is_node(j) ? 2.0 / (6.0 * n) : 4.0 / (6.0 * n);
         if (j == 0 || j == L.points() - 1) w = 1.0 / (6.0 * n);

@@ -103,12 +103,16 @@ const char* to_string(SolveStatus s);
 /// One phase of the solution with its interpolants.
 struct PhaseTrajectory {
   std::string name;
-  std::vector<double> time_s;               ///< the 2N+1 points
+  std::vector<double> time_s;               ///< the 2N+1 points (node, midpoint, node, ...)
   std::vector<Eigen::VectorXd> state;       ///< x at each point
   std::vector<Eigen::VectorXd> state_rate;  ///< f at each point
   std::vector<Eigen::VectorXd> control;     ///< u at each point
   Eigen::VectorXd params;                   ///< static parameters of the dynamics
   std::vector<double> mesh;                 ///< node fractions of the phase (empty: uniform)
+  /// Node-midpoint-node triples per collocation segment: 1 for Hermite–Simpson; K for a
+  /// Radau phase, whose K + 1 points per segment are given with the midpoints between
+  /// them (its state and control polynomials there), `mesh` then the points' fractions.
+  int triples_per_segment = 1;
 
   /// A phase without controls: an unpowered coast (burns have a thrust direction).
   bool is_coast() const { return control.empty() || control.front().size() == 0; }
