@@ -211,13 +211,13 @@ void set_program_form(const ProgramForm& form, opt::SolverOptions& solver, opt::
       throw InputError("command line", "--transcription",
                        "compressed eliminates the Hermite–Simpson midpoints, which a Radau program does not have: "
                        "use separated with --collocation radau");
-    program.radau_points = form.radau_points == 0 ? 3 : form.radau_points;
+    program.radau_points = form.radau_points == ProgramForm::kNotGiven ? 3 : form.radau_points;
     if (program.radau_points < 1 || program.radau_points > opt::kMaxRadauPoints)
       throw InputError("command line", "--radau-points",
                        "expected 1 to " + std::to_string(opt::kMaxRadauPoints) + ", got " + std::to_string(form.radau_points));
   } else if (form.collocation == "hermite-simpson") {
     program.collocation = opt::Collocation::kHermiteSimpson;
-    if (form.radau_points != 0)
+    if (form.radau_points != ProgramForm::kNotGiven)
       throw InputError("command line", "--radau-points", "applies to --collocation radau only");
   } else {
     throw InputError("command line", "--collocation", "expected hermite-simpson or radau, got '" + form.collocation + "'");

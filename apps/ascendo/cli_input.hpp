@@ -50,7 +50,8 @@ std::vector<double> stage_cutoffs(const std::vector<std::string>& items, double 
 /// The options that shape the program Ipopt is given.
 struct ProgramForm {
   std::string transcription = "separated", sparsity = "dense", collocation = "hermite-simpson";
-  int radau_points = 0;  ///< 0: not given (3 with radau)
+  static constexpr int kNotGiven = -2147483647;
+  int radau_points = kNotGiven;  ///< 3 with radau when not given
 };
 /// Adds `--transcription separated|compressed`, `--sparsity dense|structural`,
 /// `--collocation hermite-simpson|radau` and `--radau-points K` to `cmd`.

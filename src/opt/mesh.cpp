@@ -24,6 +24,26 @@ double simpson_weight(const std::vector<double>& nodes, std::size_t j) {
   return (k > 0 ? (nodes[k] - nodes[k - 1]) / 6.0 : 0.0) + (k < segments ? (nodes[k + 1] - nodes[k]) / 6.0 : 0.0);
 }
 
+// The points of a phase placed on a mesh (Hermite–Simpson or Radau), their fractions
+// and their quadrature weights (of Problem::add_lagrange_cost: 0 at a Radau phase's
+// last point, which no quadrature reads).
+std::size_t point_count(const MeshPlacement::Phase& P) {
+  const std::size_t n = P.nodes.size() - 1;
+  return P.radau_points > 0 ? n * static_cast<std::size_t>(P.radau_points) + 1 : 2 * n + 1;
+}
+double fraction(const MeshPlacement::Phase& P, std::size_t j) {
+  if (P.radau_points == 0) return point_fraction(P.nodes, j);
+  const std::size_t K = static_cast<std::size_t>(P.radau_points), k = j / K;
+  if (j + 1 == point_count(P)) return 1.0;
+  return P.nodes[k] + 0.5 * (1.0 + radau_rule(P.radau_points)->root[j % K]) * (P.nodes[k + 1] - P.nodes[k]);
+}
+double weight(const MeshPlacement::Phase& P, std::size_t j) {
+  if (P.radau_points == 0) return simpson_weight(P.nodes, j);
+  const std::size_t K = static_cast<std::size_t>(P.radau_points), k = j / K;
+  if (j + 1 == point_count(P)) return 0.0;
+  return 0.5 * radau_rule(P.radau_points)->weight[j % K] * (P.nodes[k + 1] - P.nodes[k]);
+}
+
 // y(at) linear between the samples (x increasing), the end values outside them.
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
   if (at <= x.front()) return y.front();
@@ -73,15 +93,19 @@ bool place_point_sites(const ConstraintSet& c, const std::vector<int>& phase_of,
   if (per_site > 0 && run != per_site) return false;
   per_site = run;
   const PhaseLayout& L = layouts[static_cast<std::size_t>(phase)];
-  const std::vector<double> nodes = L.mesh.empty() ? uniform_mesh(L.segments) : L.mesh;
+  MeshPlacement::Phase P;
+  P.nodes = L.mesh.empty() ? uniform_mesh(L.segments) : L.mesh;
+  P.radau_points = L.radau ? L.radau->points : 0;
   r.kind = MeshPlacement::Kind::kPointSites;
   r.phase = phase;
   r.per_site = per_site;
-  const bool every_point = static_cast<int>(points.size()) == L.points();
+  int collocated = 0;
+  for (int j = 0; j < L.points(); ++j) collocated += L.collocated(j) ? 1 : 0;
+  const bool every_point = static_cast<int>(points.size()) == collocated;
   for (int j : points) r.site_tau.push_back(L.tau(j));
   for (std::size_t s = 0; s < points.size(); ++s) {
     if (every_point) {
-      r.site_weight.push_back(simpson_weight(nodes, static_cast<std::size_t>(points[s])));
+      r.site_weight.push_back(weight(P, static_cast<std::size_t>(points[s])));
     } else if (points.size() == 1) {
       r.site_weight.push_back(1.0);
     } else {  // trapezoid weights of the sites' fractions
@@ -179,13 +203,17 @@ std::vector<double> refine_mesh(const std::vector<double>& nodes_in, const std::
   return out;
 }
 
-PhaseGuess resample(const PhaseTrajectory& ph, const std::vector<double>& nodes, bool unit_control) {
+PhaseGuess resample(const PhaseTrajectory& ph, const std::vector<double>& nodes, bool unit_control, int radau_points) {
   ASCENDO_CHECK(ph.time_s.size() >= 3 && nodes.size() >= 2, "resample: empty phase or mesh");
+  ASCENDO_CHECK(radau_points >= 0 && radau_points <= kMaxRadauPoints, "resample: Radau points");
   const double t0 = ph.start_time_s(), D = ph.end_time_s() - t0;
   PhaseGuess g;
-  const std::size_t points = 2 * (nodes.size() - 1) + 1;
+  MeshPlacement::Phase P;
+  P.nodes = nodes;
+  P.radau_points = radau_points;
+  const std::size_t points = point_count(P);
   for (std::size_t j = 0; j < points; ++j) {
-    const double t = j + 1 == points ? ph.end_time_s() : t0 + point_fraction(nodes, j) * D;
+    const double t = j + 1 == points ? ph.end_time_s() : t0 + fraction(P, j) * D;
     g.time_s.push_back(t);
     g.state.push_back(ph.state_at(t));
     Eigen::VectorXd u = ph.is_coast() ? Eigen::VectorXd(0) : ph.control_at(t);
@@ -222,8 +250,9 @@ MeshPlacement place_on_mesh(const Problem& problem) {
     r.name = c->name();
     r.size = c->size();
     for (std::size_t p = 0; p < layouts.size() && r.kind == MeshPlacement::Kind::kOther; ++p)
-      if (!layouts[p].radau && r.name == "collocation defects (" + layouts[p].name + ")" &&
-          r.size == 2 * layouts[p].nx * layouts[p].segments) {
+      if (r.name == "collocation defects (" + layouts[p].name + ")" &&
+          r.size == (layouts[p].radau ? layouts[p].nx * (layouts[p].points() - 1)
+                                      : 2 * layouts[p].nx * layouts[p].segments)) {
         r.kind = MeshPlacement::Kind::kDefects;
         r.phase = static_cast<int>(p);
       }
@@ -249,7 +278,7 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
     return std::nullopt;
   for (std::size_t p = 0; p < from.phases.size(); ++p)
     if (from.phases[p].name != to.phases[p].name || from.phases[p].nx != to.phases[p].nx ||
-        from.phases[p].nu != to.phases[p].nu || from.phases[p].radau_points > 0 || to.phases[p].radau_points > 0)
+        from.phases[p].nu != to.phases[p].nu || from.phases[p].radau_points != to.phases[p].radau_points)
       return std::nullopt;
   for (std::size_t c = 0; c < from.sets.size(); ++c)
     if (from.sets[c].name != to.sets[c].name) return std::nullopt;
@@ -269,12 +298,13 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
     for (int s = 0; s < 2; ++s) (*new_bounds[s])[b] = (*old_bounds[s])[a];
   }
   // Bound multipliers of the point variables: densities, over every point for a control,
-  // over the interior points for a state (whose end values are copied).
+  // over the interior points for a state (whose end values are copied); a Radau phase's
+  // last control, which no quadrature weighs, is copied as well.
   for (std::size_t p = 0; p < from.phases.size(); ++p) {
     const MeshPlacement::Phase& A = from.phases[p];
     const MeshPlacement::Phase& B = to.phases[p];
     const std::size_t nx = static_cast<std::size_t>(A.nx), stride = nx + static_cast<std::size_t>(A.nu);
-    const std::size_t pa = 2 * (A.nodes.size() - 1) + 1, pb = 2 * (B.nodes.size() - 1) + 1;
+    const std::size_t pa = point_count(A), pb = point_count(B);
     const auto var = [stride](const MeshPlacement::Phase& P, std::size_t j, std::size_t c) {
       return static_cast<std::size_t>(P.first_point) + j * stride + c;
     };
@@ -282,18 +312,17 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
       for (std::size_t c = 0; c < stride; ++c) {
         const std::vector<double>& old = *old_bounds[s];
         std::vector<double>& now = *new_bounds[s];
-        const std::size_t end = c < nx ? 1 : 0;  // end points left out of the densities
+        // End points left out of the densities (and copied).
+        const std::size_t first = c < nx ? 1 : 0, last = c < nx || A.radau_points > 0 ? 1 : 0;
         std::vector<double> tau, density;
-        for (std::size_t j = end; j + end < pa; ++j) {
-          tau.push_back(point_fraction(A.nodes, j));
-          density.push_back(old[var(A, j, c)] / simpson_weight(A.nodes, j));
+        for (std::size_t j = first; j + last < pa; ++j) {
+          tau.push_back(fraction(A, j));
+          density.push_back(old[var(A, j, c)] / weight(A, j));
         }
-        for (std::size_t j = end; j + end < pb; ++j)
-          now[var(B, j, c)] = simpson_weight(B.nodes, j) * interpolate(tau, density, point_fraction(B.nodes, j));
-        if (end > 0) {
-          now[var(B, 0, c)] = old[var(A, 0, c)];
-          now[var(B, pb - 1, c)] = old[var(A, pa - 1, c)];
-        }
+        for (std::size_t j = first; j + last < pb; ++j)
+          now[var(B, j, c)] = weight(B, j) * interpolate(tau, density, fraction(B, j));
+        if (first > 0) now[var(B, 0, c)] = old[var(A, 0, c)];
+        if (last > 0) now[var(B, pb - 1, c)] = old[var(A, pa - 1, c)];
       }
   }
   // Constraint multipliers, set by set.
@@ -310,6 +339,24 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
       std::copy(old, old + A.size, now);
       out.copied_rows += B.size;
     } else if (A.kind == MeshPlacement::Kind::kDefects && B.kind == MeshPlacement::Kind::kDefects &&
+               A.phase == B.phase && from.phases[static_cast<std::size_t>(A.phase)].radau_points > 0) {
+      // Radau rows, one per collocation point and state: Λ_j / w_i estimates the costate,
+      // w_i the rule's weight of the point (the rows and the quadrature share h_k / 2).
+      const MeshPlacement::Phase& PA = from.phases[static_cast<std::size_t>(A.phase)];
+      const MeshPlacement::Phase& PB = to.phases[static_cast<std::size_t>(B.phase)];
+      const std::size_t nx = static_cast<std::size_t>(PA.nx), na = point_count(PA) - 1, nb = point_count(PB) - 1;
+      const RadauRule& q = *radau_rule(PA.radau_points);
+      const std::size_t K = static_cast<std::size_t>(q.points);
+      std::vector<double> tau(na), y(na);
+      for (std::size_t i = 0; i < nx; ++i) {
+        for (std::size_t j = 0; j < na; ++j) {
+          tau[j] = fraction(PA, j);
+          y[j] = old[nx * j + i] / q.weight[j % K];
+        }
+        for (std::size_t j = 0; j < nb; ++j) now[nx * j + i] = q.weight[j % K] * interpolate(tau, y, fraction(PB, j));
+      }
+      out.interpolated_rows += B.size;
+    } else if (A.kind == MeshPlacement::Kind::kDefects && B.kind == MeshPlacement::Kind::kDefects &&
                A.phase == B.phase) {
       const std::vector<double>& sa = from.phases[static_cast<std::size_t>(A.phase)].nodes;
       const std::vector<double>& sb = to.phases[static_cast<std::size_t>(B.phase)].nodes;
@@ -325,7 +372,8 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
       }
       out.interpolated_rows += B.size;
     } else if (A.kind == MeshPlacement::Kind::kPointSites && B.kind == MeshPlacement::Kind::kPointSites &&
-               A.phase == B.phase && A.per_site == B.per_site) {
+               A.phase == B.phase && A.per_site == B.per_site &&
+               from.phases[static_cast<std::size_t>(A.phase)].radau_points == 0) {
       const std::size_t K = static_cast<std::size_t>(A.per_site);
       std::vector<double> y(A.site_tau.size());
       for (std::size_t o = 0; o < K; ++o) {

@@ -66,15 +66,17 @@ void keep_pass_history(const MeshReport& from, MeshReport& to) {
 
 // A solution interpolated onto other meshes (one per phase, in the problem's order)
 // as the guess of the next solve.
-AscentGuess resampled_guess(const SolveResult& r, const std::vector<std::vector<double>>& meshes, std::size_t burns) {
+AscentGuess resampled_guess(const SolveResult& r, const std::vector<std::vector<double>>& meshes, std::size_t burns,
+                            const ProgramOptions& program) {
   AscentGuess g;
   g.coasts.assign(burns, PhaseGuess{});
+  const int radau = program.collocation == Collocation::kRadau ? program.radau_points : 0;
   for (std::size_t p = 0; p < r.phases.size(); ++p) {
     const PhaseTrajectory& ph = r.phases[p];
     if (ph.is_coast())
-      g.coasts[g.phases.size()] = resample(ph, meshes[p], false);
+      g.coasts[g.phases.size()] = resample(ph, meshes[p], false, radau);
     else
-      g.phases.push_back(resample(ph, meshes[p], true));
+      g.phases.push_back(resample(ph, meshes[p], true, radau));
   }
   return g;
 }
@@ -190,7 +192,7 @@ void refine(const Mission& mission, const Atmosphere& atm, const OptimiserModels
         return;
       }
     }
-    const AscentGuess guess = resampled_guess(rep.result, next, rep.burn_stage.size());
+    const AscentGuess guess = resampled_guess(rep.result, next, rep.burn_stage.size(), rq.program);
     OptimizeReport before = rep;
     m.passes += 1;
     const std::shared_ptr<const MeshPlacement> placed = m.placement;

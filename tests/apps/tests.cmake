@@ -124,6 +124,52 @@ if(TARGET ascendo_cli)
     "points[1].status==solved"
     "points[0].payload_kg=268.82798138~1e-6"
     "points[1].payload_kg=233.08384900~1e-6")
+  # Radau collocation (3 points per segment, 20 segments per burn, 61 points against the
+  # Hermite–Simpson program's 41): the same optimum to the two discretisations' error
+  # (1.7551901 against 1.7555707; 1.755504 with 160 Hermite–Simpson segments), the
+  # injection constraints to Ipopt's tolerance and the re-flight within 50 m and 5 cm/s
+  # (19 m, 3.3 cm/s measured).
+  ascendo_cli_json(cli_optimize_radau ARGS optimize --json --fits ${_fits} --collocation radau EXPECT
+    "status==solved"
+    "collocation==radau"
+    "radau_points=3~0"
+    "objective=1.7555706534323496~5e-4"
+    "injection.r_km=6649.7~1e-4"
+    "injection.inertial_speed_mps=8041.57~1e-4"
+    "resimulated.injection.r_km=6649.7~0.05"
+    "resimulated.injection.inertial_speed_mps=8041.57~0.05")
+  # Refined to --mesh-tol 1e-8 from 10 Radau segments per burn, the re-flown injection
+  # agrees with the collocation's to 1 m and 1 mm/s (0.13 m, 0.10 mm/s measured).
+  ascendo_cli_json(cli_optimize_radau_mesh_tol ARGS optimize --json --fits ${_fits} --collocation radau --segments 10
+    --mesh-tol 1e-8 EXPECT
+    "status==solved"
+    "mesh.tolerance_met==true"
+    "mesh.reflight_injection_difference.position_m<1"
+    "mesh.reflight_injection_difference.velocity_mps<0.001")
+  # A payload map after the kick on Radau segments: the Hermite–Simpson map's payloads
+  # (266.4598 and 231.1316 kg at 300 and 350 km) to 0.1 kg (0.031, 0.016 kg measured).
+  ascendo_cli_json(cli_payload_map_radau ARGS payload-map --json --fits ${_fits} --altitudes-km 300:350:50
+    --collocation radau --no-progress EXPECT
+    "points[0].status==solved"
+    "points[1].status==solved"
+    "points[0].payload_kg=266.4598~0.1"
+    "points[1].payload_kg=231.1316~0.1")
+  # Careless Radau options exit 2 naming the option (or the program option).
+  add_test(NAME cli_optimize_bad_collocation
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--collocation;gauss;--fits;${_fits}" -DRC=2
+      "-DREGEX=--collocation: expected hermite-simpson or radau, got 'gauss'" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_radau_compressed
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--collocation;radau;--transcription;compressed;--fits;${_fits}" -DRC=2
+      "-DREGEX=--transcription: compressed eliminates the Hermite" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_bad_radau_points
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--collocation;radau;--radau-points;0;--fits;${_fits}" -DRC=2
+      "-DREGEX=--radau-points: expected 1 to 12, got 0" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_radau_points_without_radau
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--radau-points;4;--fits;${_fits}" -DRC=2
+      "-DREGEX=--radau-points: applies to --collocation radau only" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_radau_turn_rate
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--collocation;radau;--max-pitch-rate-dps;2;--fits;${_fits}" -DRC=2
+      "-DREGEX=collocation: the thrust turn-rate limit" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   add_test(NAME cli_payload_map_bad_sparsity
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;payload-map;--altitudes-km;300:400:100;--sparsity;banded;--fits;${_fits}" -DRC=2
       "-DREGEX=--sparsity: expected dense or structural, got 'banded'" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)

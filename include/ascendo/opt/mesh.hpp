@@ -51,17 +51,19 @@ std::vector<double> refine_mesh(const std::vector<double>& nodes, const std::vec
 std::vector<double> uniform_mesh(int segments);
 
 /// A phase's solution sampled at the 2N+1 points of another mesh of the same span
-/// (node fractions `nodes`): the Hermite state and the quadratic control, the
-/// control normalised to unit length when `unit_control` (a thrust direction).
-PhaseGuess resample(const PhaseTrajectory& phase, const std::vector<double>& nodes, bool unit_control);
+/// (node fractions `nodes`; with radau_points = K > 0, at the N K + 1 points of a Radau
+/// phase on it): the Hermite state and the quadratic control, the control normalised
+/// to unit length when `unit_control` (a thrust direction).
+PhaseGuess resample(const PhaseTrajectory& phase, const std::vector<double>& nodes, bool unit_control,
+                    int radau_points = 0);
 
 /// Where the variables and constraint rows of a problem sit on its phases' meshes: what
 /// carries a solution's multipliers onto another mesh of the same program
 /// (refined_warm_start). It depends on the problem's layout only (not on a solution).
 ///
 /// A constraint set is one of
-///  - the Hermite–Simpson defects of a phase (named as Problem::add_phase names them,
-///    2 nx rows per segment);
+///  - the collocation defects of a phase (named as Problem::add_phase names them,
+///    2 nx rows per Hermite–Simpson segment, nx per Radau collocation point);
 ///  - point sites: each row reads the variables of one point of one phase, K rows per
 ///    point, the points in increasing order (Problem::add_path_constraint);
 ///  - anything else (boundary conditions, linkage, events, rows over several points),
@@ -119,9 +121,15 @@ struct MeshWarmStart {
 ///    weight of the point when the sites are every point of the phase, else the
 ///    trapezoid weight of the sites' fractions;
 ///  - a set of the same size in both problems: copied; any other: 0.
-/// Returns nothing when the problems do not correspond (other phases, other constraint
-/// sets or other non-point variables), a phase is a Radau phase (whose refinement starts
-/// from the resampled primal guess alone), or `solution` has no multipliers.
+/// On a Radau phase the weight of a point is its quadrature weight h_k w_i / 2 (w_i the
+/// rule's), and the defect rows, one per collocation point, carry Λ_j = w_i λ(τ_j) (the
+/// rows and the quadrature share h_k / 2, so Λ_j / w_i estimates the costate); its last
+/// control, which no quadrature weighs, keeps its bound multipliers as they are; its
+/// point-site rows start at 0 (carried as the other rows, they made the passes of the
+/// paper's and the boosters' refinements slower: docs/optimizer.md, "Radau collocation").
+/// Returns nothing when the problems do not correspond (other phases, another
+/// collocation, other constraint sets or other non-point variables) or `solution` has
+/// no multipliers.
 std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const SolveResult& solution,
                                                 const Problem& next);
 
