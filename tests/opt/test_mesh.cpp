@@ -33,6 +33,7 @@
 #include "ascendo/io/optimize_report.hpp"
 #include "ascendo/opt/mesh.hpp"
 #include "ascendo/opt/optimize.hpp"
+#include "drift_problem.hpp"
 
 namespace {
 
@@ -473,37 +474,12 @@ TEST(MeshWarmStart, CarriedMultipliersAgreeWithTheFinerSolve) {
   }
 }
 
-/// x' = u0; u1 does not enter the dynamics (a control whose bound is active throughout).
-struct DriftDynamics {
-  static constexpr int kStates = 1, kControls = 2, kParams = 0;
-  template <class T>
-  void operator()(const T&, const T*, const T* u, const T*, T* dx) const {
-    dx[0] = u[0];
-  }
-};
-
 // min ∫ (u0 − 1)² + (u1 − 2)² dt over D = 1 s, x(0) = 0, x(D) <= 0.5, u1 <= 1: u0 = 0.5,
 // u1 = 1; the bound of x(D) holds multiplier 1 on any mesh (d cost / d x(D) = 2(1 − u0) D),
 // the bound of u1 at point j the quadrature weight × the density 2 (u1 − 2) = 2 w_j D.
 std::pair<Problem, SolveResult> drift_solve(const std::vector<double>& mesh) {
   Problem p;
-  PhaseSpec s;
-  s.segments = static_cast<int>(mesh.size()) - 1;
-  s.mesh = mesh;
-  s.start_time_lower_s = s.start_time_upper_s = 0.0;
-  s.duration_lower_s = s.duration_upper_s = 1.0;
-  s.state_lower = {-1e3};
-  s.state_upper = {1e3};
-  s.state_scale = {1.0};
-  s.control_lower = {-10.0, -10.0};
-  s.control_upper = {10.0, 1.0};
-  s.control_scale = {1.0, 1.0};
-  const auto h = p.add_phase(s, DriftDynamics{});
-  p.add_lagrange_cost(h, "effort", [](const auto&, const auto*, const auto* u, const auto*) {
-    return (u[0] - 1.0) * (u[0] - 1.0) + (u[1] - 2.0) * (u[1] - 2.0);
-  });
-  p.fix(p.phase(h).initial_state(), {0.0});
-  p.set_bounds(p.phase(h).final_state(), {-1e3}, {0.5});
+  drift::add(p, drift::spec(mesh));
   SolveResult r = solve(p);
   return {std::move(p), std::move(r)};
 }

@@ -15,6 +15,7 @@
 #include "ascendo/opt/radau.hpp"
 #include "ascendo/opt/solver.hpp"
 #include "derivative_check.hpp"
+#include "drift_problem.hpp"
 #include "linear_tangent.hpp"
 
 namespace {
@@ -255,15 +256,6 @@ TEST(RadauCollocation, SegmentErrorsFollowTheMesh) {
 
 namespace {
 
-/// x' = u0; u1 does not enter the dynamics (a control whose bound is active throughout).
-struct DriftDynamics {
-  static constexpr int kStates = 1, kControls = 2, kParams = 0;
-  template <class T>
-  void operator()(const T&, const T*, const T* u, const T*, T* dx) const {
-    dx[0] = u[0];
-  }
-};
-
 // min ∫ (u0 − 1)² + (u1 − 2)² dt over D = 1 s, x(0) = 0, x(D) <= 0.5, u1 <= 1, with an
 // inactive path constraint u0 − u1 <= 5: u0 = 0.5, u1 = 1, costate 1 (u1 unbounded
 // at the last point, whose control the end-control row sets). The KKT conditions
@@ -271,29 +263,10 @@ struct DriftDynamics {
 // w_i (the rule's weight) in magnitude and the bound of u1 there 2 h_k w_i / 2.
 std::pair<Problem, SolveResult> radau_drift(const std::vector<double>& mesh) {
   Problem p;
-  PhaseSpec s;
-  s.name = "drift";
-  s.segments = static_cast<int>(mesh.size()) - 1;
-  s.mesh = mesh;
-  s.collocation = Collocation::kRadau;
-  s.radau_points = 3;
-  s.start_time_lower_s = s.start_time_upper_s = 0.0;
-  s.duration_lower_s = s.duration_upper_s = 1.0;
-  s.state_lower = {-1e3};
-  s.state_upper = {1e3};
-  s.state_scale = {1.0};
-  s.control_lower = {-10.0, -10.0};
-  s.control_upper = {10.0, 1.0};
-  s.control_scale = {1.0, 1.0};
-  const auto h = p.add_phase(s, DriftDynamics{});
-  p.add_lagrange_cost(h, "effort", [](const auto&, const auto*, const auto* u, const auto*) {
-    return (u[0] - 1.0) * (u[0] - 1.0) + (u[1] - 2.0) * (u[1] - 2.0);
-  });
+  const auto h = drift::add(p, drift::spec(mesh, Collocation::kRadau));
   p.add_path_constraint<1, 2, 0, 1>(
       h, "spread", [](const auto&, const auto*, const auto* u, const auto*, auto* g) { g[0] = u[0] - u[1]; },
       {-kInf}, {5.0}, {1.0});
-  p.fix(p.phase(h).initial_state(), {0.0});
-  p.set_bounds(p.phase(h).final_state(), {-1e3}, {0.5});
   // The last control is the control polynomial's end value (1): unbounded there, so that
   // its bound and the end-control row do not share one multiplier.
   const PhaseLayout& L = p.phase(h);
@@ -330,20 +303,7 @@ TEST(RadauMeshWarmStart, CarriedMultipliersMatchTheClosedFormAndTheFinerSolve) {
   EXPECT_NEAR(w->start.bound_multipliers_upper[xf], 1.0, 1e-6);
   // A Hermite–Simpson solve is not carried onto a Radau program.
   Problem hs;
-  {
-    PhaseSpec s;
-    s.name = "drift";
-    s.segments = 4;
-    s.start_time_lower_s = s.start_time_upper_s = 0.0;
-    s.duration_lower_s = s.duration_upper_s = 1.0;
-    s.state_lower = {-1e3};
-    s.state_upper = {1e3};
-    s.state_scale = {1.0};
-    s.control_lower = {-10.0, -10.0};
-    s.control_upper = {10.0, 1.0};
-    s.control_scale = {1.0, 1.0};
-    hs.add_phase(s, DriftDynamics{});
-  }
+  drift::add(hs, drift::spec(uniform_mesh(4)));
   EXPECT_FALSE(refined_warm_start(place_on_mesh(hs), rc, fine));
 }
 
