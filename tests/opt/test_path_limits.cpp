@@ -222,4 +222,29 @@ TEST(PathLimits, TurnRateLimitHoldsBetweenEveryPairOfPoints) {
   EXPECT_GT(run.result.objective, free_run.result.objective);
 }
 
+// On a refined mesh the points are unevenly spaced: each pair's chord is held to the
+// turn its own spacing allows (Δt = D Δτ), not the uniform mesh's D / 2N, so the rate
+// between every pair stays within the limit and still binds.
+TEST(PathLimits, TurnRateLimitHoldsOnARefinedMesh) {
+  const CaseFile c = load_default_case();
+  OptimizeRequest rq = paper_request(c);
+  const double limit = 0.6;  // deg/s
+  rq.limits.max_pitch_rate_dps = limit;
+  rq.mesh.tolerance = 1e-7;
+  const OptimizeReport run = optimize(c.mission, rq);
+  ASSERT_TRUE(run.verified()) << run.status;
+  ASSERT_TRUE(run.mesh && run.mesh->passes > 0);
+  bool uneven = false;
+  for (const std::vector<double>& nodes : run.mesh->nodes)
+    for (std::size_t k = 2; k < nodes.size(); ++k)
+      uneven = uneven || std::fabs((nodes[k] - nodes[k - 1]) - (nodes[1] - nodes[0])) > 1e-9;
+  ASSERT_TRUE(uneven) << "the refinement left every mesh uniform";
+  const double rate = max_turn_rate_dps(run, c.mission);
+  const double imposed = run.backoff.imposed.back().max_pitch_rate_dps;
+  std::printf("refined mesh (segments %d, %d, %d): max turn rate %.6f deg/s, imposed %.6f\n", run.mesh->segments[0],
+              run.mesh->segments[1], run.mesh->segments[2], rate, imposed);
+  EXPECT_LE(rate, imposed * (1.0 + 1e-6) + 1e-9);
+  EXPECT_GT(rate, 0.99 * imposed);
+}
+
 }  // namespace

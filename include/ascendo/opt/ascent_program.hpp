@@ -815,42 +815,51 @@ void AscentProgram<A, C>::add_path_limits(const AscentPathLimits& lim) {
   if (lim.max_pitch_rate_dps > 0.0) add_turn_rate_limit(lim.max_pitch_rate_dps * kRadPerDeg);
 }
 
+namespace detail {
+/// |u_b − u_a|² − 4 sin²(R D Δτ / 2) over (u_a, u_b, D), the site's weight holding 1/Δτ.
+struct TurnChord {
+  double R;
+  template <class T>
+  void operator()(const T* in, const Site<7>& site, T* g) const {
+    using std::sin;
+    const T dx = in[3] - in[0], dy = in[4] - in[1], dz = in[5] - in[2];
+    const T s = sin(0.5 * R * in[6] / site.weight);
+    g[0] = dx * dx + dy * dy + dz * dz - 4.0 * s * s;
+  }
+};
+}  // namespace detail
+
 template <class A, class C>
 void AscentProgram<A, C>::add_turn_rate_limit(double R) {
   // The chord between unit thrust directions Δt apart, |u_b − u_a|² <= 4 sin²(R Δt/2),
-  // Δt = D / (2N) of the phase whose spacing it is: inputs (u_a, u_b, D).
-  if (options_.collocation != Collocation::kHermiteSimpson)
-    throw InputError("program options", "collocation",
-                     "the thrust turn-rate limit is written for the Hermite–Simpson points' even spacing; "
-                     "use hermite-simpson with it");
-  const double n2 = 2.0 * options_.segments_per_burn;
-  const auto turn = [R, n2](const auto* in, auto* g) {
-    using T = std::decay_t<decltype(in[0])>;
-    using std::sin;
-    const T dx = in[3] - in[0], dy = in[4] - in[1], dz = in[5] - in[2];
-    const T s = sin(0.5 * R * in[6] / n2);
-    g[0] = dx * dx + dy * dy + dz * dz - 4.0 * s * s;
+  // Δt = D Δτ of the phase whose spacing it is (Δτ = 1/(2N) on a uniform Hermite–Simpson
+  // mesh; the site's weight holds 1/Δτ): inputs (u_a, u_b, D).
+  // 1/Δτ between points j and j + 1 of a phase (exactly 2N on a uniform Hermite–Simpson mesh).
+  const auto inverse_spacing = [](const PhaseLayout& L, int j) {
+    if (L.mesh.empty() && !L.radau) return 2.0 * L.segments;
+    return 1.0 / (L.tau(j + 1) - L.tau(j));
   };
-  using Turn = detail::PlainFunction<7, 1, decltype(turn)>;
-  const auto site = [](const VarBlock& ua, const VarBlock& ub, int duration) {
+  const auto site = [](const VarBlock& ua, const VarBlock& ub, int duration, double inverse) {
     Site<7> s;  // the thrust directions (a throttled burn's throttle follows them)
     s.input = gather_inputs<7>({{ua.offset, 3}, {ub.offset, 3}, scalar_block(duration)});
+    s.weight = inverse;
     return s;
   };
   for (std::size_t k = 0; k < burns_.size(); ++k) {
     const PhaseLayout& L = problem_.phase(burns_[k]);
     std::vector<Site<7>> sites;
-    for (int j = 0; j + 1 < L.points(); ++j) sites.push_back(site(L.control(j), L.control(j + 1), L.duration));
+    for (int j = 0; j + 1 < L.points(); ++j)
+      sites.push_back(site(L.control(j), L.control(j + 1), L.duration, inverse_spacing(L, j)));
     if (k > 0 && coast_before_[k] < 0) {
       // The same instant ends burn k − 1 and starts burn k: each side's control is held
       // within one spacing's turn of the other side's neighbour.
       const PhaseLayout& P = problem_.phase(burns_[k - 1]);
-      sites.push_back(site(P.control(P.points() - 2), L.control(0), P.duration));
-      sites.push_back(site(P.control(P.points() - 1), L.control(1), L.duration));
+      sites.push_back(site(P.control(P.points() - 2), L.control(0), P.duration, inverse_spacing(P, P.points() - 2)));
+      sites.push_back(site(P.control(P.points() - 1), L.control(1), L.duration, inverse_spacing(L, 0)));
     }
-    const double chord = 2.0 * std::sin(0.5 * R * burns_data_[k].nominal_duration_s / n2);
-    problem_.add_constraint(std::make_unique<SiteConstraint<7, 1, Turn>>(
-        "thrust turn rate limit (burn " + std::to_string(k + 1) + ")", Turn{turn}, std::move(sites),
+    const double chord = 2.0 * std::sin(0.5 * R * burns_data_[k].nominal_duration_s / (L.points() - 1));
+    problem_.add_constraint(std::make_unique<SiteConstraint<7, 1, detail::TurnChord>>(
+        "thrust turn rate limit (burn " + std::to_string(k + 1) + ")", detail::TurnChord{R}, std::move(sites),
         std::array<double, 1>{-kInf}, std::array<double, 1>{0.0}, std::array<double, 1>{chord * chord}));
   }
   // From the attitude the steering takes over at the start: the pitch kick's thrust
@@ -868,6 +877,7 @@ void AscentProgram<A, C>::add_turn_rate_limit(double R) {
     d0 = std::cos(kick) * up + std::sin(kick) * (std::sin(az) * east + std::cos(az) * north);
   }
   const PhaseLayout& first = problem_.phase(burns_.front());
+  const double n2 = inverse_spacing(first, 0);
   const double chord = 2.0 * std::sin(0.5 * R * burns_data_.front().nominal_duration_s / n2);
   problem_.add_function_constraint<4, 1>(
       "thrust turn rate limit (from the attitude at the start)",
