@@ -50,6 +50,11 @@ void ProgramOptions::validate(const Mission& mission) const {
   if (collocation == Collocation::kRadau && (radau_points < 1 || radau_points > kMaxRadauPoints))
     throw InputError(f, "radau_points", "must be 1 to " + std::to_string(kMaxRadauPoints) + ", got " +
                                             std::to_string(radau_points));
+  if (collocation == Collocation::kRadau && segments_per_burn * radau_points > 2 * kMaxSegmentsPerBurn)
+    throw InputError(f, "segments_per_burn",
+                     "at most " + std::to_string(2 * kMaxSegmentsPerBurn) + " Radau points per burn (segments x "
+                     "radau_points, as many as " + std::to_string(kMaxSegmentsPerBurn) +
+                     " Hermite–Simpson segments hold), got " + std::to_string(segments_per_burn * radau_points));
   if (!(std::isfinite(payload_lower_kg) && std::isfinite(payload_upper_kg) && payload_lower_kg >= 0.0 &&
         payload_upper_kg >= payload_lower_kg))
     throw InputError(f, "payload_lower_kg", "payload bounds must be finite with 0 <= lower <= upper");

@@ -62,7 +62,9 @@ Eigen::VectorXd PhaseTrajectory::control_at(double t) const {
 namespace {
 // A Radau phase as node-midpoint-node triples between its consecutive points: the
 // points themselves, and between them the segment's state polynomial (degree K) and
-// control polynomial (degree K − 1; the quadratic of control_at reproduces it for K ≤ 3).
+// control polynomial (degree K − 1; the quadratic of control_at reproduces it for K ≤ 3
+// up to the segment's last collocation point; from there to the segment's end the
+// triple ends on the next segment's first control, where the polynomial does not).
 void radau_triples(const PhaseLayout& L, const std::vector<double>& z, PhaseTrajectory& p) {
   const RadauRule& q = *L.radau;
   const int K = q.points;

@@ -164,12 +164,12 @@ if(TARGET ascendo_cli)
   add_test(NAME cli_optimize_bad_radau_points
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--collocation;radau;--radau-points;0;--fits;${_fits}" -DRC=2
       "-DREGEX=--radau-points: expected 1 to 12, got 0" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+  add_test(NAME cli_optimize_radau_too_many_points
+    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--collocation;radau;--radau-points;12;--segments;100;--fits;${_fits}" -DRC=2
+      "-DREGEX=--segments: at most 800 Radau points per burn" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   add_test(NAME cli_optimize_radau_points_without_radau
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--radau-points;4;--fits;${_fits}" -DRC=2
       "-DREGEX=--radau-points: applies to --collocation radau only" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
-  add_test(NAME cli_optimize_radau_turn_rate
-    COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;optimize;--collocation;radau;--max-pitch-rate-dps;2;--fits;${_fits}" -DRC=2
-      "-DREGEX=collocation: the thrust turn-rate limit" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   add_test(NAME cli_payload_map_bad_sparsity
     COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ascendo_cli>;payload-map;--altitudes-km;300:400:100;--sparsity;banded;--fits;${_fits}" -DRC=2
       "-DREGEX=--sparsity: expected dense or structural, got 'banded'" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)

@@ -6,6 +6,8 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "ascendo/opt/problem.hpp"
 #include "ascendo/sim/runge_kutta.hpp"
@@ -66,12 +68,13 @@ inline std::array<double, 2> analytic_law() {
 /// The transcribed problem with `segments` segments and a constant-pitch guess.
 inline ascendo::opt::Problem make_problem(int segments,
                                           ascendo::opt::Collocation collocation = ascendo::opt::Collocation::kHermiteSimpson,
-                                          int radau_points = 3) {
+                                          int radau_points = 3, std::vector<double> mesh = {}) {
   using namespace ascendo::opt;
   Problem p;
   PhaseSpec s;
   s.name = "burn";
   s.segments = segments;
+  s.mesh = std::move(mesh);
   s.collocation = collocation;
   s.radau_points = radau_points;
   s.start_time_lower_s = s.start_time_upper_s = 0.0;

@@ -105,8 +105,11 @@ TEST(RadauRule, OutOfRangeRejected) {
 }
 
 TEST(RadauCollocation, DerivativesMatchFiniteDifferences) {
-  for (int K : {1, 3, 4}) {
-    Problem p = lt::make_problem(3, Collocation::kRadau, K);
+  for (int K : {1, 3, 4, -2}) {
+    // K = −2: two points per segment on a non-uniform mesh (each segment its own h_k).
+    const std::vector<double> mesh = K < 0 ? std::vector<double>{0.0, 0.2, 0.55, 1.0} : std::vector<double>{};
+    K = std::abs(K);
+    Problem p = lt::make_problem(3, Collocation::kRadau, K, mesh);
     const auto ph = PhaseHandle<4, 1, 0>{0};
     p.add_lagrange_cost(ph, "pitch effort", [](const auto& t, const auto* x, const auto* u, const auto*) {
       using std::sin;
@@ -124,7 +127,8 @@ TEST(RadauCollocation, DerivativesMatchFiniteDifferences) {
     for (bool structural : {false, true}) {
       Nlp nlp(p, structural);
       derivative_check::expect_matches_differences_near_start(
-          nlp, 11, 0.7, "Radau K = " + std::to_string(K) + (structural ? ", structural" : ", dense"));
+          nlp, 11, 0.7,
+          "Radau K = " + std::to_string(K) + (mesh.empty() ? "" : ", non-uniform") + (structural ? ", structural" : ", dense"));
     }
   }
 }
