@@ -306,6 +306,7 @@ def optimize(mission: MissionLike = None, *, target: Mapping[str, float] | None 
              max_q_kpa: float = 0.0, max_q_alpha_kpa_deg: float = 0.0, max_aoa_deg: float = 0.0,
              aoa_stages: int = 0, max_pitch_rate_dps: float = 0.0, limit_backoff: int = 3,
              reflight_tol: Mapping[str, float] | None = None, fits_dir: str = "",
+             collocation: str = "hermite-simpson", radau_points: int = 3,
              check: bool = True) -> OptimizeReport:
     """Optimal ascent by direct collocation (Ipopt), re-flown by CVODE and judged.
 
@@ -318,7 +319,8 @@ def optimize(mission: MissionLike = None, *, target: Mapping[str, float] | None 
     max_q_alpha_kpa_deg, max_aoa_deg, aoa_stages: the angle-of-attack bound in stages
     1..N only, 0: every stage; max_pitch_rate_dps; limit_backoff: re-solves with a
     tightened bound when the re-flight exceeds a limit), reflight_tol ({key: value} by
-    the --reflight-tol keys), fits_dir (searched first for the smooth fits).
+    the --reflight-tol keys), fits_dir (searched first for the smooth fits), collocation
+    ("hermite-simpson", "radau") and radau_points (per Radau segment, 1 to 12).
 
     check=True raises SolveError when Ipopt did not converge and VerificationError when
     the re-flight misses the target or exceeds a path limit (the report is the
@@ -344,6 +346,10 @@ def optimize(mission: MissionLike = None, *, target: Mapping[str, float] | None 
     rq.max_iterations = int(max_iterations)
     rq.steer_from = steer_from
     rq.segments_per_burn = int(segments)
+    rq.collocation = collocation
+    if not (isinstance(radau_points, int) and 1 <= radau_points <= 12):
+        raise _input_error("optimize()", "radau_points", f"must be an integer in [1, 12], got {radau_points!r}")
+    rq.radau_points = radau_points
     rq.allow_yaw = bool(allow_yaw)
     stages = len(m.vehicle.stages)
     if cutoff:

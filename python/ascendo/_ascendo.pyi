@@ -218,6 +218,8 @@ class OptimizeRequest:
     objective: str
     steer_from: str
     segments_per_burn: int
+    collocation: str
+    radau_points: int
     allow_yaw: bool
     coast_max_s: list[float]
     cutoff_min_s: list[float]

@@ -69,6 +69,18 @@ void bind_optimize(py::module_& m) {
           "segments_per_burn", [](const opt::OptimizeRequest& rq) { return rq.program.segments_per_burn; },
           [](opt::OptimizeRequest& rq, int n) { rq.program.segments_per_burn = n; })
       .def_property(
+          "collocation", [](const opt::OptimizeRequest& rq) { return std::string(opt::to_string(rq.program.collocation)); },
+          [](opt::OptimizeRequest& rq, const std::string& s) {
+            if (s == "radau") rq.program.collocation = opt::Collocation::kRadau;
+            else if (s == "hermite-simpson") rq.program.collocation = opt::Collocation::kHermiteSimpson;
+            else throw InputError("optimize()", "collocation", "expected hermite-simpson or radau, got '" + s + "'");
+          },
+          "hermite-simpson (default) or radau (Legendre–Gauss–Radau, radau_points per segment)")
+      .def_property(
+          "radau_points", [](const opt::OptimizeRequest& rq) { return rq.program.radau_points; },
+          [](opt::OptimizeRequest& rq, int n) { rq.program.radau_points = n; },
+          "Collocation points per Radau segment (1 to 12)")
+      .def_property(
           "allow_yaw", [](const opt::OptimizeRequest& rq) { return rq.program.allow_yaw; },
           [](opt::OptimizeRequest& rq, bool y) { rq.program.allow_yaw = y; })
       .def_property(

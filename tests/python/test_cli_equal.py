@@ -179,6 +179,21 @@ def test_optimize_path_limit_options_equal_cli(cli):
         ascendo.optimize(aoa_stages=1)  # without a bound to restrict
 
 
+def test_optimize_radau_equals_cli(cli):
+    # The Radau transcription reaches the request: the command line's answer, and not the
+    # Hermite–Simpson one.
+    doc = cli_json(cli, "optimize", "--collocation", "radau", "--segments", "10", "--json")
+    rep = ascendo.optimize(collocation="radau", segments=10)
+    assert rep.status == doc["status"] == "solved" and doc["collocation"] == "radau"
+    assert rep.iterations == doc["iterations"]
+    close(rep.objective, doc["objective"], "objective (radau)")
+    assert abs(rep.objective - ascendo.optimize().objective) > 1e-4  # another transcription
+    with pytest.raises(ascendo.InputError):
+        ascendo.optimize(collocation="gauss")
+    with pytest.raises(ascendo.InputError):
+        ascendo.optimize(collocation="radau", radau_points=0)
+
+
 def test_size_equals_cli(cli):
     doc = cli_json(cli, "size", "--dv", "9000", "--payload", "150", "--sigma", "0.08,0.1,0.12",
                    "--isp", "270,280,290", "--tw", "1.4,1,1", "--json")
