@@ -25,6 +25,8 @@ inline constexpr const char* kOptimizeHelp =
     "Mesh: --segments N per burn (uniform); --mesh-tol TOL splits the segments whose error exceeds TOL and\n"
     "  solves again from the interpolated solution and its multipliers (at most --mesh-max-passes times;\n"
     "  --mesh-cold: the solution alone); --guess DIR starts from a previous --csv DIR.\n"
+    "Transcription: Hermite–Simpson segments (default; --transcription compressed eliminates their midpoint\n"
+    "  states), or --collocation radau: Legendre–Gauss–Radau segments of --radau-points K points (default 3).\n"
     "Guess: --guess-from auto (default) flies the case's gravity turn and, where it falls back or hits the ground\n"
     "  before the end of the last burn or ends far from the target (altitude off by more than the target's, speed by a tenth),\n"
     "  interpolates the flight towards the target instead; gravity-turn and\n"
