@@ -347,8 +347,8 @@ def optimize(mission: MissionLike = None, *, target: Mapping[str, float] | None 
     rq.steer_from = steer_from
     rq.segments_per_burn = int(segments)
     rq.collocation = collocation
-    if not (isinstance(radau_points, int) and 1 <= radau_points <= 12):
-        raise _input_error("optimize()", "radau_points", f"must be an integer in [1, 12], got {radau_points!r}")
+    if not isinstance(radau_points, int):
+        raise _input_error("optimize()", "radau_points", f"must be an integer, got {radau_points!r}")
     rq.radau_points = radau_points
     rq.allow_yaw = bool(allow_yaw)
     stages = len(m.vehicle.stages)

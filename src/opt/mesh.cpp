@@ -29,20 +29,21 @@ double simpson_weight(const std::vector<double>& nodes, std::size_t j) {
 // last point, which no quadrature reads).
 std::size_t point_count(const MeshPlacement::Phase& P) {
   const std::size_t n = P.nodes.size() - 1;
-  return P.radau_points > 0 ? n * static_cast<std::size_t>(P.radau_points) + 1 : 2 * n + 1;
+  return P.radau ? n * static_cast<std::size_t>(P.radau->points) + 1 : 2 * n + 1;
 }
 double fraction(const MeshPlacement::Phase& P, std::size_t j) {
-  if (P.radau_points == 0) return point_fraction(P.nodes, j);
-  const std::size_t K = static_cast<std::size_t>(P.radau_points), k = j / K;
+  if (!P.radau) return point_fraction(P.nodes, j);
+  const std::size_t K = static_cast<std::size_t>(P.radau->points), k = j / K;
   if (j + 1 == point_count(P)) return 1.0;
-  return P.nodes[k] + 0.5 * (1.0 + radau_rule(P.radau_points)->root[j % K]) * (P.nodes[k + 1] - P.nodes[k]);
+  return P.nodes[k] + 0.5 * (1.0 + P.radau->root[j % K]) * (P.nodes[k + 1] - P.nodes[k]);
 }
 double weight(const MeshPlacement::Phase& P, std::size_t j) {
-  if (P.radau_points == 0) return simpson_weight(P.nodes, j);
-  const std::size_t K = static_cast<std::size_t>(P.radau_points), k = j / K;
+  if (!P.radau) return simpson_weight(P.nodes, j);
+  const std::size_t K = static_cast<std::size_t>(P.radau->points), k = j / K;
   if (j + 1 == point_count(P)) return 0.0;
-  return 0.5 * radau_rule(P.radau_points)->weight[j % K] * (P.nodes[k + 1] - P.nodes[k]);
+  return 0.5 * P.radau->weight[j % K] * (P.nodes[k + 1] - P.nodes[k]);
 }
+int radau_points(const MeshPlacement::Phase& P) { return P.radau ? P.radau->points : 0; }
 
 // y(at) linear between the samples (x increasing), the end values outside them.
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
@@ -95,12 +96,11 @@ bool place_point_sites(const ConstraintSet& c, const std::vector<int>& phase_of,
   const PhaseLayout& L = layouts[static_cast<std::size_t>(phase)];
   MeshPlacement::Phase P;
   P.nodes = L.mesh.empty() ? uniform_mesh(L.segments) : L.mesh;
-  P.radau_points = L.radau ? L.radau->points : 0;
+  P.radau = L.radau;
   r.kind = MeshPlacement::Kind::kPointSites;
   r.phase = phase;
   r.per_site = per_site;
-  int collocated = 0;
-  for (int j = 0; j < L.points(); ++j) collocated += L.collocated(j) ? 1 : 0;
+  const int collocated = L.points() - (L.radau ? 1 : 0);  // a Radau phase's last point is not
   const bool every_point = static_cast<int>(points.size()) == collocated;
   for (int j : points) r.site_tau.push_back(L.tau(j));
   for (std::size_t s = 0; s < points.size(); ++s) {
@@ -210,7 +210,7 @@ PhaseGuess resample(const PhaseTrajectory& ph, const std::vector<double>& nodes,
   PhaseGuess g;
   MeshPlacement::Phase P;
   P.nodes = nodes;
-  P.radau_points = radau_points;
+  if (radau_points > 0) P.radau = radau_rule(radau_points);
   const std::size_t points = point_count(P);
   for (std::size_t j = 0; j < points; ++j) {
     const double t = j + 1 == points ? ph.end_time_s() : t0 + fraction(P, j) * D;
@@ -232,7 +232,7 @@ MeshPlacement place_on_mesh(const Problem& problem) {
   for (std::size_t p = 0; p < layouts.size(); ++p) {
     const PhaseLayout& L = layouts[p];
     out.phases.push_back({L.name, L.nx, L.nu, L.first_point, L.mesh.empty() ? uniform_mesh(L.segments) : L.mesh,
-                          L.radau ? L.radau->points : 0});
+                          L.radau});
     for (int j = 0; j < L.points(); ++j)
       for (int a = 0; a < L.stride(); ++a) {
         const std::size_t v = static_cast<std::size_t>(L.state(j).offset + a);
@@ -278,7 +278,7 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
     return std::nullopt;
   for (std::size_t p = 0; p < from.phases.size(); ++p)
     if (from.phases[p].name != to.phases[p].name || from.phases[p].nx != to.phases[p].nx ||
-        from.phases[p].nu != to.phases[p].nu || from.phases[p].radau_points != to.phases[p].radau_points)
+        from.phases[p].nu != to.phases[p].nu || radau_points(from.phases[p]) != radau_points(to.phases[p]))
       return std::nullopt;
   for (std::size_t c = 0; c < from.sets.size(); ++c)
     if (from.sets[c].name != to.sets[c].name) return std::nullopt;
@@ -313,7 +313,7 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
         const std::vector<double>& old = *old_bounds[s];
         std::vector<double>& now = *new_bounds[s];
         // End points left out of the densities (and copied).
-        const std::size_t first = c < nx ? 1 : 0, last = c < nx || A.radau_points > 0 ? 1 : 0;
+        const std::size_t first = c < nx ? 1 : 0, last = c < nx || A.radau ? 1 : 0;
         std::vector<double> tau, density;
         for (std::size_t j = first; j + last < pa; ++j) {
           tau.push_back(fraction(A, j));
@@ -339,13 +339,13 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
       std::copy(old, old + A.size, now);
       out.copied_rows += B.size;
     } else if (A.kind == MeshPlacement::Kind::kDefects && B.kind == MeshPlacement::Kind::kDefects &&
-               A.phase == B.phase && from.phases[static_cast<std::size_t>(A.phase)].radau_points > 0) {
+               A.phase == B.phase && from.phases[static_cast<std::size_t>(A.phase)].radau) {
       // Radau rows, one per collocation point and state: Λ_j / w_i estimates the costate,
       // w_i the rule's weight of the point (the rows and the quadrature share h_k / 2).
       const MeshPlacement::Phase& PA = from.phases[static_cast<std::size_t>(A.phase)];
       const MeshPlacement::Phase& PB = to.phases[static_cast<std::size_t>(B.phase)];
       const std::size_t nx = static_cast<std::size_t>(PA.nx), na = point_count(PA) - 1, nb = point_count(PB) - 1;
-      const RadauRule& q = *radau_rule(PA.radau_points);
+      const RadauRule& q = *PA.radau;
       const std::size_t K = static_cast<std::size_t>(q.points);
       std::vector<double> tau(na), y(na);
       for (std::size_t i = 0; i < nx; ++i) {
@@ -373,7 +373,7 @@ std::optional<MeshWarmStart> refined_warm_start(const MeshPlacement& from, const
       out.interpolated_rows += B.size;
     } else if (A.kind == MeshPlacement::Kind::kPointSites && B.kind == MeshPlacement::Kind::kPointSites &&
                A.phase == B.phase && A.per_site == B.per_site &&
-               from.phases[static_cast<std::size_t>(A.phase)].radau_points == 0) {
+               !from.phases[static_cast<std::size_t>(A.phase)].radau) {
       const std::size_t K = static_cast<std::size_t>(A.per_site);
       std::vector<double> y(A.site_tau.size());
       for (std::size_t o = 0; o < K; ++o) {

@@ -88,25 +88,33 @@ void radau_triples(const PhaseLayout& L, const std::vector<double>& z, PhaseTraj
     for (int i = 0; i < L.nu; ++i) u(i) = z[L.control(j)[i]];
     return u;
   };
+  // The midpoint r_m between collocation points i and i + 1 (the segment end after the
+  // last) and the two bases there: the same on every segment.
+  std::vector<double> rm(static_cast<std::size_t>(K));
+  std::vector<std::vector<double>> ls, lc;
+  for (int i = 0; i < K; ++i) {
+    const std::size_t n = static_cast<std::size_t>(i);
+    rm[n] = 0.5 * (q.root[n] + (i + 1 < K ? q.root[n + 1] : 1.0));
+    ls.push_back(q.state_basis(rm[n]));
+    lc.push_back(q.control_basis(rm[n]));
+  }
   p.triples_per_segment = K;
   for (int k = 0; k < L.segments; ++k) {
     const int first = k * K;
-    const double a = L.node(k), b = k + 1 == L.segments ? 1.0 : L.node(k + 1);
+    const double a = L.node(k), b = L.node(k + 1);
     for (int i = 0; i < K; ++i) {
+      const std::size_t n = static_cast<std::size_t>(i);
       const int j = first + i;
       add(L.tau(j), x_at(j), u_at(j));
       p.mesh.push_back(L.tau(j));
-      const double rm = 0.5 * (q.root[static_cast<std::size_t>(i)] + (i + 1 < K ? q.root[static_cast<std::size_t>(i + 1)] : 1.0));
-      const std::vector<double> ls = q.state_basis(rm), lc = q.control_basis(rm);
       Eigen::VectorXd x = Eigen::VectorXd::Zero(L.nx), u = Eigen::VectorXd::Zero(L.nu);
-      for (int l = 0; l <= K; ++l) x += ls[static_cast<std::size_t>(l)] * x_at(first + l);
-      for (int l = 0; l < K; ++l) u += lc[static_cast<std::size_t>(l)] * u_at(first + l);
-      add(a + 0.5 * (1.0 + rm) * (b - a), x, u);
+      for (int l = 0; l <= K; ++l) x += ls[n][static_cast<std::size_t>(l)] * x_at(first + l);
+      for (int l = 0; l < K; ++l) u += lc[n][static_cast<std::size_t>(l)] * u_at(first + l);
+      add(a + 0.5 * (1.0 + rm[n]) * (b - a), x, u);
     }
   }
   add(1.0, x_at(L.points() - 1), u_at(L.points() - 1));
   p.mesh.push_back(1.0);
-  p.mesh.front() = 0.0;
 }
 }  // namespace
 

@@ -52,8 +52,11 @@ TEST(RadauRule, ExactForThePolynomialsOfItsDegree) {
       double sum = 0.0;
       for (int i = 0; i < K; ++i) sum += q->weight[i] * power(q->root[i], p);
       const double exact = p % 2 == 0 ? 2.0 / (p + 1) : 0.0;
-      if (p <= 2 * K - 2) EXPECT_NEAR(sum, exact, 1e-13) << "K " << K << " degree " << p;
-      else if (K <= 8) EXPECT_GT(std::fabs(sum - exact), 1e-5) << "K " << K << " exact beyond its degree";
+      if (p <= 2 * K - 2) {
+        EXPECT_NEAR(sum, exact, 1e-13) << "K " << K << " degree " << p;
+      } else if (K <= 8) {
+        EXPECT_GT(std::fabs(sum - exact), 1e-5) << "K " << K << " exact beyond its degree";
+      }
     }
     // Differentiation on the K + 1 state points: exact up to degree K.
     for (int p = 0; p <= K; ++p)
@@ -216,11 +219,15 @@ TEST(RadauCollocation, LinearTangentConvergesFasterThanHermiteSimpson) {
                 segments, r_vx, r_th, end, r.iterations, 3 * segments / 2, h_vx, h_th, h.iterations);
     // The final speed (a state at the end): order 2K − 1 = 5 at least, HS order 4.
     EXPECT_LT(r_vx, h_vx) << segments;
-    if (prev_vx > 0.0) EXPECT_LT(r_vx, prev_vx / 32.0) << "order below 5 in the final speed";
+    if (prev_vx > 0.0) {
+      EXPECT_LT(r_vx, prev_vx / 32.0) << "order below 5 in the final speed";
+    }
     prev_vx = r_vx;
     EXPECT_LT(r_th, 2e-4 * std::pow(8.0 / segments, 2)) << segments;
     // The end control is the last segment's control polynomial there (order K).
-    if (prev_end > 0.0) EXPECT_LT(end, prev_end / 6.0) << segments;
+    if (prev_end > 0.0) {
+      EXPECT_LT(end, prev_end / 6.0) << segments;
+    }
     prev_end = end;
     // The trajectory between the points: node-midpoint-node triples of its polynomials.
     const PhaseTrajectory& ph = r.phases.front();

@@ -84,7 +84,7 @@ struct MeshPlacement {
     int nx = 0, nu = 0;
     int first_point = -1;
     std::vector<double> nodes;  ///< node fractions (uniform when the layout has none)
-    int radau_points = 0;       ///< K of a Radau phase (0: Hermite–Simpson)
+    std::shared_ptr<const RadauRule> radau;  ///< the rule of a Radau phase; null: Hermite–Simpson
   };
   std::vector<Phase> phases;
   std::vector<Rows> sets;  ///< one per constraint set, in the problem's order
