@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
-"""The paper's injection-state problem written independently in CasADi.
+"""An ascendo ascent problem (the paper's injection state, or any exported one)
+written independently in CasADi.
 
 Same transcription as ascendo's optimiser (docs/optimizer.md): Cartesian ECI state
-(r, v, m), thrust direction u with |u|^2 = 1, no-yaw and downrange-thrust path
-constraints at every node and midpoint, Hermite-Simpson collocation in separated form
-on a uniform mesh per burn, fixed burn durations linked with the structure drops,
-injection radius / inertial speed / inertial flight angle, cost  ∫ eps^2 dt  by the
-Simpson rule, canonical scaling of variables, constraint rows and objective, and the
+(r, v, m), thrust direction u with |u|^2 = 1, no-yaw (unless yaw is allowed) and
+downrange-thrust path constraints at every node and midpoint, Hermite-Simpson
+collocation in separated form on a uniform mesh per burn phase, fixed burn durations
+linked with the mass dropped between phases (stages and strap-on boosters), the start
+after the kick or on the pad (the lift-off reference speed), the injection radius /
+inertial speed / inertial flight angle or the rows of the requested orbital elements
+(opt/orbit_target.hpp), cost  w ∫ eps^2 dt  by the Simpson rule minus 0.01 per kg of a
+free payload, canonical scaling of variables, constraint rows and objective, and the
 same Ipopt options.
 
 The smooth models are the clamped cubic B-splines of data/fits/*.json on the same
@@ -154,7 +158,11 @@ def dynamics_function(e, models, area, thrust, mdot, name):
     u = Sym.sym("u", 3)
     r, v, m = x[0:3], x[3:6], x[6]
     vrel = relative_velocity(e["omega_radps"], r, v)
-    speed = ca.sqrt(ca.dot(vrel, vrel))
+    # aero_state: speed 0 on the pad (v_rel = 0) without differentiating sqrt there;
+    # the drag, 0.5 rho |v_rel| cd A v_rel, and its derivatives are 0 at rest.
+    v2 = ca.dot(vrel, vrel)
+    moving = v2 > 0.0
+    speed = ca.if_else(moving, ca.sqrt(ca.if_else(moving, v2, 1.0)), 0.0)
     alt = ca.sqrt(ca.dot(r, r)) - e["radius_m"]
     if models["graph"] == "mx":
         rho = ca.exp(models["log_density"](alt))
@@ -169,19 +177,86 @@ def dynamics_function(e, models, area, thrust, mdot, name):
     return ca.Function(name, [x, u], [dx])
 
 
-def path_function(e, az):
-    """(|u|^2 - 1, no-yaw, downrange, eps^2) at one point."""
+def local_east_north(r):
+    """local_axes_eci on a sphere: east = z x r / |z x r|, north = r_hat x east."""
+    east = ca.vertcat(-r[1], r[0], 0.0)
+    east = east / ca.norm_2(east)
+    north = ca.cross(r / ca.norm_2(r), east)
+    return east, north
+
+
+def path_function(e, az, v_ref, allow_yaw):
+    """(|u|^2 - 1, [no-yaw,] downrange, eps^2) at one point. From lift-off (v_ref > 0)
+    eps is measured from v_rel + v_ref r_hat and the no-yaw plane is that of r and
+    v_rel + v_ref h_A (docs/optimizer.md, "Steering from lift-off")."""
     x = ca.SX.sym("x", 7)
     u = ca.SX.sym("u", 3)
     r, v = x[0:3], x[3:6]
     vrel = relative_velocity(e["omega_radps"], r, v)
-    n = ca.cross(r, vrel)
     east = ca.vertcat(-r[1], r[0], 0.0)
     north = ca.cross(r, east)
     hA = math.sin(az) * east / ca.norm_2(east) + math.cos(az) * north / ca.norm_2(north)
-    out = ca.vertcat(ca.dot(u, u) - 1.0, ca.dot(u, n) / ca.sqrt(ca.dot(n, n)), ca.dot(u, hA),
-                     angle_squared(u, vrel))
-    return ca.Function("path", [x, u], [out])
+    rows = [ca.dot(u, u) - 1.0]
+    if not allow_yaw:
+        w = vrel
+        if v_ref != 0.0:
+            ue, un = local_east_north(r)
+            w = vrel + v_ref * (math.sin(az) * ue + math.cos(az) * un)
+        n = ca.cross(r, w)
+        rows.append(ca.dot(u, n) / ca.sqrt(ca.dot(n, n)))
+    rows.append(ca.dot(u, hA))
+    w = vrel + (v_ref / ca.norm_2(r)) * r if v_ref != 0.0 else vrel
+    rows.append(angle_squared(u, w))
+    return ca.Function("path", [x, u], [ca.vertcat(*rows)])
+
+
+def orbit_rows(e, elements, rf, vf):
+    """OrbitTargetFunctions (opt/orbit_target.hpp): the rows of the requested elements,
+    written without atan2/acos, each as (expression, lower, upper, scale)."""
+    mu, Re = e["mu_m3ps2"], e["radius_m"]
+    V = math.sqrt(mu / Re)
+    rn = ca.norm_2(rf)
+    v2 = ca.dot(vf, vf)
+    h = ca.cross(rf, vf)
+    h2 = ca.dot(h, h)
+    hn = ca.sqrt(h2)
+    ev = ca.cross(vf, h) / mu - rf / rn
+    energy = 0.5 * v2 - mu / rn
+    out = []
+    el = elements
+    if "circular_altitude_m" in el:
+        rc = Re + el["circular_altitude_m"]
+        out += [(rn - rc, 0.0, 0.0, Re), (ca.dot(rf, vf) / rn, 0.0, 0.0, V), (v2 * rn / mu - 1.0, 0.0, 0.0, 1.0)]
+    if "semi_major_axis_m" in el:
+        out.append((energy + mu / (2.0 * el["semi_major_axis_m"]), 0.0, 0.0, V * V))
+    if "eccentricity" in el:
+        out.append((ca.dot(ev, ev) - el["eccentricity"] ** 2, 0.0, 0.0, 1.0))
+    p = h2 / mu
+    if "perigee_altitude_m" in el and "apogee_altitude_m" in el:
+        rp, ra = Re + el["perigee_altitude_m"], Re + el["apogee_altitude_m"]
+        out += [(energy + mu / (rp + ra), 0.0, 0.0, V * V), (p - 2.0 * rp * ra / (rp + ra), 0.0, 0.0, Re)]
+    elif "perigee_altitude_m" in el or "apogee_altitude_m" in el:
+        ecc = ca.sqrt(ca.dot(ev, ev) + 1e-16)
+        if "perigee_altitude_m" in el:
+            rp = Re + el["perigee_altitude_m"]
+            out += [(p - rp * (1.0 + ecc), 0.0, 0.0, Re), (p - rp, 0.0, ca.inf, Re)]
+        else:
+            ra = Re + el["apogee_altitude_m"]
+            out += [(p - ra * (1.0 - ecc), 0.0, 0.0, Re), (ra - p, 0.0, ca.inf, Re)]
+    if "inclination_deg" in el:
+        out.append((h[2] / hn - math.cos(math.radians(el["inclination_deg"])), 0.0, 0.0, 1.0))
+    n = ca.vertcat(-h[1] / hn, h[0] / hn, 0.0)
+    if "raan_deg" in el:
+        O = math.radians(el["raan_deg"])
+        out += [(n[0] * math.sin(O) - n[1] * math.cos(O), 0.0, 0.0, 1.0),
+                (n[0] * math.cos(O) + n[1] * math.sin(O), 0.0, ca.inf, 1.0)]
+    if "arg_perigee_deg" in el:
+        w = math.radians(el["arg_perigee_deg"])
+        q = ca.cross(h / hn, n)
+        en, eq = ca.dot(ev, n), ca.dot(ev, q)
+        out += [(eq * math.cos(w) - en * math.sin(w), 0.0, 0.0, 1.0),
+                (en * math.cos(w) + eq * math.sin(w), 0.0, ca.inf, 1.0)]
+    return out
 
 
 # ---------------------------------------------------------------- transcription
@@ -218,9 +293,10 @@ def build(problem, models):
     start = problem["start_state"]
     M = start[6]
     payload = problem["payload_kg"]
-    stages = problem["stages"]
+    burns = problem["burns"]
     az = math.radians(problem["launch_azimuth_deg"])
-    path = path_function(e, az)
+    allow_yaw = bool(problem["allow_yaw"])
+    path = path_function(e, az, problem["liftoff_reference_speed_mps"], allow_yaw)
 
     lbz, ubz, sz, z0 = [], [], [], []
 
@@ -229,14 +305,15 @@ def build(problem, models):
         lbz.extend(lo), ubz.extend(hi), sz.extend(s), z0.extend(g)
         return i
 
-    i_payload = add([payload], [payload], [max(payload, 1.0)], [payload])
+    obj = problem["objective"]
+    i_payload = add([obj["payload_lower_kg"]], [obj["payload_upper_kg"]], [max(payload, 1.0)], [payload])
     xs = [L, L, L, V, V, V, M]
     phases = []
     t0 = problem["start_time_s"]
-    for k, st in enumerate(stages):
-        N = problem["segments"][k]
+    for k, b in enumerate(burns):
+        N = b["segments"]
         P = 2 * N + 1
-        D = st["burn_time_s"] - (problem["start_time_s"] if k == 0 else 0.0)
+        D = b["duration_s"]
         i_t = add([t0, D], [t0, D], [Tu, Tu], [t0, D])
         lo = [-2 * L] * 3 + [-2 * V] * 3 + [1.0] + [-1.5] * 3
         hi = [2 * L] * 3 + [2 * V] * 3 + [2 * M] + [1.5] * 3
@@ -262,10 +339,9 @@ def build(problem, models):
 
     cost = 0
     for k, ph in enumerate(phases):
-        st = stages[k]
-        mdot = st["propellant_kg"] / st["burn_time_s"]
-        thrust = st["exhaust_velocity_mps"] * mdot
-        f = dynamics_function(e, models, problem["reference_area_m2"], thrust, mdot, "f%d" % k)
+        b = burns[k]
+        f = dynamics_function(e, models, problem["reference_area_m2"], b["thrust_N"], b["mass_flow_kgps"],
+                              "f%d" % k)
         N, P = ph["N"], ph["P"]
         D = z[ph["t"] + 1]
         W = ca.reshape(z[ph["p"]:ph["p"] + 10 * P], 10, P)  # column j: (x_j, u_j)
@@ -278,35 +354,44 @@ def build(problem, models):
         con(ca.vec(ca.vertcat(herm, simp)), [0.0] * 14 * N, [0.0] * 14 * N, xs * 2 * N)
         G = path.map(P)(X, U)
         con(G[0, :].T, [0.0] * P, [0.0] * P, [1.0] * P)
-        con(G[1, :].T, [0.0] * P, [0.0] * P, [1.0] * P)
-        con(G[2, :].T, [0.0] * P, [ca.inf] * P, [1.0] * P)
+        if not allow_yaw:
+            con(G[1, :].T, [0.0] * P, [0.0] * P, [1.0] * P)
+        con(G[-2, :].T, [0.0] * P, [ca.inf] * P, [1.0] * P)
         w = np.array([2.0 if j % 2 == 0 else 4.0 for j in range(P)]) / (6.0 * N)
         w[0] = w[-1] = 1.0 / (6.0 * N)
-        cost = cost + D * ca.mtimes(G[3, :], ca.DM(w))
+        cost = cost + obj["steering_weight"] * D * ca.mtimes(G[-1, :], ca.DM(w))
         if k > 0:
             a = phases[k - 1]
             xa = z[a["p"] + 10 * (a["P"] - 1):a["p"] + 10 * (a["P"] - 1) + 7]
             xb = z[ph["p"]:ph["p"] + 7]
-            jump = ca.DM([0.0] * 6 + [-stages[k - 1]["structure_kg"]])
+            jump = ca.DM([0.0] * 6 + [-burns[k - 1]["dropped_kg"]])
             link = ca.vertcat(xb - xa - jump, z[ph["t"]] - z[a["t"]] - z[a["t"] + 1])
             con(link, [0.0] * 8, [0.0] * 8, xs + [Tu])
     con(z[first + 6] - z[i_payload] - (M - payload), [0.0], [0.0], [M])
     last = phases[-1]
     xf = z[last["p"] + 10 * (last["P"] - 1):last["p"] + 10 * (last["P"] - 1) + 6]
     tg = problem["target"]
-    if tg["frame"] != "inertial":
-        raise ValueError("only the inertial injection frame is implemented")
     rf, vf = xf[0:3], xf[3:6]
-    inj = ca.vertcat(ca.norm_2(rf) - tg["radius_m"], ca.norm_2(vf) - tg["speed_mps"],
-                     ca.atan2(ca.norm_2(ca.cross(rf, vf)), ca.dot(rf, vf)) -
-                     math.radians(tg["flight_angle_deg"]))
-    con(inj, [0.0] * 3, [0.0] * 3, [L, V, 1.0])
+    if tg["kind"] == "injection":
+        if tg["frame"] != "inertial":
+            raise ValueError("only the inertial injection frame is implemented")
+        inj = ca.vertcat(ca.norm_2(rf) - tg["radius_m"], ca.norm_2(vf) - tg["speed_mps"],
+                         ca.atan2(ca.norm_2(ca.cross(rf, vf)), ca.dot(rf, vf)) -
+                         math.radians(tg["flight_angle_deg"]))
+        con(inj, [0.0] * 3, [0.0] * 3, [L, V, 1.0])
+    elif tg["kind"] == "orbit":
+        rows = orbit_rows(e, tg["elements"], rf, vf)
+        con(ca.vertcat(*[r[0] for r in rows]), [r[1] for r in rows], [r[2] for r in rows], [r[3] for r in rows])
+    else:
+        raise ValueError("unknown target kind '%s'" % tg["kind"])
+    # A maximum payload: minus mass_cost_per_kg per kilogram of the free payload.
+    cost = cost - obj["mass_cost_per_kg"] * z[i_payload]
     obj_scale = Tu * 1e-3
     nlp = {"x": zbar, "f": cost / obj_scale, "g": ca.vertcat(*g)}
     return {
         "nlp": nlp, "lbx": np.asarray(lbz) / sz, "ubx": np.asarray(ubz) / sz,
         "x0": np.asarray(z0) / sz, "lbg": lbg, "ubg": ubg, "scale": sz,
-        "obj_scale": obj_scale, "phases": phases, "n": n, "m": len(lbg),
+        "obj_scale": obj_scale, "phases": phases, "n": n, "m": len(lbg), "i_payload": i_payload,
     }
 
 
@@ -331,6 +416,9 @@ def main():
                     help="nlpsol expand: the whole NLP as one SX graph (only with --graph sx)")
     args = ap.parse_args()
     problem = json.load(open(args.problem))
+    if problem.get("format") != "ascendo-ascent-problem/2":
+        raise SystemExit("%s: expected format ascendo-ascent-problem/2 (ascendo optimize --export-guess), got %r"
+                         % (args.problem, problem.get("format")))
     so = problem["solver"]
 
     t_build0 = time.perf_counter()
@@ -406,6 +494,7 @@ def main():
         "iterations": int(st["iter_count"]),
         "objective": float(sol["f"]) * b["obj_scale"],
         "max_constraint_violation": viol,
+        "payload_kg": float(z[b["i_payload"]]),
         "variables": b["n"], "constraints": b["m"],
         "build_wall_s": build_wall, "build_cpu_s": build_cpu,
         "solve_wall_s": solve_wall, "solve_cpu_s": solve_cpu,

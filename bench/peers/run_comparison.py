@@ -1,5 +1,9 @@
 #!/usr/bin/env python3
-"""ascendo vs CasADi on the paper's injection-state problem, in one session.
+"""ascendo vs CasADi on a minimum-steering ascent, in one session.
+
+The problem is the paper's injection-state problem by default, or any case and options
+that `ascendo optimize --export-guess` can describe (--problem-args, for example the
+boosters case from lift-off to five orbital elements).
 
 1. `ascendo optimize --export-guess` writes the problem and ascendo's initial guess.
 2. The two solvers run alternately, --runs times each: `ascendo optimize --json` and
@@ -16,6 +20,7 @@
 import argparse
 import json
 import os
+import shlex
 import shutil
 import statistics
 import subprocess
@@ -57,7 +62,12 @@ def main():
                          "one linked against another Ipopt, see ASCENDO_IPOPT_DIR) in the same "
                          "session; ratios are against the first (default build/bin/ascendo)")
     ap.add_argument("--fits", default=os.path.join(ROOT, "data", "fits"))
-    ap.add_argument("--segments", type=int, default=20)
+    ap.add_argument("--segments", type=int, default=None,
+                    help="segments per burn (default: ascendo's, 20)")
+    ap.add_argument("--problem-args", default="",
+                    help="case file and optimize options that define the problem, as one string, "
+                         "e.g. \"data/cases/boosters_andoya.toml --steer-from liftoff --segments 40 "
+                         "--allow-yaw --target perigee_km=250 ...\" (default: the embedded paper case)")
     ap.add_argument("--hessian", default="exact", choices=["exact", "lbfgs"])
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--rtol", type=float, default=1e-6, help="objective agreement required")
@@ -85,8 +95,15 @@ def main():
     fits = os.path.abspath(args.fits)
     work = tempfile.mkdtemp(prefix="ascendo-peer-")
     problem = os.path.join(work, "problem.json")
-    common = ["--segments", str(args.segments), "--hessian", args.hessian, "--fits", fits]
+    # Relative paths in --problem-args are the caller's; the runs happen in `work`.
+    extra = [os.path.abspath(a) if not a.startswith("-") and os.path.isfile(a) else a
+             for a in shlex.split(args.problem_args)]
+    common = extra + (["--segments", str(args.segments)] if args.segments else []) + \
+        ["--hessian", args.hessian, "--fits", fits]
     subprocess.run([asc, "optimize", *common, "--export-guess", problem], check=True, cwd=work)
+    with open(problem) as f:
+        spec = json.load(f)
+    segments = sorted({b["segments"] for b in spec["burns"]})
     pin = ["taskset", "-c", args.cpu] if args.cpu else []
     asc_cmds = [[*pin, b, "optimize", *common, "--json"] for _, b in builds]
     cas_cmd = [*pin, sys.executable, os.path.join(HERE, "casadi_ascent.py"), problem, "--fits", fits]
@@ -138,7 +155,8 @@ def main():
          ["bundled Ipopt"] * len(variants)),
         ("status", [c["ipopt_status"] for c in last[:nb]] + [c["status"] for c in last[nb:]]),
         ("iterations (median)", ["%g" % med(r["iterations"] for r in R) for R in runs]),
-        ("objective [rad^2 s]", ["%.12g" % c["objective"] for c in last]),
+        ("objective", ["%.12g" % c["objective"] for c in last]),
+        ("payload [kg]", ["%.6f" % c["payload_kg"] for c in last]),
         ("max scaled violation", ["%.1e" % c["max_constraint_violation"] for c in last]),
         ("build wall [s] (median)", ["(in solve)"] * nb +
          ["%.3f" % med(c["build_wall_s"] for c in C[v]) for v in variants]),
@@ -155,8 +173,8 @@ def main():
     for key, fmt in (("r_km", "%.6f"), ("inertial_speed_mps", "%.6f"),
                      ("inertial_flight_angle_deg", "%.8f"), ("mass_kg", "%.6f")):
         rows.append(("injection " + key, [fmt % c["injection"][key] for c in last]))
-    print("\n%d segments per burn, %s Hessian, %d runs each (alternating)%s" %
-          (args.segments, args.hessian, args.runs,
+    print("\n%s, %s segments per burn, %s Hessian, %d runs each (alternating)%s" %
+          (args.problem_args or "paper case", "/".join(map(str, segments)), args.hessian, args.runs,
            ", pinned to core " + args.cpu if args.cpu else ""))
     width = 20
     print("  %-30s" % "" + "".join("%*s" % (width, c) for c in cols))
@@ -179,7 +197,8 @@ def main():
         same = rel <= args.rtol and succeeded(c) and \
             abs(A[-1]["injection"]["r_km"] - c["injection"]["r_km"]) < 1e-6 and \
             abs(A[-1]["injection"]["inertial_speed_mps"] - c["injection"]["inertial_speed_mps"]) < 1e-3 and \
-            abs(A[-1]["injection"]["mass_kg"] - c["injection"]["mass_kg"]) < 1e-3
+            abs(A[-1]["injection"]["mass_kg"] - c["injection"]["mass_kg"]) < 1e-3 and \
+            abs(A[-1]["payload_kg"] - c["payload_kg"]) < 1e-3
         print("  %s: objective agrees to %.1e relative, same injection: %s" %
               (name, rel, "yes" if same else "NO"))
         ok = ok and same

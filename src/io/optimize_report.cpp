@@ -518,16 +518,27 @@ std::string optimize_summary(const std::string& case_name, const opt::OptimizeRe
 json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& rq, const opt::OptimizeSetup& setup) {
   const auto refuse = [](const std::string& what) {
     throw InputError("command line", "--export-guess",
-                     "the export format ascendo-ascent-problem/1 describes an injection-state ascent steered from "
-                     "the pitch kick, with fixed burns and payload; it cannot describe " + what);
+                     "the export format ascendo-ascent-problem/2 describes one solve of a minimum-steering or "
+                     "maximum-payload ascent with fixed burns, to an injection state or orbital elements, on uniform Hermite-Simpson "
+                     "meshes in the separated form; it cannot describe " + what);
   };
-  if (!rq.injection) refuse("an orbit target");
-  if (rq.objective != opt::AscentObjective::kMinimumSteering) refuse("a mass objective");
-  if (rq.program.steer_from != opt::SteerFrom::kKick) refuse("a lift-off start");
-  if (rq.program.allow_yaw) refuse("yaw steering");
+  if (rq.objective == opt::AscentObjective::kMaximumFinalMass) refuse("a maximum final mass");
+  if (rq.objective == opt::AscentObjective::kMaximumPayload && rq.program.steer_from != opt::SteerFrom::kLiftoff)
+    refuse("a maximum payload after the kick (its start depends on the payload: several solves)");
   if (rq.limits.any()) refuse("path limits");
-  for (const opt::ProgramBurn& b : setup.burns)
-    if (b.coast_max_s > 0.0 || b.min_duration_s > 0.0) refuse("coasts or cut-offs");
+  if (rq.mesh.tolerance > 0.0) refuse("mesh refinement (--mesh-tol)");
+  if (rq.program.collocation != opt::Collocation::kHermiteSimpson) refuse("Radau collocation");
+  if (rq.solver.transcription != opt::Transcription::kSeparated) refuse("the compressed transcription");
+  for (const auto& m : rq.program.phase_mesh)
+    if (!m.empty()) refuse("a non-uniform mesh");
+  for (const opt::ProgramBurn& b : setup.burns) {
+    if (b.coast_max_s > 0.0 || b.min_duration_s > 0.0 || b.cutoff_begin >= 0 || b.cutoff_end >= 0)
+      refuse("coasts or cut-offs");
+    if (b.throttled() || !b.engine.throttle.empty()) refuse("a throttle");
+    if (b.event_begin >= 0 || b.event_end >= 0) refuse("an altitude- or pressure-triggered jettison");
+    if (b.engine.exit_area_m2 != 0.0) refuse("a nozzle exit area (thrust losing p_a A_e)");
+  }
+  if (mission.wind_model()) refuse("a wind profile");
   if (mission.vehicle.aero.cl != 0.0) refuse("lift (CL != 0)");
   if (!mission.earth.is_sphere() || mission.earth.j3 != 0.0 || mission.earth.j4 != 0.0)
     refuse("an ellipsoidal Earth or J3/J4 gravity (earth.shape = \"wgs84\")");
@@ -535,25 +546,53 @@ json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& rq,
   const EarthModel& e = mission.earth;
   const opt::ProgramStart& st = setup.start.start;
   json j;
-  j["format"] = "ascendo-ascent-problem/1";
+  j["format"] = "ascendo-ascent-problem/2";
   j["earth"] = {{"radius_m", e.radius_m}, {"mu_m3ps2", e.mu_m3ps2}, {"j2", e.j2}, {"omega_radps", e.omega_radps}};
-  json stages = json::array();
+  // One entry per burn phase of the program (a stage's, or its part between booster
+  // drops): constant thrust and mass flow, fixed duration, the mass dropped after it.
+  json burns = json::array();
   for (std::size_t k = 0; k < setup.burns.size(); ++k) {
     const opt::ProgramBurn& b = setup.burns[k];
-    const double burn_time = b.nominal_duration_s + (k == 0 ? st.time_s : 0.0);
-    stages.push_back({{"propellant_kg", b.mass_flow_kgps * burn_time}, {"structure_kg", k + 1 == setup.burns.size() ? mission.vehicle.stages.back().structure_kg : b.dropped_kg},
-                      {"burn_time_s", burn_time}, {"exhaust_velocity_mps", b.thrust_N / b.mass_flow_kgps}});
+    burns.push_back({{"stage", b.stage}, {"thrust_N", b.thrust_N}, {"mass_flow_kgps", b.mass_flow_kgps},
+                     {"duration_s", b.nominal_duration_s}, {"dropped_kg", k + 1 == setup.burns.size() ? 0.0 : b.dropped_kg},
+                     {"segments", b.segments}});
   }
-  j["stages"] = stages;
+  j["burns"] = burns;
   j["payload_kg"] = mission.vehicle.payload_kg;
+  // The cost: steering_weight ∫ ε² dt, minus mass_cost_per_kg × the payload when it is
+  // free (in [payload_lower_kg, payload_upper_kg], its guess payload_kg).
+  const bool free_payload = rq.objective == opt::AscentObjective::kMaximumPayload;
+  j["objective"] = {{"kind", opt::to_string(rq.objective)},
+                    {"steering_weight", free_payload ? rq.steering_regularisation : 1.0},
+                    {"mass_cost_per_kg", free_payload ? opt::detail::kMassCostPerKg : 0.0},
+                    {"payload_lower_kg", free_payload ? rq.program.payload_lower_kg : mission.vehicle.payload_kg},
+                    {"payload_upper_kg", free_payload ? rq.program.payload_upper_kg : mission.vehicle.payload_kg}};
   j["launch_azimuth_deg"] = mission.azimuth_deg;
   j["reference_area_m2"] = mission.vehicle.aero.reference_area_m2;
+  j["steer_from"] = opt::to_string(rq.program.steer_from);
+  j["liftoff_reference_speed_mps"] =
+      rq.program.steer_from == opt::SteerFrom::kLiftoff ? rq.program.liftoff_reference_speed_mps : 0.0;
+  j["allow_yaw"] = rq.program.allow_yaw;
   j["start_time_s"] = st.time_s;
   j["start_state"] = std::vector<double>(st.state.data(), st.state.data() + 7);
-  j["target"] = {{"radius_m", rq.injection->radius_m}, {"speed_mps", rq.injection->speed_mps},
-                 {"flight_angle_deg", rq.injection->flight_angle_deg},
-                 {"frame", rq.injection->frame == opt::VelocityFrameKind::kInertial ? "inertial" : "earth_relative"}};
-  j["segments"] = std::vector<int>(setup.burns.size(), rq.program.segments_per_burn);
+  if (rq.injection) {
+    j["target"] = {{"kind", "injection"}, {"radius_m", rq.injection->radius_m}, {"speed_mps", rq.injection->speed_mps},
+                   {"flight_angle_deg", rq.injection->flight_angle_deg},
+                   {"frame", rq.injection->frame == opt::VelocityFrameKind::kInertial ? "inertial" : "earth_relative"}};
+  } else {
+    // The elements in SI (altitudes above the spherical radius), in the order of
+    // OrbitTargetFunctions' rows.
+    json el = json::object();
+    const opt::OrbitTarget& o = rq.orbit;
+    const std::pair<const char*, const std::optional<double>*> fields[] = {
+        {"circular_altitude_m", &o.circular_altitude_m}, {"semi_major_axis_m", &o.semi_major_axis_m},
+        {"eccentricity", &o.eccentricity},               {"perigee_altitude_m", &o.perigee_altitude_m},
+        {"apogee_altitude_m", &o.apogee_altitude_m},     {"inclination_deg", &o.inclination_deg},
+        {"raan_deg", &o.raan_deg},                       {"arg_perigee_deg", &o.arg_perigee_deg}};
+    for (const auto& [key, value] : fields)
+      if (*value) el[key] = **value;
+    j["target"] = {{"kind", "orbit"}, {"elements", el}};
+  }
   j["models"] = {{"atmosphere", setup.models.atmosphere_file}, {"cd", setup.models.cd_file}};
   const opt::SolverOptions& so = rq.solver;
   j["solver"] = {{"tol", so.tolerance}, {"constr_viol_tol", so.constraint_tolerance},

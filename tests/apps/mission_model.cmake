@@ -47,8 +47,10 @@ if(TARGET ascendo_cli)
         "-DREGEX=${regex}" -P ${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
   endfunction()
   ascendo_cli_refuse(bad_steer_from "--steer-from: expected kick or liftoff, got 'pad'" --steer-from pad)
-  ascendo_cli_refuse(export_orbit_target "--export-guess: the export format ascendo-ascent-problem/1 .*cannot describe an orbit target"
-    --target circular_km=300 --export-guess ${_dir}/never.json)
+  ascendo_cli_refuse(export_payload_after_kick "--export-guess: the export format ascendo-ascent-problem/2 .*cannot describe a maximum payload after the kick"
+    --target circular_km=300 --maximize payload --export-guess ${_dir}/never.json)
+  ascendo_cli_refuse(export_radau "--export-guess: the export format ascendo-ascent-problem/2 .*cannot describe Radau collocation"
+    --collocation radau --export-guess ${_dir}/never.json)
   ascendo_cli_refuse(no_target "boosters_andoya.toml has no .target.: give orbit elements with --target"
     ${PROJECT_SOURCE_DIR}/data/cases/boosters_andoya.toml)
 endif()

@@ -359,6 +359,16 @@ if(TARGET ascendo_cli)
   set_tests_properties(cli_liquid_kourou_optimize PROPERTIES LABELS slow)
 endif()
 
+# `optimize --export-guess` (ascendo-ascent-problem/2, what bench/peers/casadi_ascent.py
+# solves) against the case files: the boosters case's five burn phases, pad start,
+# five elements and maximum-payload objective; the paper's burns after the kick and
+# its injection target; a refused request leaves no file (tests/apps/export_problem_check.py).
+if(TARGET ascendo_cli)
+  add_test(NAME cli_export_problem_matches_case
+    COMMAND ${ASCENDO_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/export_problem_check.py $<TARGET_FILE:ascendo_cli>
+      ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/cli-test-out/export-problem)
+endif()
+
 # The throttle as an optimisation control on the Kourou example: with stage 1 throttleable
 # in [0.6, 1] under a 35 kPa limit the payload is at least the fixed bucket's under 45 kPa, the re-flown
 # q and throttle (from the mass flow of resimulated_vehicle.csv) stay within their limits,

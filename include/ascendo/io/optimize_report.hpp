@@ -45,14 +45,18 @@ opt::AscentGuess read_optimize_guess(const std::string& dir, const EarthModel& e
 std::string optimize_summary(const std::string& case_name, const opt::OptimizeRequest& request,
                              const opt::OptimizeReport& report);
 
-/// The problem definition and initial guess of an injection-state request, format
-/// `ascendo-ascent-problem/1`: Earth, one "stage" per burn phase (propellant,
-/// dropped mass, burn time, exhaust velocity), payload, azimuth, reference area,
-/// start time and state, target, segments, models, solver options, and the
-/// simulated samples per burn that the program interpolates onto its mesh. Throws
-/// InputError (file "command line", key --export-guess) for a request the format
-/// cannot describe (orbit targets, coasts, cut-offs, path limits, a lift-off start,
-/// a mass objective, yaw).
+/// The problem definition and initial guess of a one-solve request (minimum steering,
+/// or maximum payload from lift-off), format `ascendo-ascent-problem/2`: Earth, one
+/// entry per burn phase (stage, thrust, mass flow, duration, mass dropped after it,
+/// segments), payload, the objective's weights and payload bounds, azimuth, reference
+/// area, the start (kick or lift-off, with the lift-off reference speed), yaw, start
+/// time and state, the target (injection state, or orbital elements in SI), models,
+/// solver options, and the samples per burn that the program interpolates onto its
+/// mesh. Throws InputError (file "command line", key --export-guess) for a request
+/// the format cannot describe (a maximum final mass, a maximum payload after the
+/// kick, path limits, coasts, cut-offs,
+/// throttles, triggered jettisons, an exit area, wind, lift, an ellipsoidal Earth,
+/// mesh refinement, Radau or the compressed form, a non-uniform mesh).
 nlohmann::json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& request,
                                    const opt::OptimizeSetup& setup);
 
