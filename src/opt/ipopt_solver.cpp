@@ -7,8 +7,13 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <sstream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 // The include directory is Ipopt's own (pkg-config's -I.../coin, or ASCENDO_IPOPT_DIR).
 #include <IpIpoptApplication.hpp>
@@ -394,8 +399,31 @@ void SolverSession::reset() {
   impl_->layout = Layout{};
 }
 
+bool retain_freed_memory() {
+  static bool changed = false;
+  static std::once_flag once;
+  std::call_once(once, [] {
+#if defined(__GLIBC__)
+    for (const char* v : {"MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_", "MALLOC_TOP_PAD_", "GLIBC_TUNABLES"})
+      if (std::getenv(v) != nullptr) return;
+    // MUMPS allocates its workspace anew at every factorisation (Ipopt's mumps_mem_percent
+    // 1000 reserves ten times its estimate: 34 MB for the boosters case at 40 segments per
+    // phase), by default each block mmapped and faulted in page by page. Blocks up to
+    // 256 MiB come from the heap instead (glibc 2.36 accepts it; where a glibc refuses a
+    // threshold above 32 MiB, its largest documented one, the top pad still keeps 64 MiB
+    // spare at the top of the heap, from which a larger block is served before mmap is
+    // considered), and freed memory stays there up to 512 MiB.
+    changed = mallopt(M_MMAP_THRESHOLD, 256 << 20) == 1 || mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1;
+    changed = mallopt(M_TRIM_THRESHOLD, 512 << 20) == 1 && changed;
+    changed = mallopt(M_TOP_PAD, 64 << 20) == 1 && changed;
+#endif
+  });
+  return changed;
+}
+
 SolveResult solve(const Problem& problem, const SolverOptions& options, const WarmStart& warm_start) {
   options.validate();
+  if (options.retain_freed_memory) retain_freed_memory();
   const auto start = std::chrono::steady_clock::now();
   SolveResult res;
   Nlp nlp(problem, options.structural_sparsity);

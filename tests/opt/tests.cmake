@@ -44,3 +44,5 @@ ascendo_test(test_opt_reflight_turn_rate SOURCES opt/test_reflight_turn_rate.cpp
 ascendo_test(test_opt_event_jettison SOURCES opt/test_event_jettison.cpp LIBS ascendo::opt ascendo::io)
 # Legendre–Gauss–Radau collocation: the rule, derivatives, quadrature, convergence.
 ascendo_test(test_opt_radau SOURCES opt/test_radau.cpp LIBS ascendo::opt)
+# The allocator setting that keeps MUMPS's freed workspace mapped between factorisations.
+ascendo_test(test_opt_solver_memory SOURCES opt/test_solver_memory.cpp LIBS ascendo::opt)
