@@ -428,7 +428,7 @@ def main():
     b = build(problem, models)
     ipopt = {
         "tol": so["tol"], "constr_viol_tol": so["constr_viol_tol"], "max_iter": so["max_iter"],
-        "max_cpu_time": 60.0, "linear_solver": so["linear_solver"],
+        "max_cpu_time": so["max_cpu_time"], "linear_solver": so["linear_solver"],
         "mu_strategy": so["mu_strategy"], "print_level": args.print_level, "sb": "yes",
     }
     if so["hessian"] == "lbfgs":

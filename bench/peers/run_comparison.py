@@ -95,11 +95,23 @@ def main():
     fits = os.path.abspath(args.fits)
     work = tempfile.mkdtemp(prefix="ascendo-peer-")
     problem = os.path.join(work, "problem.json")
-    # Relative paths in --problem-args are the caller's; the runs happen in `work`.
-    extra = [os.path.abspath(a) if not a.startswith("-") and os.path.isfile(a) else a
-             for a in shlex.split(args.problem_args)]
-    common = extra + (["--segments", str(args.segments)] if args.segments else []) + \
-        ["--hessian", args.hessian, "--fits", fits]
+    # Relative paths in --problem-args are the caller's (a value, or the value of
+    # --opt=VALUE); the runs happen in `work`.
+    def absolute(a):
+        key, eq, value = a.partition("=") if a.startswith("--") else ("", "", a)
+        if os.path.exists(value) and not value.startswith("-"):
+            return key + eq + os.path.abspath(value)
+        return a
+    extra = [absolute(a) for a in shlex.split(args.problem_args)]
+    given = {a.split("=", 1)[0] for a in extra if a.startswith("--")}
+    for opt, value in (("--segments", args.segments), ("--hessian", args.hessian), ("--fits", fits)):
+        if opt in given:
+            if opt == "--segments" and args.segments is not None:
+                raise SystemExit("--segments given twice: in --problem-args and as an option")
+            continue
+        if value is not None:
+            extra += [opt, str(value)]
+    common = extra
     subprocess.run([asc, "optimize", *common, "--export-guess", problem], check=True, cwd=work)
     with open(problem) as f:
         spec = json.load(f)

@@ -543,6 +543,11 @@ json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& rq,
   if (!mission.earth.is_sphere() || mission.earth.j3 != 0.0 || mission.earth.j4 != 0.0)
     refuse("an ellipsoidal Earth or J3/J4 gravity (earth.shape = \"wgs84\")");
   if (!std::holds_alternative<SmoothAtmosphere>(setup.models.atmosphere)) refuse("an exponential atmosphere");
+  if (setup.models.cd_file.rfind("constant Cd ", 0) == 0) refuse("a constant Cd (the format names fit files)");
+  if (rq.injection && rq.injection->frame != opt::VelocityFrameKind::kInertial)
+    refuse("an Earth-relative injection state");
+  if (rq.extend) refuse("a user's pieces (OptimizeRequest::extend)");
+  if (rq.warm_start) refuse("a warm start's multipliers");
   const EarthModel& e = mission.earth;
   const opt::ProgramStart& st = setup.start.start;
   json j;
@@ -577,8 +582,7 @@ json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& rq,
   j["start_state"] = std::vector<double>(st.state.data(), st.state.data() + 7);
   if (rq.injection) {
     j["target"] = {{"kind", "injection"}, {"radius_m", rq.injection->radius_m}, {"speed_mps", rq.injection->speed_mps},
-                   {"flight_angle_deg", rq.injection->flight_angle_deg},
-                   {"frame", rq.injection->frame == opt::VelocityFrameKind::kInertial ? "inertial" : "earth_relative"}};
+                   {"flight_angle_deg", rq.injection->flight_angle_deg}, {"frame", "inertial"}};
   } else {
     // The elements in SI (altitudes above the spherical radius), in the order of
     // OrbitTargetFunctions' rows.
@@ -596,19 +600,21 @@ json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& rq,
   j["models"] = {{"atmosphere", setup.models.atmosphere_file}, {"cd", setup.models.cd_file}};
   const opt::SolverOptions& so = rq.solver;
   j["solver"] = {{"tol", so.tolerance}, {"constr_viol_tol", so.constraint_tolerance},
-                 {"max_iter", so.max_iterations}, {"linear_solver", so.linear_solver},
+                 {"max_iter", so.max_iterations}, {"max_cpu_time", so.max_cpu_time_s}, {"linear_solver", so.linear_solver},
                  {"mu_strategy", so.adaptive_barrier ? "adaptive" : "monotone"},
                  {"hessian", so.hessian == opt::HessianMode::kExact ? "exact" : "lbfgs"},
                  {"limited_memory_max_history", so.lbfgs_memory}};
+  // The guess the solve starts from: the request's (--guess DIR), else the simulated one.
+  const opt::AscentGuess& guess = rq.guess ? *rq.guess : setup.start.guess;
   json phases = json::array();
-  for (const auto& pg : setup.start.guess.phases) {
+  for (const auto& pg : guess.phases) {
     json sx = json::array(), u = json::array();
     for (const auto& x : pg.state) sx.push_back(std::vector<double>(x.data(), x.data() + x.size()));
     for (const auto& c : pg.control) u.push_back(std::vector<double>(c.data(), c.data() + c.size()));
     phases.push_back({{"time_s", pg.time_s}, {"state", sx}, {"control", u}});
   }
   j["guess"] = phases;
-  j["guess_generator"] = opt::to_string(setup.start.generator);
+  j["guess_generator"] = rq.guess ? "file" : opt::to_string(setup.start.generator);
   return j;
 }
 

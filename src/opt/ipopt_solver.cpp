@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <string>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -404,18 +405,19 @@ bool retain_freed_memory() {
   static std::once_flag once;
   std::call_once(once, [] {
 #if defined(__GLIBC__)
-    for (const char* v : {"MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_", "MALLOC_TOP_PAD_", "GLIBC_TUNABLES"})
+    const char* off = std::getenv("ASCENDO_RETAIN_FREED_MEMORY");
+    if (off != nullptr && std::string(off) == "0") return;
+    for (const char* v : {"MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_", "MALLOC_TOP_PAD_"})
       if (std::getenv(v) != nullptr) return;
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    if (tunables != nullptr && std::string(tunables).find("glibc.malloc.") != std::string::npos) return;
     // MUMPS allocates its workspace anew at every factorisation (Ipopt's mumps_mem_percent
     // 1000 reserves ten times its estimate: 34 MB for the boosters case at 40 segments per
-    // phase), by default each block mmapped and faulted in page by page. Blocks up to
-    // 256 MiB come from the heap instead (glibc 2.36 accepts it; where a glibc refuses a
-    // threshold above 32 MiB, its largest documented one, the top pad still keeps 64 MiB
-    // spare at the top of the heap, from which a larger block is served before mmap is
-    // considered), and freed memory stays there up to 512 MiB.
-    changed = mallopt(M_MMAP_THRESHOLD, 256 << 20) == 1 || mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1;
-    changed = mallopt(M_TRIM_THRESHOLD, 512 << 20) == 1 && changed;
-    changed = mallopt(M_TOP_PAD, 64 << 20) == 1 && changed;
+    // phase), by default each block mmapped and faulted in page by page. With the threshold
+    // at 256 MiB such blocks come from the heap, and freed memory stays there up to 512 MiB
+    // (the trim threshold, best effort). A glibc that refuses the threshold is left as it is.
+    changed = mallopt(M_MMAP_THRESHOLD, 256 << 20) == 1;
+    if (changed) mallopt(M_TRIM_THRESHOLD, 512 << 20);
 #endif
   });
   return changed;

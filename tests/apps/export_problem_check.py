@@ -14,6 +14,8 @@ Checks, each against a value computed here from the case file (data/cases/*.toml
     weights and payload bounds; one guess phase per burn phase spanning its times;
   - the paper case after the kick: three burns, the first shortened by the rise and
     the kick, the start time rise + kick, the injection target of the case;
+  - with --guess DIR the export carries the guess read from DIR (the solve's start),
+    not the simulated one;
   - a request the format cannot describe (the paper's maximum payload after the kick,
     whose start depends on the payload) exits 2 naming --export-guess and leaves no file.
 
@@ -164,6 +166,27 @@ def check_paper(ascendo, src, out):
     print("paper: 3 burns after the kick and the injection target agree with the case file")
 
 
+def check_guess_file(ascendo, src, out):
+    """--guess DIR: the export carries the guess the solve starts from, the files' samples."""
+    fits = os.path.join(src, "data", "fits")
+    csv_dir = os.path.join(out, "solved")
+    p = subprocess.run([ascendo, "optimize", "--fits", fits, "--segments", "8", "--csv", csv_dir],
+                       capture_output=True, text=True, cwd=out)
+    if p.returncode != 0:
+        fail("optimize --csv exited %d:\n%s" % (p.returncode, p.stderr))
+    j = export(ascendo, ["--fits", fits, "--guess", csv_dir], os.path.join(out, "from_file.json"), out)
+    if j["guess_generator"] != "file":
+        fail("--guess: the export says its guess came from %r" % j["guess_generator"])
+    with open(os.path.join(csv_dir, "states.csv")) as f:
+        rows = [line.strip() for line in f if line.strip() and not line.startswith("#")]
+    first = dict(zip(rows[0].split(","), rows[1].split(",")))
+    x0 = j["guess"][0]["state"][0]
+    for i, key in enumerate(("x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "mass_kg")):
+        close("--guess: the first guess state's " + key, x0[i], float(first[key]), 1e-9)
+    close("--guess: the first guess time", j["guess"][0]["time_s"][0], float(first["t_s"]), 1e-9)
+    print("--guess: the export carries the guess read from %s" % csv_dir)
+
+
 def check_refusal(ascendo, src, out):
     path = os.path.join(out, "never.json")
     if os.path.exists(path):
@@ -185,6 +208,7 @@ def main():
     os.makedirs(out, exist_ok=True)
     check_boosters(ascendo, src, out)
     check_paper(ascendo, src, out)
+    check_guess_file(ascendo, src, out)
     check_refusal(ascendo, src, out)
     return 0
 

@@ -1,51 +1,41 @@
-// retain_freed_memory (opt/solver.hpp): a block larger than glibc's mmap threshold,
-// freed and allocated again, reuses the pages it touched instead of faulting in new
-// ones, as MUMPS's workspace does at every factorisation of a solve.
+// retain_freed_memory (opt/solver.hpp): a block the size of MUMPS's workspace comes
+// from the heap, not from a fresh mapping, and allocated again after a free it reuses
+// the pages it touched, as the workspace does at every factorisation of a solve.
 #include <gtest/gtest.h>
-#include <sys/resource.h>
+#include <malloc.h>
 
 #include <cstddef>
 #include <cstdlib>
 
 #include "ascendo/opt/solver.hpp"
 
-namespace {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+#define ASCENDO_HAVE_MALLINFO2 1
+#endif
 
-long minor_faults() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_minflt;
-}
-
-// Allocates `bytes`, writes one byte per 4 KiB page, frees it; the minor page faults
-// it took.
-long faults_of_touched_block(std::size_t bytes) {
-  const long before = minor_faults();
-  auto* p = static_cast<volatile char*>(std::malloc(bytes));
-  if (p == nullptr) return -1;
-  for (std::size_t i = 0; i < bytes; i += 4096) p[i] = static_cast<char>(i);
-  std::free(const_cast<char*>(p));
-  return minor_faults() - before;
-}
-
-}  // namespace
-
-TEST(RetainFreedMemory, ABlockAboveTheMmapThresholdReusesItsPages) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "AddressSanitizer replaces the allocator";
+TEST(RetainFreedMemory, AWorkspaceSizedBlockComesFromTheHeap) {
+#if !defined(ASCENDO_HAVE_MALLINFO2)
+  GTEST_SKIP() << "needs glibc 2.33 (mallinfo2)";
 #else
   if (!ascendo::opt::retain_freed_memory())
-    GTEST_SKIP() << "the allocator's settings are the environment's (MALLOC_*_, GLIBC_TUNABLES) or not glibc's";
+    GTEST_SKIP() << "the allocator's settings are the environment's, or the allocator is not glibc's";
   // 34 MB: the workspace MUMPS allocates at each factorisation of the boosters case at
   // 40 segments per phase, above glibc's largest default mmap threshold (32 MiB).
   const std::size_t bytes = 34u << 20;
-  const long pages = static_cast<long>(bytes / 4096);
-  const long first = faults_of_touched_block(bytes);
-  ASSERT_GE(first, 0);
-  // Mapped anew (glibc's default for such a block), every page would fault again.
-  long again = 0;
-  for (int k = 0; k < 5; ++k) again += faults_of_touched_block(bytes);
-  EXPECT_LT(again, pages / 10) << "first allocation " << first << " faults, " << pages << " pages";
+  for (int k = 0; k < 3; ++k) {
+    const struct mallinfo2 before = mallinfo2();
+    auto* p = static_cast<volatile char*>(std::malloc(bytes));
+    ASSERT_NE(p, nullptr);
+    for (std::size_t i = 0; i < bytes; i += 4096) p[i] = static_cast<char>(i);
+    const struct mallinfo2 during = mallinfo2();
+    // glibc counts mmapped blocks in hblks and their bytes in hblkhd: neither grows.
+    EXPECT_EQ(during.hblks, before.hblks) << "allocation " << k << " was mmapped";
+    EXPECT_EQ(during.hblkhd, before.hblkhd);
+    EXPECT_GE(during.arena, bytes) << "the block is not in the heap";
+    std::free(const_cast<char*>(p));
+    // Freed, it stays in the heap (below the 512 MiB trim threshold).
+    EXPECT_GE(mallinfo2().arena, bytes);
+  }
   // The setting is made once and reported the same to every caller.
   EXPECT_TRUE(ascendo::opt::retain_freed_memory());
 #endif

@@ -50,13 +50,14 @@ std::string optimize_summary(const std::string& case_name, const opt::OptimizeRe
 /// entry per burn phase (stage, thrust, mass flow, duration, mass dropped after it,
 /// segments), payload, the objective's weights and payload bounds, azimuth, reference
 /// area, the start (kick or lift-off, with the lift-off reference speed), yaw, start
-/// time and state, the target (injection state, or orbital elements in SI), models,
-/// solver options, and the samples per burn that the program interpolates onto its
-/// mesh. Throws InputError (file "command line", key --export-guess) for a request
-/// the format cannot describe (a maximum final mass, a maximum payload after the
-/// kick, path limits, coasts, cut-offs,
-/// throttles, triggered jettisons, an exit area, wind, lift, an ellipsoidal Earth,
-/// mesh refinement, Radau or the compressed form, a non-uniform mesh).
+/// time and state, the target (inertial injection state, or orbital elements in SI),
+/// models, solver options, and the samples per burn that the program interpolates onto
+/// its mesh (the request's guess when it has one, else the simulated guess). Throws
+/// InputError (file "command line", key --export-guess) for a request the format cannot
+/// describe (a maximum final mass, a maximum payload after the kick, path limits,
+/// coasts, cut-offs, throttles, triggered jettisons, an exit area, wind, lift, an
+/// ellipsoidal Earth, a constant Cd, an Earth-relative injection, mesh refinement,
+/// Radau or the compressed form, a non-uniform mesh, a user's pieces, a warm start).
 nlohmann::json ascent_problem_json(const Mission& mission, const opt::OptimizeRequest& request,
                                    const opt::OptimizeSetup& setup);
 

@@ -35,15 +35,16 @@ struct IterationProgress {
 
 class SolverSession;
 
-/// Makes glibc's allocator serve blocks up to 256 MiB from the heap, grow the heap by
-/// 64 MiB beyond each request and keep up to 512 MiB of freed memory at its top
-/// (mallopt M_MMAP_THRESHOLD, M_TOP_PAD, M_TRIM_THRESHOLD), so that the factor and
-/// work arrays MUMPS allocates and frees at every factorisation reuse pages already
-/// mapped instead of faulting in new ones (address space, not resident memory: the
-/// pad is only touched when used). Process-wide and done once; nothing when the process
-/// was started with MALLOC_MMAP_THRESHOLD_, MALLOC_TRIM_THRESHOLD_, MALLOC_TOP_PAD_ or GLIBC_TUNABLES
-/// (the user's own settings stay), nor on another C library. Returns true when it
-/// changed the settings.
+/// Makes glibc's allocator serve blocks up to 256 MiB from the heap and keep up to
+/// 512 MiB of freed memory there (mallopt M_MMAP_THRESHOLD, M_TRIM_THRESHOLD), so that
+/// the workspace MUMPS allocates and frees at every factorisation reuses pages already
+/// mapped instead of faulting in new ones. The freed memory stays resident: the
+/// process keeps its peak heap. Process-wide and done once; nothing when the process
+/// was started with ASCENDO_RETAIN_FREED_MEMORY=0, with MALLOC_MMAP_THRESHOLD_,
+/// MALLOC_TRIM_THRESHOLD_ or MALLOC_TOP_PAD_, or with glibc.malloc tunables in
+/// GLIBC_TUNABLES (the user's own settings stay), nor on another C library or one
+/// that refuses the threshold (a sanitizer's allocator). Returns true when the
+/// threshold was set.
 bool retain_freed_memory();
 
 /// The program Ipopt is given for a collocated problem (docs/optimizer.md, "Compressed
@@ -72,8 +73,9 @@ struct SolverOptions {
   Transcription transcription = Transcription::kSeparated;
   /// Keep the memory that the linear solver frees between factorisations in the
   /// process's heap (retain_freed_memory()) instead of returning it to the kernel and
-  /// faulting it in again at the next factorisation: 15-20 % of a solve's time with
-  /// Debian's MUMPS 5.5.1 (docs/performance.md, "The allocator and MUMPS").
+  /// faulting it in again at the next factorisation: 18-20 % of the boosters' solve
+  /// time with Debian's MUMPS 5.5.1 (docs/performance.md, "The boosters against
+  /// compiled CasADi, and the allocator under MUMPS").
   /// Process-wide, set at the first solve that asks for it; false leaves the allocator
   /// as it is.
   bool retain_freed_memory = true;
