@@ -216,7 +216,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--max-iterations", a->max_iterations, "Ipopt iteration limit (default 500, at most 100000)")
       ->check(integer_in(0, 100000));
   cmd->add_option("--export-guess", a->export_guess,
-                  "Write the minimum-steering problem (injection state or orbit elements) and its initial guess as JSON to this file and stop (no solve)");
+                  "Write the problem (minimum steering, or maximum payload from lift-off; injection state or orbit elements) and its initial guess as JSON to this file and stop (no solve)");
   cmd->add_option("--target", a->targets, "Orbit element at the end of the last burn, KEY=VALUE, repeatable: circular_km, "
                   "a_km, e, perigee_km, apogee_km, inclination_deg, raan_deg, arg_perigee_deg (default: the case's [target] "
                   "injection state)");

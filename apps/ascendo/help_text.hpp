@@ -33,7 +33,7 @@ inline constexpr const char* kOptimizeHelp =
     "  interpolate force one (the JSON's guess.generator says which made it); --guess-kick-deg and --guess-rise-s\n"
     "  fly the guess's gravity turn with another kick or rise.\n"
     "Output: a summary (default) or --json on stdout; --csv DIR writes the pitch program and trajectories\n"
-    "  (a verified answer only); --export-guess FILE writes the minimum-steering problem and its guess and stops.\n"
+    "  (a verified answer only); --export-guess FILE writes the one-solve problem and its guess and stops.\n"
     "Every answer is re-flown by CVODE with the case's own models and judged against the target\n"
     "  (--reflight-tol). The smooth models come from --fits DIR (`ascendo fit`). See docs/optimizer.md.";
 

@@ -177,14 +177,6 @@ def dynamics_function(e, models, area, thrust, mdot, name):
     return ca.Function(name, [x, u], [dx])
 
 
-def local_east_north(r):
-    """local_axes_eci on a sphere: east = z x r / |z x r|, north = r_hat x east."""
-    east = ca.vertcat(-r[1], r[0], 0.0)
-    east = east / ca.norm_2(east)
-    north = ca.cross(r / ca.norm_2(r), east)
-    return east, north
-
-
 def path_function(e, az, v_ref, allow_yaw):
     """(|u|^2 - 1, [no-yaw,] downrange, eps^2) at one point. From lift-off (v_ref > 0)
     eps is measured from v_rel + v_ref r_hat and the no-yaw plane is that of r and
@@ -193,16 +185,13 @@ def path_function(e, az, v_ref, allow_yaw):
     u = ca.SX.sym("u", 3)
     r, v = x[0:3], x[3:6]
     vrel = relative_velocity(e["omega_radps"], r, v)
+    # h_A, the launch azimuth's horizontal direction (east = z x r, north = r x east).
     east = ca.vertcat(-r[1], r[0], 0.0)
     north = ca.cross(r, east)
     hA = math.sin(az) * east / ca.norm_2(east) + math.cos(az) * north / ca.norm_2(north)
     rows = [ca.dot(u, u) - 1.0]
     if not allow_yaw:
-        w = vrel
-        if v_ref != 0.0:
-            ue, un = local_east_north(r)
-            w = vrel + v_ref * (math.sin(az) * ue + math.cos(az) * un)
-        n = ca.cross(r, w)
+        n = ca.cross(r, vrel + v_ref * hA)
         rows.append(ca.dot(u, n) / ca.sqrt(ca.dot(n, n)))
     rows.append(ca.dot(u, hA))
     w = vrel + (v_ref / ca.norm_2(r)) * r if v_ref != 0.0 else vrel

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <functional>
 #include <limits>
-#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <sstream>
